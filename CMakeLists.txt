@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.20)
+project(Versor VERSION 0.1.0 LANGUAGES CXX)
+
+option(VERSOR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VERSOR_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(VERSOR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Warnings for our own targets only (CGAL's headers are not ours to fix).
+add_library(versor_warnings INTERFACE)
+target_compile_options(versor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                 -Wconversion -Wno-sign-conversion)
+if(VERSOR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # CONFIG: CGAL ships a FindOpenMesh that misses Debian's layout
+
+add_subdirectory(kernel)
+

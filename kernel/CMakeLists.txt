@@ -1,0 +1,25 @@
+# versor_kernel: the C++ modeling kernel. It knows nothing of Lua or of the
+# command line. Public headers: include/versor/. CGAL and OpenMesh stay in the
+# .cpp files listed under "heavy" so their headers are compiled as few times
+# as possible and never reach a user of the kernel.
+add_library(versor_kernel
+  math/vec.cpp
+  math/quaternion.cpp
+  math/matrix.cpp
+  math/transform.cpp
+  math/affine.cpp
+  geometry/mesh.cpp
+  geometry/polygon.cpp
+  geometry/primitives.cpp
+  geometry/extrude.cpp
+  model/shape.cpp
+  model/export.cpp
+  io/atomic_file.cpp
+  io/stl.cpp
+  # heavy: CGAL
+  geometry/triangulate_cgal.cpp
+)
+target_include_directories(versor_kernel PUBLIC include PRIVATE .)
+target_compile_features(versor_kernel PUBLIC cxx_std_20)
+target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL)
+set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)

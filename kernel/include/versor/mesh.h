@@ -1,0 +1,55 @@
+// Indexed triangle meshes and their measures.
+//
+// Triangles wind counter-clockwise seen from outside, so for a closed mesh
+// volume() is positive. Measures work on any mesh; genus() needs a closed
+// 2-manifold (check_manifold().ok()).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <versor/matrix.h>
+#include <versor/vec.h>
+
+namespace versor {
+
+using Triangle = std::array<std::uint32_t, 3>;
+
+struct Mesh {
+  std::vector<Vec3> vertices;
+  std::vector<Triangle> triangles;
+};
+
+struct Box {
+  Vec3 min{}, max{};
+  bool empty = true;
+};
+
+double volume(const Mesh& m);  // signed: positive when outward-oriented and closed
+double area(const Mesh& m);
+Box bounds(const Mesh& m);
+
+// Topology by vertex index: every directed edge must occur once and its
+// reverse once (closed, 2-manifold, consistently oriented).
+struct ManifoldReport {
+  std::size_t boundary_edges = 0;  // an edge with no opposite half
+  std::size_t overused_edges = 0;  // a directed edge used twice or more (flipped or non-manifold)
+  std::size_t bad_indices = 0;     // triangles with out-of-range or repeated indices
+  Vec3 sample{};                   // a location of the first problem found
+  bool ok() const { return boundary_edges == 0 && overused_edges == 0 && bad_indices == 0; }
+  std::string describe() const;  // "" when ok
+};
+ManifoldReport check_manifold(const Mesh& m);
+
+std::size_t components(const Mesh& m);  // connected by shared vertices
+// Genus of a closed 2-manifold, summed over its components: (2c - χ) / 2.
+int genus(const Mesh& m);
+
+// The mesh under an affine map; triangle winding is reversed when the map
+// mirrors (determinant < 0) so outward stays outward.
+Mesh transformed(const Mesh& m, const Mat4& map);
+
+}  // namespace versor
