@@ -21,8 +21,11 @@ if(VERSOR_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 find_package(CGAL REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # CONFIG: CGAL ships a FindOpenMesh that misses Debian's layout
+find_package(CLI11 REQUIRED)
 
 add_subdirectory(kernel)
+add_subdirectory(lua)
 

@@ -1,0 +1,304 @@
+// quat, matrix and Transform values; the implicit matrix stack.
+#include <cstring>
+
+#include "bindings.h"
+#include "convert.h"
+
+namespace versor::lua {
+namespace {
+
+constexpr const char* kSessionKey = "versor.session";
+
+// ---- quat -------------------------------------------------------------------
+
+int quat_axis_angle_new(lua_State* L) {  // quat.axis_angle(angle, axis)
+  const double angle = luaL_checknumber(L, 1);
+  push(L, Quat::from_axis_angle(check_vec3(L, 2), angle));
+  return 1;
+}
+
+int quat_identity(lua_State* L) {
+  push(L, Quat::identity());
+  return 1;
+}
+
+int quat_slerp(lua_State* L) {
+  push(L, slerp(check<Quat>(L, 1), check<Quat>(L, 2), luaL_checknumber(L, 3)));
+  return 1;
+}
+
+int quat_axis_angle(lua_State* L) {  // q:axis_angle() -> degrees, {axis}
+  const AxisAngle aa = check<Quat>(L, 1).axis_angle();
+  lua_pushnumber(L, aa.degrees);
+  push_vec3(L, aa.axis);
+  return 2;
+}
+
+int quat_rotate(lua_State* L) {
+  push_vec3(L, check<Quat>(L, 1).rotate(check_vec3(L, 2)));
+  return 1;
+}
+
+int quat_conjugate(lua_State* L) {
+  push(L, check<Quat>(L, 1).conjugate());
+  return 1;
+}
+
+int quat_mul(lua_State* L) {
+  push(L, (check<Quat>(L, 1) * check<Quat>(L, 2)).normalized());
+  return 1;
+}
+
+int quat_eq(lua_State* L) {
+  lua_pushboolean(L, check<Quat>(L, 1) == check<Quat>(L, 2));
+  return 1;
+}
+
+int quat_tostring(lua_State* L) {
+  lua_pushstring(L, to_string(check<Quat>(L, 1)).c_str());
+  return 1;
+}
+
+const luaL_Reg quat_methods[] = {{"axis_angle", guarded<quat_axis_angle>},
+                                 {"rotate", guarded<quat_rotate>},
+                                 {"conjugate", guarded<quat_conjugate>},
+                                 {nullptr, nullptr}};
+
+int quat_index(lua_State* L) {
+  const Quat& q = check<Quat>(L, 1);
+  const char* key = luaL_checkstring(L, 2);
+  const double* field = std::strcmp(key, "w") == 0   ? &q.w
+                        : std::strcmp(key, "x") == 0 ? &q.x
+                        : std::strcmp(key, "y") == 0 ? &q.y
+                        : std::strcmp(key, "z") == 0 ? &q.z
+                                                     : nullptr;
+  if (field) {
+    lua_pushnumber(L, *field);
+    return 1;
+  }
+  lua_getfield(L, lua_upvalueindex(1), key);
+  return 1;
+}
+
+// ---- matrix -----------------------------------------------------------------
+
+int matrix_translate(lua_State* L) {
+  push(L, Affine(Step::translate(check_vec3_args(L, 1))));
+  return 1;
+}
+
+int matrix_rotate(lua_State* L) {
+  push(L, Affine(Step::rotate(check_rotation(L, 1))));
+  return 1;
+}
+
+int matrix_scale(lua_State* L) {
+  push(L, Affine(Step::scale(check_scale_args(L, 1))));
+  return 1;
+}
+
+int matrix_identity(lua_State* L) {
+  push(L, Affine());
+  return 1;
+}
+
+int matrix_mul(lua_State* L) {
+  push(L, check<Affine>(L, 1) * check<Affine>(L, 2));
+  return 1;
+}
+
+int matrix_apply(lua_State* L) {
+  push_vec3(L, check<Affine>(L, 1).apply(check_vec3(L, 2)));
+  return 1;
+}
+
+int matrix_inverse(lua_State* L) {
+  push(L, Affine(Step::matrix(check<Affine>(L, 1).matrix().inverse())));
+  return 1;
+}
+
+int matrix_tostring(lua_State* L) {
+  lua_pushstring(L, to_string(check<Affine>(L, 1).matrix()).c_str());
+  return 1;
+}
+
+int matrix_eq(lua_State* L) {
+  lua_pushboolean(L, check<Affine>(L, 1).matrix() == check<Affine>(L, 2).matrix());
+  return 1;
+}
+
+const luaL_Reg matrix_methods[] = {
+    {"apply", guarded<matrix_apply>}, {"inverse", guarded<matrix_inverse>}, {nullptr, nullptr}};
+
+int matrix_index(lua_State* L) {  // m[row] -> {a, b, c, d}; m:method
+  const Mat4& m = check<Affine>(L, 1).matrix();
+  if (lua_isinteger(L, 2)) {
+    const lua_Integer row = lua_tointeger(L, 2);
+    if (row < 1 || row > 4) return 0;
+    lua_createtable(L, 4, 0);
+    for (int j = 0; j < 4; ++j) {
+      lua_pushnumber(L, m.m[row - 1][j]);
+      lua_rawseti(L, -2, j + 1);
+    }
+    return 1;
+  }
+  lua_getfield(L, lua_upvalueindex(1), luaL_checkstring(L, 2));
+  return 1;
+}
+
+// ---- Transform (read-only record) -------------------------------------------
+
+int transform_matrix(lua_State* L) {
+  push(L, Affine(Step::matrix(check<Transform>(L, 1).matrix())));
+  return 1;
+}
+
+int transform_tostring(lua_State* L) {
+  lua_pushstring(L, to_string(check<Transform>(L, 1)).c_str());
+  return 1;
+}
+
+int transform_eq(lua_State* L) {
+  lua_pushboolean(L, check<Transform>(L, 1) == check<Transform>(L, 2));
+  return 1;
+}
+
+int transform_index(lua_State* L) {
+  const Transform& t = check<Transform>(L, 1);
+  const std::string key = luaL_checkstring(L, 2);
+  if (key == "translate") {
+    push_vec3(L, t.translation());
+  } else if (key == "scale") {
+    push_vec3(L, t.scale());
+  } else if (key == "angle") {
+    lua_pushnumber(L, t.axis_angle().degrees);
+  } else if (key == "axis") {
+    push_vec3(L, t.axis_angle().axis);
+  } else if (key == "center") {
+    push_vec3(L, t.center());
+  } else if (key == "quaternion") {
+    const Quat& q = t.rotation();
+    lua_createtable(L, 4, 0);
+    const double c[] = {q.w, q.x, q.y, q.z};
+    for (int i = 0; i < 4; ++i) {
+      lua_pushnumber(L, c[i]);
+      lua_rawseti(L, -2, i + 1);
+    }
+  } else if (key == "matrix") {
+    lua_pushcfunction(L, guarded<transform_matrix>);
+  } else {
+    return 0;
+  }
+  return 1;
+}
+
+int read_only(lua_State* L) {
+  return luaL_error(L, "%s is read-only", luaL_typename(L, 1));
+}
+
+// ---- the implicit matrix stack ----------------------------------------------
+
+int stack_push(lua_State* L) {
+  Session& s = session(L);
+  s.stack.push();
+  luaL_where(L, 1);
+  std::string where = lua_tostring(L, -1);  // "file.lua:12: "
+  while (!where.empty() && where.back() == ' ') where.pop_back();
+  s.push_sites.push_back(std::move(where));
+  return 0;
+}
+
+int stack_pop(lua_State* L) {
+  Session& s = session(L);
+  if (s.stack.depth() == 0) return luaL_error(L, "pop() without a matching push()");
+  s.stack.pop();
+  s.push_sites.pop_back();
+  return 0;
+}
+
+int session_gc(lua_State* L) {
+  static_cast<Session*>(lua_touserdata(L, 1))->~Session();
+  return 0;
+}
+
+}  // namespace
+
+Session& session(lua_State* L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, kSessionKey);
+  auto* s = static_cast<Session*>(lua_touserdata(L, -1));
+  lua_pop(L, 1);
+  if (!s) luaL_error(L, "versor session missing");
+  return *s;
+}
+
+Quat check_rotation(lua_State* L, int idx) {
+  if (const Quat* q = test<Quat>(L, idx)) return *q;
+  const double angle = luaL_checknumber(L, idx);
+  const Vec3 axis = lua_isnoneornil(L, idx + 1) ? Vec3{0, 0, 1} : check_vec3(L, idx + 1);
+  return Quat::from_axis_angle(axis, angle);
+}
+
+void open_math(lua_State* L) {
+  // The session lives in the registry and dies with the state.
+  void* mem = lua_newuserdatauv(L, sizeof(Session), 0);
+  new (mem) Session();
+  lua_createtable(L, 0, 1);
+  lua_pushcfunction(L, session_gc);
+  lua_setfield(L, -2, "__gc");
+  lua_setmetatable(L, -2);
+  lua_setfield(L, LUA_REGISTRYINDEX, kSessionKey);
+
+  // quat
+  const luaL_Reg quat_meta[] = {{"__mul", guarded<quat_mul>},
+                                {"__eq", guarded<quat_eq>},
+                                {"__tostring", guarded<quat_tostring>},
+                                {nullptr, nullptr}};
+  new_metatable<Quat>(L, quat_meta);
+  luaL_getmetatable(L, Bound<Quat>::name);
+  luaL_newlib(L, quat_methods);
+  lua_pushcclosure(L, guarded<quat_index>, 1);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, guarded<read_only>);
+  lua_setfield(L, -2, "__newindex");
+  lua_pop(L, 1);
+  const luaL_Reg quat_lib[] = {{"axis_angle", guarded<quat_axis_angle_new>},
+                               {"identity", guarded<quat_identity>},
+                               {"slerp", guarded<quat_slerp>},
+                               {nullptr, nullptr}};
+  luaL_newlib(L, quat_lib);
+  lua_setglobal(L, "quat");
+
+  // matrix
+  const luaL_Reg matrix_meta[] = {{"__mul", guarded<matrix_mul>},
+                                  {"__eq", guarded<matrix_eq>},
+                                  {"__tostring", guarded<matrix_tostring>},
+                                  {nullptr, nullptr}};
+  new_metatable<Affine>(L, matrix_meta);
+  luaL_getmetatable(L, Bound<Affine>::name);
+  luaL_newlib(L, matrix_methods);
+  lua_pushcclosure(L, guarded<matrix_index>, 1);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, guarded<read_only>);
+  lua_setfield(L, -2, "__newindex");
+  lua_pop(L, 1);
+  const luaL_Reg matrix_lib[] = {{"translate", guarded<matrix_translate>},
+                                 {"rotate", guarded<matrix_rotate>},
+                                 {"scale", guarded<matrix_scale>},
+                                 {"identity", guarded<matrix_identity>},
+                                 {nullptr, nullptr}};
+  luaL_newlib(L, matrix_lib);
+  lua_setglobal(L, "matrix");
+
+  // Transform
+  const luaL_Reg transform_meta[] = {{"__index", guarded<transform_index>},
+                                     {"__newindex", guarded<read_only>},
+                                     {"__eq", guarded<transform_eq>},
+                                     {"__tostring", guarded<transform_tostring>},
+                                     {nullptr, nullptr}};
+  new_metatable<Transform>(L, transform_meta);
+
+  lua_register(L, "push", guarded<stack_push>);
+  lua_register(L, "pop", guarded<stack_pop>);
+}
+
+}  // namespace versor::lua

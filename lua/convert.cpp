@@ -1,0 +1,98 @@
+#include "convert.h"
+
+#include <string>
+
+namespace versor::lua {
+
+bool is_vector(lua_State* L, int idx) {
+  if (!lua_istable(L, idx)) return false;
+  const lua_Integer n = luaL_len(L, idx);
+  return n == 2 || n == 3;
+}
+
+Vec3 check_vec3(lua_State* L, int idx) {
+  idx = lua_absindex(L, idx);
+  if (!lua_istable(L, idx)) {
+    luaL_argerror(L, idx,
+                  lua_pushfstring(L, "vector {x, y, z} expected, got %s", luaL_typename(L, idx)));
+  }
+  const lua_Integer n = luaL_len(L, idx);
+  if (n != 2 && n != 3) {
+    luaL_argerror(L, idx,
+                  lua_pushfstring(L, "vector {x, y, z} expected, got a table of %d numbers",
+                                  static_cast<int>(n)));
+  }
+  Vec3 v{};
+  for (int i = 0; i < n; ++i) {
+    if (lua_geti(L, idx, i + 1) != LUA_TNUMBER) {
+      luaL_argerror(L, idx,
+                    lua_pushfstring(L, "vector component %d must be a number, got %s", i + 1,
+                                    luaL_typename(L, -1)));
+    }
+    v[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  return v;
+}
+
+void push_vec3(lua_State* L, Vec3 v) {
+  lua_createtable(L, 3, 0);
+  for (int i = 0; i < 3; ++i) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+Vec3 check_vec3_args(lua_State* L, int idx) {
+  if (lua_istable(L, idx)) return check_vec3(L, idx);
+  return {luaL_checknumber(L, idx), luaL_checknumber(L, idx + 1), luaL_optnumber(L, idx + 2, 0)};
+}
+
+Vec3 check_scale_args(lua_State* L, int idx) {
+  if (lua_istable(L, idx)) {
+    Vec3 v = check_vec3(L, idx);
+    if (luaL_len(L, idx) == 2) v.z = 1;
+    return v;
+  }
+  const double x = luaL_checknumber(L, idx);
+  if (lua_isnoneornil(L, idx + 1)) return {x, x, x};
+  return {x, luaL_checknumber(L, idx + 1), luaL_optnumber(L, idx + 2, 1)};
+}
+
+void check_keys(lua_State* L, int idx, std::initializer_list<const char*> known, int positional) {
+  idx = lua_absindex(L, idx);
+  lua_pushnil(L);
+  while (lua_next(L, idx) != 0) {
+    lua_pop(L, 1);  // value
+    bool ok = false;
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      const char* key = lua_tostring(L, -1);
+      for (const char* k : known) ok = ok || std::string(key) == k;
+      if (!ok) {
+        std::string expected;
+        for (const char* k : known) expected += (expected.empty() ? "" : ", ") + std::string(k);
+        luaL_argerror(
+            L, idx,
+            lua_pushfstring(L, "unknown argument '%s'; expected %s", key, expected.c_str()));
+      }
+    } else if (lua_isinteger(L, -1)) {
+      const lua_Integer i = lua_tointeger(L, -1);
+      ok = i >= 1 && i <= positional;
+      if (!ok) {
+        luaL_argerror(L, idx,
+                      lua_pushfstring(L, "unexpected positional value #%d", static_cast<int>(i)));
+      }
+    } else {
+      luaL_argerror(L, idx, "argument table keys must be names");
+    }
+  }
+}
+
+int get_arg(lua_State* L, int idx, const char* key, int position) {
+  const int t = lua_getfield(L, idx, key);
+  if (t != LUA_TNIL || position <= 0) return t;
+  lua_pop(L, 1);
+  return lua_geti(L, idx, position);
+}
+
+}  // namespace versor::lua

@@ -1,0 +1,136 @@
+// Conversions between Lua values and kernel values, and the one wrapper every
+// lua_CFunction goes through. No geometry and no validation rules live here:
+// those are the kernel's; this layer only converts types and reports caller
+// mistakes in Lua's own words ("bad argument #1 to 'cube' (...)").
+#pragma once
+
+#include <lua.hpp>
+
+#include <exception>
+#include <initializer_list>
+#include <new>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <versor/affine.h>
+#include <versor/error.h>
+#include <versor/quaternion.h>
+#include <versor/shape.h>
+#include <versor/vec.h>
+
+namespace versor::lua {
+
+// ---- the wrapper ------------------------------------------------------------
+
+// Runs F; a C++ exception it throws (the kernel's Error, bad_alloc, ...) is
+// caught, its message is moved onto the Lua stack with the caller's position,
+// the C++ scope is left, and only then is the Lua error raised. Lua's own
+// errors (luaL_check*) pass through untouched.
+template <lua_CFunction F>
+int guarded(lua_State* L) {
+  {
+    std::string message;
+    try {
+      return F(L);
+    } catch (const std::bad_alloc&) {
+      message = "out of memory";
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    luaL_where(L, 1);
+    lua_pushlstring(L, message.data(), message.size());
+    lua_concat(L, 2);
+  }  // the message string is destroyed here, before Lua unwinds
+  return lua_error(L);
+}
+
+// ---- userdata ---------------------------------------------------------------
+
+// The metatable name of each bound kernel type.
+template <class T>
+struct Bound;
+template <>
+struct Bound<Shape> {
+  static constexpr const char* name = "versor.Shape";
+};
+template <>
+struct Bound<Transform> {
+  static constexpr const char* name = "versor.Transform";
+};
+template <>
+struct Bound<Quat> {
+  static constexpr const char* name = "versor.Quat";
+};
+template <>
+struct Bound<Affine> {
+  static constexpr const char* name = "versor.Matrix";
+};
+
+// A userdata holds an optional value: __close and __gc empty it, and a use
+// after __close is an error rather than a crash.
+template <class T>
+using Slot = std::optional<T>;
+
+// Constructs the value fully, then attaches the metatable (made once, at
+// registration).
+template <class T>
+void push(lua_State* L, T value) {
+  void* mem = lua_newuserdatauv(L, sizeof(Slot<T>), 0);
+  new (mem) Slot<T>(std::move(value));
+  luaL_setmetatable(L, Bound<T>::name);
+}
+
+// The one checked accessor for every typed argument.
+template <class T>
+const T& check(lua_State* L, int idx) {
+  auto* slot = static_cast<Slot<T>*>(luaL_checkudata(L, idx, Bound<T>::name));
+  if (!slot->has_value()) luaL_argerror(L, idx, "value was closed");
+  return **slot;
+}
+
+template <class T>
+const T* test(lua_State* L, int idx) {
+  auto* slot = static_cast<Slot<T>*>(luaL_testudata(L, idx, Bound<T>::name));
+  return slot && slot->has_value() ? &**slot : nullptr;
+}
+
+// __gc and __close: run the destructor once.
+template <class T>
+int release(lua_State* L) {
+  auto* slot = static_cast<Slot<T>*>(luaL_checkudata(L, 1, Bound<T>::name));
+  slot->reset();
+  return 0;
+}
+
+// Creates the metatable of T once: metamethods from `meta`, and __gc/__close.
+template <class T>
+void new_metatable(lua_State* L, const luaL_Reg* meta) {
+  luaL_newmetatable(L, Bound<T>::name);
+  luaL_setfuncs(L, meta, 0);
+  lua_pushcfunction(L, release<T>);
+  lua_setfield(L, -2, "__gc");
+  lua_pushcfunction(L, release<T>);
+  lua_setfield(L, -2, "__close");
+  lua_pop(L, 1);
+}
+
+// ---- plain values -----------------------------------------------------------
+
+// {x, y, z} (z may be omitted: 0); raises "bad argument" otherwise.
+Vec3 check_vec3(lua_State* L, int idx);
+bool is_vector(lua_State* L, int idx);
+void push_vec3(lua_State* L, Vec3 v);
+// x, y, z as numbers starting at idx, or one {x, y, z} table at idx.
+Vec3 check_vec3_args(lua_State* L, int idx);
+// A number k (-> {k, k, k}), numbers x, y, z, or a table {x, y, z}.
+Vec3 check_scale_args(lua_State* L, int idx);
+
+// Named arguments: raises "bad argument #idx to 'fn' (unknown argument 'k';
+// expected a, b)" for a string key not in `known`, and for array entries past
+// `positional`.
+void check_keys(lua_State* L, int idx, std::initializer_list<const char*> known, int positional);
+// t[key] (or t[position] when position > 0 and key is absent) pushed; returns its type.
+int get_arg(lua_State* L, int idx, const char* key, int position = 0);
+
+}  // namespace versor::lua
