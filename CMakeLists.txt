@@ -29,3 +29,13 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(kernel)
 add_subdirectory(lua)
 
+if(VERSOR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(VERSOR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
