@@ -12,9 +12,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Warnings for our own targets only (CGAL's headers are not ours to fix).
+# Options structs are meant to be filled partly ({.height = 2}) with the
+# documented defaults for the rest, hence no missing-field-initializers.
 add_library(versor_warnings INTERFACE)
 target_compile_options(versor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                                                 -Wconversion -Wno-sign-conversion)
+                                                 -Wconversion -Wno-sign-conversion
+                                                 -Wno-missing-field-initializers)
+# GCC 12 reports -Wrestrict falsely on std::string operator+ chains at -O2
+# (GCC bug 105651); the warning is off there only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(versor_warnings INTERFACE -Wno-restrict)
+endif()
 if(VERSOR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -25,6 +33,7 @@ pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 find_package(CGAL REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # CONFIG: CGAL ships a FindOpenMesh that misses Debian's layout
 find_package(CLI11 REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)

@@ -3,6 +3,7 @@
 // script-sized shape into a mesh and an STL.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <sstream>
 
 #include <versor/eval.h>
@@ -35,8 +36,8 @@ void BM_MatrixProduct(benchmark::State& state) {
 BENCHMARK(BM_MatrixProduct);
 
 void BM_ExtrudedCircleToMesh(benchmark::State& state) {
-  const Shape s = Shape::circle(10, {static_cast<double>(state.range(0)), 12, 2})
-                      .linear_extrude({2, false})
+  const Shape s = Shape::circle(10, {.fn = static_cast<double>(state.range(0))})
+                      .linear_extrude({.height = 2})
                       .rotated(Quat::from_axis_angle({1, 0, 0}, 30));
   for (auto _ : state) benchmark::DoNotOptimize(to_mesh(s));
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -45,7 +46,7 @@ BENCHMARK(BM_ExtrudedCircleToMesh)->Arg(64)->Arg(256)->Arg(4096);
 
 void BM_CheckAndWriteStl(benchmark::State& state) {
   const Mesh m = to_mesh(
-      Shape::circle(10, {static_cast<double>(state.range(0)), 12, 2}).linear_extrude({2, false}));
+      Shape::circle(10, {.fn = static_cast<double>(state.range(0))}).linear_extrude({.height = 2}));
   for (auto _ : state) {
     check_printable(m, Precision::Float);
     std::ostringstream out;
@@ -55,6 +56,25 @@ void BM_CheckAndWriteStl(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
 }
 BENCHMARK(BM_CheckAndWriteStl)->Arg(256)->Arg(4096);
+
+// The shapes issue's figure: a 1,000,000-triangle sphere (fn = 1000 gives
+// 999,996) generated and written as binary STL, without and with the export
+// contract's checks.
+void BM_Sphere1MGenerateAndWrite(benchmark::State& state) {
+  for (auto _ : state) {
+    const Mesh m = to_mesh(Shape::sphere(10, {.fn = 1000}));
+    write_file_atomically("versor_bench_sphere.stl",
+                          [&](std::ostream& out) { write_stl_binary(out, m); });
+  }
+  std::remove("versor_bench_sphere.stl");
+}
+BENCHMARK(BM_Sphere1MGenerateAndWrite)->Unit(benchmark::kMillisecond);
+
+void BM_Sphere1MExportContract(benchmark::State& state) {
+  const Mesh m = to_mesh(Shape::sphere(10, {.fn = 1000}));
+  for (auto _ : state) check_printable(m, Precision::Float);
+}
+BENCHMARK(BM_Sphere1MExportContract)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

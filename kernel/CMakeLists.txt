@@ -13,13 +13,23 @@ add_library(versor_kernel
   geometry/primitives.cpp
   geometry/extrude.cpp
   model/shape.cpp
+  csg/plan.cpp
+  csg/clip_clipper.cpp
   model/export.cpp
   io/atomic_file.cpp
+  io/paths.cpp
   io/stl.cpp
+  io/stl_read.cpp
+  io/off.cpp
+  io/obj.cpp
+  io/read_file.cpp
   # heavy: CGAL
   geometry/triangulate_cgal.cpp
+  model/validate_cgal.cpp
+  csg/solid_cgal.cpp
+  csg/hull_cgal.cpp
 )
 target_include_directories(versor_kernel PUBLIC include PRIVATE .)
 target_compile_features(versor_kernel PUBLIC cxx_std_20)
-target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL)
+target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING)
 set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -250,17 +250,11 @@ void open_math(lua_State* L) {
 
   // quat
   const luaL_Reg quat_meta[] = {{"__mul", guarded<quat_mul>},
+                                {"__newindex", guarded<read_only>},
                                 {"__eq", guarded<quat_eq>},
                                 {"__tostring", guarded<quat_tostring>},
                                 {nullptr, nullptr}};
-  new_metatable<Quat>(L, quat_meta);
-  luaL_getmetatable(L, Bound<Quat>::name);
-  luaL_newlib(L, quat_methods);
-  lua_pushcclosure(L, guarded<quat_index>, 1);
-  lua_setfield(L, -2, "__index");
-  lua_pushcfunction(L, guarded<read_only>);
-  lua_setfield(L, -2, "__newindex");
-  lua_pop(L, 1);
+  new_metatable<Quat>(L, quat_meta, quat_methods, guarded<quat_index>);
   const luaL_Reg quat_lib[] = {{"axis_angle", guarded<quat_axis_angle_new>},
                                {"identity", guarded<quat_identity>},
                                {"slerp", guarded<quat_slerp>},
@@ -270,17 +264,11 @@ void open_math(lua_State* L) {
 
   // matrix
   const luaL_Reg matrix_meta[] = {{"__mul", guarded<matrix_mul>},
+                                  {"__newindex", guarded<read_only>},
                                   {"__eq", guarded<matrix_eq>},
                                   {"__tostring", guarded<matrix_tostring>},
                                   {nullptr, nullptr}};
-  new_metatable<Affine>(L, matrix_meta);
-  luaL_getmetatable(L, Bound<Affine>::name);
-  luaL_newlib(L, matrix_methods);
-  lua_pushcclosure(L, guarded<matrix_index>, 1);
-  lua_setfield(L, -2, "__index");
-  lua_pushcfunction(L, guarded<read_only>);
-  lua_setfield(L, -2, "__newindex");
-  lua_pop(L, 1);
+  new_metatable<Affine>(L, matrix_meta, matrix_methods, guarded<matrix_index>);
   const luaL_Reg matrix_lib[] = {{"translate", guarded<matrix_translate>},
                                  {"rotate", guarded<matrix_rotate>},
                                  {"scale", guarded<matrix_scale>},

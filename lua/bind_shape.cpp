@@ -1,7 +1,13 @@
 // Shape constructors, methods, queries; the world-frame and stack forms of
 // translate/rotate/scale; place().
 #include <versor/eval.h>
+#include <versor/io.h>
 #include <versor/mesh.h>
+#include <versor/paths.h>
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
 
 #include "bindings.h"
 #include "convert.h"
@@ -20,6 +26,17 @@ int ret(lua_State* L, Shape s) {
 
 // ---- constructors -------------------------------------------------------------
 
+Resolution resolution(lua_State* L, const ArgTable* t) {
+  Resolution r = session(L).defaults;
+  if (t) {
+    if (auto v = t->number("fn")) r.fn = *v;
+    if (auto v = t->number("fa")) r.fa = *v;
+    if (auto v = t->number("fs")) r.fs = *v;
+    if (auto v = t->number("tol")) r.tol = *v;
+  }
+  return r;
+}
+
 Vec3 size_value(lua_State* L, int idx, int arg) {
   if (lua_type(L, idx) == LUA_TNUMBER) {
     const double k = lua_tonumber(L, idx);
@@ -28,84 +45,324 @@ Vec3 size_value(lua_State* L, int idx, int arg) {
   if (!is_vector(L, idx)) {
     luaL_argerror(
         L, arg,
-        lua_pushfstring(L, "size must be a number or {x, y, z}, got %s", luaL_typename(L, idx)));
+        lua_pushfstring(L, "size must be a number or a vector, got %s", luaL_typename(L, idx)));
   }
   return check_vec3(L, idx);
 }
 
-int cube(lua_State* L) {  // cube(10) cube(10, true) cube{10, 20, 30} cube{size = ..., center = ...}
-  Vec3 size{1, 1, 1};
-  bool center = false;
-  if (lua_istable(L, 1)) {
-    check_keys(L, 1, {"size", "center"}, 3);
-    const lua_Integer n = luaL_len(L, 1);
-    if (lua_getfield(L, 1, "size") != LUA_TNIL) {
-      if (n > 0) luaL_argerror(L, 1, "give the size either as size= or positionally, not both");
-      size = size_value(L, -1, 1);
-    } else if (n == 1) {
-      lua_geti(L, 1, 1);
-      size = size_value(L, -1, 1);
-      lua_pop(L, 1);
-    } else if (n == 3) {
-      size = check_vec3(L, 1);
-    } else if (n != 0) {
-      luaL_argerror(L, 1, "size must be a number or {x, y, z}");
-    }
+// The size of cube/square: a number, a vector, size = either, or the array
+// part of the table itself ({x, y, z}).
+Vec3 size_arg(lua_State* L, const ArgTable& t, int components) {
+  const lua_Integer n = t.length();
+  if (t.push("size") != LUA_TNIL) {
+    if (n > 0)
+      luaL_argerror(L, t.index(), "give the size either as size = or positionally, not both");
+    const Vec3 v = size_value(L, -1, t.index());
     lua_pop(L, 1);
-    get_arg(L, 1, "center");
-    center =
-        lua_isnil(L, -1) ? lua_toboolean(L, 2) : lua_toboolean(L, -1);  // cube({x, y, z}, true)
-    lua_pop(L, 1);
-  } else {
-    size = size_value(L, 1, 1);
-    center = lua_toboolean(L, 2);
-  }
-  return ret(L, Shape::cube(size, center));
-}
-
-double opt_number_field(lua_State* L, int idx, const char* key, double fallback) {
-  const int t = lua_getfield(L, idx, key);
-  double v = fallback;
-  if (t == LUA_TNUMBER) {
-    v = lua_tonumber(L, -1);
-  } else if (t != LUA_TNIL) {
-    luaL_argerror(L, idx,
-                  lua_pushfstring(L, "%s must be a number, got %s", key, luaL_typename(L, -1)));
+    return v;
   }
   lua_pop(L, 1);
-  return v;
+  if (n == 1) {
+    lua_geti(L, t.index(), 1);
+    const Vec3 v = size_value(L, -1, t.index());
+    lua_pop(L, 1);
+    return v;
+  }
+  if (n == components) return check_vec3(L, t.index());
+  if (n == 0) return {1, 1, 1};
+  luaL_argerror(L, t.index(), "size must be a number or a vector");
+  return {};
 }
 
-int circle(lua_State* L) {  // circle(5) circle{r = 5, fn = 64, center = {x, y}} circle{d = 10}
-  double r = 1;
-  Resolution res;
-  Vec2 center{};
-  if (lua_istable(L, 1)) {
-    check_keys(L, 1, {"r", "d", "fn", "fa", "fs", "center"}, 1);
-    const bool has_r = get_arg(L, 1, "r", 1) != LUA_TNIL;
+int cube(lua_State* L) {  // cube(10) cube(10, true) cube{10, 20, 30} cube{size =, center =}
+  if (!lua_istable(L, 1)) return ret(L, Shape::cube(size_value(L, 1, 1), lua_toboolean(L, 2)));
+  const ArgTable t(L, 1, {"size", "center"}, 3);
+  const Vec3 size = size_arg(L, t, 3);
+  return ret(L, Shape::cube(size, t.boolean("center").value_or(lua_toboolean(L, 2))));
+}
+
+int square(lua_State* L) {  // square(10) square{20, 10} square{size = {20, 10}, center = true}
+  Vec3 size;
+  bool center;
+  if (!lua_istable(L, 1)) {
+    size = size_value(L, 1, 1);
+    center = lua_toboolean(L, 2);
+  } else {
+    const ArgTable t(L, 1, {"size", "center"}, 2);
+    size = size_arg(L, t, 2);
+    center = t.boolean("center").value_or(lua_toboolean(L, 2));
+  }
+  return ret(L, Shape::square({size.x, size.y}, center));
+}
+
+// r from r = / d = / the first positional entry, or a plain number argument.
+double radius_arg(lua_State* L, const ArgTable* t, double fallback) {
+  if (!t) return luaL_checknumber(L, 1);
+  const auto r = t->number("r", 1), d = t->number("d");
+  if (r && d) luaL_argerror(L, t->index(), "give r or d, not both");
+  return d ? *d / 2 : r.value_or(fallback);
+}
+
+int circle(lua_State* L) {  // circle(5) circle{r =, d =, fn =, fa =, fs =, tol =, center =, fit =}
+  if (!lua_istable(L, 1))
+    return ret(L, Shape::circle(luaL_checknumber(L, 1), resolution(L, nullptr)));
+  const ArgTable t(L, 1, {"r", "d", "fn", "fa", "fs", "tol", "center", "fit"}, 1);
+  Fit fit = Fit::Inner;
+  if (auto f = t.string("fit")) {
+    if (*f == "outer") {
+      fit = Fit::Outer;
+    } else if (*f != "inner") {
+      luaL_argerror(
+          L, 1, lua_pushfstring(L, "fit must be \"inner\" or \"outer\", got \"%s\"", f->c_str()));
+    }
+  }
+  const Vec3 c = t.vec3("center").value_or(Vec3{});
+  return ret(L, Shape::circle(radius_arg(L, &t, 1), resolution(L, &t), {c.x, c.y}, fit));
+}
+
+int sphere(lua_State* L) {  // sphere(5) sphere{r =, d =, fn =, ...}
+  if (!lua_istable(L, 1))
+    return ret(L, Shape::sphere(luaL_checknumber(L, 1), resolution(L, nullptr)));
+  const ArgTable t(L, 1, {"r", "d", "fn", "fa", "fs", "tol"}, 1);
+  return ret(L, Shape::sphere(radius_arg(L, &t, 1), resolution(L, &t)));
+}
+
+int cylinder(
+    lua_State* L) {  // cylinder(h, r) cylinder{h =, r =, r1 =, r2 =, d =, d1 =, d2 =, center =}
+  if (!lua_istable(L, 1)) {
+    const double h = luaL_checknumber(L, 1), r1 = luaL_optnumber(L, 2, 1);
+    return ret(L, Shape::cylinder(h, r1, luaL_optnumber(L, 3, r1), resolution(L, nullptr),
+                                  lua_toboolean(L, 4)));
+  }
+  const ArgTable t(L, 1, {"h", "r", "r1", "r2", "d", "d1", "d2", "center", "fn", "fa", "fs", "tol"},
+                   2);
+  const double h = t.number("h", 1).value_or(1);
+  const auto r = t.number("r", 2), d = t.number("d");
+  if (r && d) luaL_argerror(L, 1, "give r or d, not both");
+  const double both = d ? *d / 2 : r.value_or(1);
+  auto end = [&](const char* rk, const char* dk) {
+    const auto rv = t.number(rk), dv = t.number(dk);
+    if (rv && dv) luaL_argerror(L, 1, lua_pushfstring(L, "give %s or %s, not both", rk, dk));
+    return dv ? *dv / 2 : rv.value_or(both);
+  };
+  const double r1 = end("r1", "d1"), r2 = end("r2", "d2");
+  return ret(L, Shape::cylinder(h, r1, r2, resolution(L, &t), t.boolean("center").value_or(false)));
+}
+
+int torus(lua_State* L) {  // torus(R, r) torus{R =, r =, fn =, ...}
+  if (!lua_istable(L, 1)) {
+    return ret(
+        L, Shape::torus(luaL_checknumber(L, 1), luaL_checknumber(L, 2), resolution(L, nullptr)));
+  }
+  const ArgTable t(L, 1, {"R", "r", "fn", "fa", "fs", "tol"}, 2);
+  const auto major = t.number("R", 1), minor = t.number("r", 2);
+  if (!major || !minor)
+    luaL_argerror(L, 1, "torus needs R (from the axis to the tube's center) and r (the tube)");
+  return ret(L, Shape::torus(*major, *minor, resolution(L, &t)));
+}
+
+// A list of {x, y} or {x, y, z} points at the top of the stack.
+template <class P>
+std::vector<P> point_list(lua_State* L, int arg, const char* what) {
+  if (!lua_istable(L, -1)) {
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "%s must be a list of points, got %s", what, luaL_typename(L, -1)));
+  }
+  std::vector<P> out;
+  const lua_Integer n = luaL_len(L, -1);
+  for (lua_Integer i = 1; i <= n; ++i) {
+    lua_geti(L, -1, i);
+    if (!is_vector(L, -1)) {
+      luaL_argerror(
+          L, arg,
+          lua_pushfstring(L, "%s[%d] must be a point {x, y%s}, got %s", what, static_cast<int>(i),
+                          sizeof(P) == sizeof(Vec3) ? ", z" : "", luaL_typename(L, -1)));
+    }
+    const Vec3 v = check_vec3(L, -1);
+    if constexpr (sizeof(P) == sizeof(Vec3)) {
+      out.push_back(v);
+    } else {
+      out.push_back({v.x, v.y});
+    }
     lua_pop(L, 1);
-    const bool has_d = lua_getfield(L, 1, "d") != LUA_TNIL;
-    lua_pop(L, 1);
-    if (has_r && has_d) luaL_argerror(L, 1, "give r or d, not both");
-    if (has_d) {
-      r = opt_number_field(L, 1, "d", 2) / 2;
-    } else if (has_r) {
-      get_arg(L, 1, "r", 1);
-      r = luaL_checknumber(L, -1);
+  }
+  return out;
+}
+
+// A list of lists of 1-based indices at the top of the stack, as 0-based.
+std::vector<std::vector<std::uint32_t>> index_lists(lua_State* L, int arg, const char* what) {
+  if (!lua_istable(L, -1)) {
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "%s must be a list of index lists, got %s", what, luaL_typename(L, -1)));
+  }
+  std::vector<std::vector<std::uint32_t>> out;
+  const lua_Integer n = luaL_len(L, -1);
+  for (lua_Integer i = 1; i <= n; ++i) {
+    if (lua_geti(L, -1, i) != LUA_TTABLE) {
+      luaL_argerror(
+          L, arg,
+          lua_pushfstring(L, "%s[%d] must be a list of indices", what, static_cast<int>(i)));
+    }
+    auto& list = out.emplace_back();
+    const lua_Integer m = luaL_len(L, -1);
+    for (lua_Integer j = 1; j <= m; ++j) {
+      lua_geti(L, -1, j);
+      int ok = 0;
+      const lua_Integer k = lua_tointegerx(L, -1, &ok);
+      if (!ok || k < 1 || k > 0xffffffffLL) {
+        luaL_argerror(L, arg,
+                      lua_pushfstring(L, "%s[%d][%d] must be an index from 1, got %s", what,
+                                      static_cast<int>(i), static_cast<int>(j),
+                                      luaL_tolstring(L, -1, nullptr)));
+      }
+      list.push_back(static_cast<std::uint32_t>(k - 1));
       lua_pop(L, 1);
     }
-    res.fn = opt_number_field(L, 1, "fn", res.fn);
-    res.fa = opt_number_field(L, 1, "fa", res.fa);
-    res.fs = opt_number_field(L, 1, "fs", res.fs);
-    if (lua_getfield(L, 1, "center") != LUA_TNIL) {
-      const Vec3 c = check_vec3(L, -1);
-      center = {c.x, c.y};
+    lua_pop(L, 1);
+  }
+  return out;
+}
+
+int polygon(
+    lua_State* L) {  // polygon{points = {...}, paths = {{1, 2, 3}, ...}} or polygon{{x, y}, ...}
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_getfield(L, 1, "points");
+  const bool named = !lua_isnil(L, -1);
+  lua_pop(L, 1);
+  std::vector<Vec2> points;
+  Polygon2 p;
+  if (named) {
+    const ArgTable t(L, 1, {"points", "paths"});
+    t.push("points");
+    points = point_list<Vec2>(L, 1, "points");
+    lua_pop(L, 1);
+    if (t.push("paths") != LUA_TNIL) {
+      for (const auto& path : index_lists(L, 1, "paths")) {
+        auto& ring = p.rings.emplace_back();
+        for (std::uint32_t i : path) {
+          if (i >= points.size()) {
+            luaL_argerror(
+                L, 1,
+                lua_pushfstring(L, "paths use point %d, but there are %d points",
+                                static_cast<int>(i + 1), static_cast<int>(points.size())));
+          }
+          ring.push_back(points[i]);
+        }
+      }
+      lua_pop(L, 1);
+      return ret(L, Shape::polygon(p));
     }
     lua_pop(L, 1);
   } else {
-    r = luaL_checknumber(L, 1);
+    lua_pushvalue(L, 1);
+    points = point_list<Vec2>(L, 1, "points");
+    lua_pop(L, 1);
   }
-  return ret(L, Shape::circle(r, res, center));
+  p.rings.push_back(std::move(points));
+  return ret(L, Shape::polygon(p));
+}
+
+int polyhedron(lua_State* L) {  // polyhedron{points = {{x, y, z}, ...}, faces = {{1, 2, 3}, ...}}
+  const ArgTable t(L, 1, {"points", "faces"});
+  t.push("points");
+  const auto points = point_list<Vec3>(L, 1, "points");
+  lua_pop(L, 1);
+  t.push("faces");
+  const auto faces = index_lists(L, 1, "faces");
+  lua_pop(L, 1);
+  return ret(L, Shape::polyhedron(points, faces));
+}
+
+int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's folder
+  const Session& s = session(L);
+  const std::string request = luaL_checkstring(L, 1);
+  const std::filesystem::path file =
+      resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
+  return ret(L, Shape::from_mesh(read_mesh_file(file), request));
+}
+
+// The shapes (and, for hull, points) of an n-ary call: union{a, b, ...} or union(a, b, ...).
+void operand_list(lua_State* L, std::vector<Shape>& shapes, std::vector<Vec3>* points) {
+  auto take = [&](int idx, int arg) {
+    if (const Shape* s = test<Shape>(L, idx)) {
+      shapes.push_back(*s);
+    } else if (points && is_vector(L, idx)) {
+      points->push_back(check_vec3(L, idx));
+    } else {
+      luaL_argerror(
+          L, arg,
+          lua_pushfstring(L, points ? "shape or point expected, got %s" : "shape expected, got %s",
+                          luaL_typename(L, idx)));
+    }
+  };
+  if (lua_gettop(L) == 1 && lua_istable(L, 1) && !test<Shape>(L, 1)) {
+    const lua_Integer n = luaL_len(L, 1);
+    for (lua_Integer i = 1; i <= n; ++i) {
+      lua_geti(L, 1, i);
+      take(lua_gettop(L), 1);
+      lua_pop(L, 1);
+    }
+  } else {
+    for (int i = 1; i <= lua_gettop(L); ++i) take(i, i);
+  }
+  if (shapes.empty() && (!points || points->empty())) luaL_argerror(L, 1, "no shapes given");
+}
+
+template <BoolOp op>
+int nary(lua_State* L) {
+  std::vector<Shape> shapes;
+  operand_list(L, shapes, nullptr);
+  return ret(L, Shape::boolean(op, shapes));
+}
+
+template <BoolOp op>
+int binary(lua_State* L) {  // a + b, a - b, a * b
+  return ret(L, Shape::boolean(op, {check<Shape>(L, 1), check<Shape>(L, 2)}));
+}
+
+int hull(lua_State* L) {  // hull{a, b, {x, y, z}, ...}
+  std::vector<Shape> shapes;
+  std::vector<Vec3> points;
+  operand_list(L, shapes, &points);
+  return ret(L, Shape::hull(shapes, points));
+}
+
+// offset{s, r = 2, fn = 32} (round), offset{s, delta = 1, chamfer = false}
+// (miter; chamfer = true cuts the corners), or s:offset{r = 2}.
+int offset(lua_State* L) {
+  const bool method = test<Shape>(L, 1) != nullptr;
+  const int t_idx = method ? 2 : 1;
+  const ArgTable t(L, t_idx, {"r", "delta", "chamfer", "fn", "fa", "fs", "tol"}, method ? 0 : 1);
+  Shape s = method ? check<Shape>(L, 1) : [&] {
+    lua_geti(L, t_idx, 1);
+    Shape found = check<Shape>(L, lua_gettop(L));
+    lua_pop(L, 1);
+    return found;
+  }();
+  const auto r = t.number("r"), delta = t.number("delta");
+  if (r.has_value() == delta.has_value())
+    luaL_argerror(L, t_idx, "give exactly one of r and delta");
+  Offset o;
+  if (r) {
+    o.delta = *r;
+    o.join = Join::Round;
+    o.segments = circle_segments(std::fabs(*r), resolution(L, &t));
+  } else {
+    o.delta = *delta;
+    o.join = t.boolean("chamfer").value_or(false) ? Join::Square : Join::Miter;
+  }
+  return ret(L, s.offset(o));
+}
+
+int defaults(lua_State* L) {  // defaults{fn =, fa =, fs =, tol =}
+  const ArgTable t(L, 1, {"fn", "fa", "fs", "tol"});
+  Session& s = session(L);
+  const Resolution r = resolution(L, &t);
+  circle_segments(1, r);  // validates now, at the line that set it
+  s.defaults = r;
+  return 0;
 }
 
 // ---- methods --------------------------------------------------------------------
@@ -130,20 +387,50 @@ int shape_with_center(lua_State* L) {
   return ret(L, self(L).with_center(check_vec3_args(L, 2)));
 }
 
-int shape_linear_extrude(lua_State* L) {  // (h) or {height = h, center = false}
+int shape_linear_extrude(lua_State* L) {  // (h) or {height =, twist =, slices =, scale =, center =}
   LinearExtrude o;
-  if (lua_istable(L, 2)) {
-    check_keys(L, 2, {"height", "center"}, 1);
-    get_arg(L, 2, "height", 1);
-    o.height = luaL_checknumber(L, -1);
-    lua_pop(L, 1);
-    get_arg(L, 2, "center");
-    o.center = lua_toboolean(L, -1);
-    lua_pop(L, 1);
-  } else {
+  o.resolution = resolution(L, nullptr);
+  if (!lua_istable(L, 2)) {
     o.height = luaL_checknumber(L, 2);
+    return ret(L, self(L).linear_extrude(o));
   }
+  const ArgTable t(L, 2, {"height", "center", "twist", "slices", "scale", "fn", "fa", "fs", "tol"},
+                   1);
+  const auto h = t.number("height", 1);
+  if (!h) luaL_argerror(L, 2, "linear_extrude needs height");
+  o.height = *h;
+  o.center = t.boolean("center").value_or(false);
+  o.twist = t.number("twist").value_or(0);
+  if (auto slices = t.number("slices")) {
+    if (*slices < 1 || *slices != std::floor(*slices) || *slices > kMaxSegments) {
+      luaL_argerror(L, 2,
+                    lua_pushfstring(L, "slices must be a whole number from 1 to %d", kMaxSegments));
+    }
+    o.slices = static_cast<int>(*slices);
+  }
+  if (t.push("scale") == LUA_TNUMBER) {
+    const double k = lua_tonumber(L, -1);
+    o.scale = {k, k};
+  } else if (!lua_isnil(L, -1)) {
+    const Vec3 k = check_scale_args(L, lua_gettop(L));
+    o.scale = {k.x, k.y};
+  }
+  lua_pop(L, 1);
+  o.resolution = resolution(L, &t);
   return ret(L, self(L).linear_extrude(o));
+}
+
+int shape_rotate_extrude(lua_State* L) {  // () or {angle = 360, fn =, fa =, fs =, tol =}
+  RotateExtrude o;
+  o.resolution = resolution(L, nullptr);
+  if (lua_istable(L, 2)) {
+    const ArgTable t(L, 2, {"angle", "fn", "fa", "fs", "tol"});
+    o.angle = t.number("angle").value_or(360);
+    o.resolution = resolution(L, &t);
+  } else if (!lua_isnoneornil(L, 2)) {
+    o.angle = luaL_checknumber(L, 2);
+  }
+  return ret(L, self(L).rotate_extrude(o));
 }
 
 int shape_volume(lua_State* L) {
@@ -158,7 +445,14 @@ int shape_area(lua_State* L) {
 }
 
 int shape_bounds(lua_State* L) {
-  const Box b = bounds(to_mesh(self(L)));
+  const Shape& s = self(L);
+  Box b;
+  if (s.dim() == Dim::Two) {
+    const Box2 p = bounds(to_polygon(s));
+    b = {{p.min.x, p.min.y, 0}, {p.max.x, p.max.y, 0}, p.empty};
+  } else {
+    b = bounds(to_mesh(s));
+  }
   lua_createtable(L, 0, 2);
   push_vec3(L, b.min);
   lua_setfield(L, -2, "min");
@@ -196,6 +490,8 @@ const luaL_Reg shape_methods[] = {{"translate", guarded<shape_translate>},
                                   {"scale", guarded<shape_scale>},
                                   {"with_center", guarded<shape_with_center>},
                                   {"linear_extrude", guarded<shape_linear_extrude>},
+                                  {"rotate_extrude", guarded<shape_rotate_extrude>},
+                                  {"offset", guarded<offset>},
                                   {"volume", guarded<shape_volume>},
                                   {"area", guarded<shape_area>},
                                   {"bounds", guarded<shape_bounds>},
@@ -262,18 +558,29 @@ int global_place(lua_State* L) {
 }  // namespace
 
 void open_shapes(lua_State* L) {
-  const luaL_Reg meta[] = {{"__newindex", guarded<shape_newindex>},
+  const luaL_Reg meta[] = {{"__add", guarded<binary<BoolOp::Union>>},
+                           {"__sub", guarded<binary<BoolOp::Difference>>},
+                           {"__mul", guarded<binary<BoolOp::Intersection>>},
+                           {"__newindex", guarded<shape_newindex>},
                            {"__tostring", guarded<shape_tostring>},
                            {nullptr, nullptr}};
-  new_metatable<Shape>(L, meta);
-  luaL_getmetatable(L, Bound<Shape>::name);
-  luaL_newlib(L, shape_methods);
-  lua_pushcclosure(L, guarded<shape_index>, 1);
-  lua_setfield(L, -2, "__index");
-  lua_pop(L, 1);
+  new_metatable<Shape>(L, meta, shape_methods, guarded<shape_index>);
 
   const luaL_Reg globals[] = {{"cube", guarded<cube>},
+                              {"sphere", guarded<sphere>},
+                              {"cylinder", guarded<cylinder>},
+                              {"torus", guarded<torus>},
+                              {"polyhedron", guarded<polyhedron>},
+                              {"import", guarded<import_mesh>},
                               {"circle", guarded<circle>},
+                              {"square", guarded<square>},
+                              {"polygon", guarded<polygon>},
+                              {"defaults", guarded<defaults>},
+                              {"union", guarded<nary<BoolOp::Union>>},
+                              {"difference", guarded<nary<BoolOp::Difference>>},
+                              {"intersection", guarded<nary<BoolOp::Intersection>>},
+                              {"hull", guarded<hull>},
+                              {"offset", guarded<offset>},
                               {"translate", guarded<global_translate>},
                               {"rotate", guarded<global_rotate>},
                               {"scale", guarded<global_scale>},

@@ -3,11 +3,13 @@
 
 #include <lua.hpp>
 
+#include <filesystem>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include <versor/affine.h>
+#include <versor/geometry.h>
 
 namespace versor::lua {
 
@@ -18,6 +20,10 @@ struct Session {
   MatrixStack stack;
   std::vector<std::string> push_sites;  // "file.lua:12:"
   std::ostream* out = nullptr;
+  Resolution defaults;                              // defaults{fn =, fa =, fs =, tol =}
+  std::filesystem::path script_dir;                 // import() resolves against it
+  std::vector<std::filesystem::path> import_roots;  // the folders import() may read
+  bool allow_absolute_imports = false;
 };
 
 Session& session(lua_State* L);

@@ -10,28 +10,39 @@ bool is_vector(lua_State* L, int idx) {
   return n == 2 || n == 3;
 }
 
-Vec3 check_vec3(lua_State* L, int idx) {
+namespace {
+
+// {x, y[, z]} at idx into v; on failure the reason is pushed and false returned.
+bool read_vec3(lua_State* L, int idx, Vec3& v) {
   idx = lua_absindex(L, idx);
   if (!lua_istable(L, idx)) {
-    luaL_argerror(L, idx,
-                  lua_pushfstring(L, "vector {x, y, z} expected, got %s", luaL_typename(L, idx)));
+    lua_pushfstring(L, "vector {x, y, z} expected, got %s", luaL_typename(L, idx));
+    return false;
   }
   const lua_Integer n = luaL_len(L, idx);
   if (n != 2 && n != 3) {
-    luaL_argerror(L, idx,
-                  lua_pushfstring(L, "vector {x, y, z} expected, got a table of %d numbers",
-                                  static_cast<int>(n)));
+    lua_pushfstring(L, "vector {x, y, z} expected, got a table of %d values", static_cast<int>(n));
+    return false;
   }
-  Vec3 v{};
+  v = {};
   for (int i = 0; i < n; ++i) {
     if (lua_geti(L, idx, i + 1) != LUA_TNUMBER) {
-      luaL_argerror(L, idx,
-                    lua_pushfstring(L, "vector component %d must be a number, got %s", i + 1,
-                                    luaL_typename(L, -1)));
+      const char* type = luaL_typename(L, -1);
+      lua_pop(L, 1);
+      lua_pushfstring(L, "vector component %d must be a number, got %s", i + 1, type);
+      return false;
     }
     v[i] = lua_tonumber(L, -1);
     lua_pop(L, 1);
   }
+  return true;
+}
+
+}  // namespace
+
+Vec3 check_vec3(lua_State* L, int idx) {
+  Vec3 v;
+  if (!read_vec3(L, idx, v)) luaL_argerror(L, lua_absindex(L, idx), lua_tostring(L, -1));
   return v;
 }
 
@@ -93,6 +104,76 @@ int get_arg(lua_State* L, int idx, const char* key, int position) {
   if (t != LUA_TNIL || position <= 0) return t;
   lua_pop(L, 1);
   return lua_geti(L, idx, position);
+}
+
+ArgTable::ArgTable(lua_State* L, int idx, std::initializer_list<const char*> known, int positional)
+    : L_(L), idx_(lua_absindex(L, idx)) {
+  luaL_checktype(L, idx_, LUA_TTABLE);
+  check_keys(L, idx_, known, positional);
+}
+
+int ArgTable::push(const char* key, int position) const {
+  return get_arg(L_, idx_, key, position);
+}
+
+bool ArgTable::has(const char* key, int position) const {
+  const bool present = push(key, position) != LUA_TNIL;
+  lua_pop(L_, 1);
+  return present;
+}
+
+std::optional<double> ArgTable::number(const char* key, int position) const {
+  const int t = push(key, position);
+  std::optional<double> v;
+  if (t == LUA_TNUMBER) {
+    v = lua_tonumber(L_, -1);
+  } else if (t != LUA_TNIL) {
+    luaL_argerror(L_, idx_,
+                  lua_pushfstring(L_, "%s must be a number, got %s", key, luaL_typename(L_, -1)));
+  }
+  lua_pop(L_, 1);
+  return v;
+}
+
+std::optional<bool> ArgTable::boolean(const char* key) const {
+  const int t = push(key);
+  std::optional<bool> v;
+  if (t == LUA_TBOOLEAN) {
+    v = lua_toboolean(L_, -1);
+  } else if (t != LUA_TNIL) {
+    luaL_argerror(
+        L_, idx_,
+        lua_pushfstring(L_, "%s must be true or false, got %s", key, luaL_typename(L_, -1)));
+  }
+  lua_pop(L_, 1);
+  return v;
+}
+
+std::optional<Vec3> ArgTable::vec3(const char* key, int position) const {
+  const int t = push(key, position);
+  std::optional<Vec3> v;
+  if (t != LUA_TNIL) {
+    Vec3 value;
+    if (!read_vec3(L_, -1, value)) {
+      luaL_argerror(L_, idx_, lua_pushfstring(L_, "%s: %s", key, lua_tostring(L_, -1)));
+    }
+    v = value;
+  }
+  lua_pop(L_, 1);
+  return v;
+}
+
+std::optional<std::string> ArgTable::string(const char* key) const {
+  const int t = push(key);
+  std::optional<std::string> v;
+  if (t == LUA_TSTRING) {
+    v = lua_tostring(L_, -1);
+  } else if (t != LUA_TNIL) {
+    luaL_argerror(L_, idx_,
+                  lua_pushfstring(L_, "%s must be a string, got %s", key, luaL_typename(L_, -1)));
+  }
+  lua_pop(L_, 1);
+  return v;
 }
 
 }  // namespace versor::lua

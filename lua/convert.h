@@ -103,15 +103,24 @@ int release(lua_State* L) {
   return 0;
 }
 
-// Creates the metatable of T once: metamethods from `meta`, and __gc/__close.
+// Creates the metatable of T once: metamethods from `meta`, __gc/__close, and,
+// when `methods` is given, __index = index(self, key) as a closure whose
+// upvalue 1 is the methods table (fields first, then methods).
 template <class T>
-void new_metatable(lua_State* L, const luaL_Reg* meta) {
+void new_metatable(lua_State* L, const luaL_Reg* meta, const luaL_Reg* methods = nullptr,
+                   lua_CFunction index = nullptr) {
   luaL_newmetatable(L, Bound<T>::name);
   luaL_setfuncs(L, meta, 0);
   lua_pushcfunction(L, release<T>);
   lua_setfield(L, -2, "__gc");
   lua_pushcfunction(L, release<T>);
   lua_setfield(L, -2, "__close");
+  if (methods) {
+    lua_newtable(L);
+    luaL_setfuncs(L, methods, 0);
+    lua_pushcclosure(L, index, 1);
+    lua_setfield(L, -2, "__index");
+  }
   lua_pop(L, 1);
 }
 
@@ -125,6 +134,27 @@ void push_vec3(lua_State* L, Vec3 v);
 Vec3 check_vec3_args(lua_State* L, int idx);
 // A number k (-> {k, k, k}), numbers x, y, z, or a table {x, y, z}.
 Vec3 check_scale_args(lua_State* L, int idx);
+
+// A table of named arguments at `idx`: unknown keys are rejected when it is
+// made; each read is typed and raises Lua's "bad argument" on a wrong type.
+// `position` > 0 also accepts the value at that array index (cube{10}).
+class ArgTable {
+ public:
+  ArgTable(lua_State* L, int idx, std::initializer_list<const char*> known, int positional = 0);
+  bool has(const char* key, int position = 0) const;
+  std::optional<double> number(const char* key, int position = 0) const;
+  std::optional<bool> boolean(const char* key) const;
+  std::optional<Vec3> vec3(const char* key, int position = 0) const;  // {x, y[, z]}
+  std::optional<std::string> string(const char* key) const;
+  // Pushes the raw value (or nil) and returns its type, for structured values.
+  int push(const char* key, int position = 0) const;
+  lua_Integer length() const { return luaL_len(L_, idx_); }
+  int index() const { return idx_; }
+
+ private:
+  lua_State* L_;
+  int idx_;
+};
 
 // Named arguments: raises "bad argument #idx to 'fn' (unknown argument 'k';
 // expected a, b)" for a string key not in `known`, and for array entries past

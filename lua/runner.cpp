@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <versor/eval.h>
 #include <versor/export.h>
@@ -22,6 +23,8 @@ struct Options {
   std::string script;
   std::string output;
   bool ascii = false;
+  std::vector<std::string> allow_import;  // extra folders import() may read
+  MeshFormat format = MeshFormat::Stl;
 };
 
 // Lua's print, writing to the session's stream.
@@ -70,6 +73,15 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
   open_versor(L, out);
+  {
+    Session& s = session(L);
+    namespace fs = std::filesystem;
+    s.script_dir = fs::absolute(fs::path(o.script)).parent_path();
+    s.import_roots.push_back(fs::weakly_canonical(s.script_dir));
+    for (const std::string& dir : o.allow_import)
+      s.import_roots.push_back(fs::weakly_canonical(dir));
+    s.allow_absolute_imports = !o.allow_import.empty();
+  }
 
   lua_pushcfunction(L, message_handler);
   const int handler = lua_gettop(L);
@@ -95,17 +107,22 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
   try {
-    const Mesh m = to_mesh(*result);
+    const Mesh result_mesh = to_mesh(*result);
     if (o.output.empty()) {
-      out << "result: " << summary(m) << " (not written: give -o FILE.stl)\n";
+      out << "result: " << summary(result_mesh) << " (not written: give -o FILE.stl)\n";
       return 0;
     }
-    check_printable(m, Precision::Float);
+    const Precision precision = o.format == MeshFormat::Stl ? Precision::Float : Precision::Double;
+    const Mesh m = round_for_export(result_mesh, precision);
+    check_printable(m, precision);
     write_file_atomically(o.output, [&](std::ostream& f) {
-      if (o.ascii) {
-        write_stl_ascii(f, m);
-      } else {
-        write_stl_binary(f, m);
+      switch (o.format) {
+        case MeshFormat::Stl:
+          return o.ascii ? write_stl_ascii(f, m) : write_stl_binary(f, m);
+        case MeshFormat::Off:
+          return write_off(f, m);
+        case MeshFormat::Obj:
+          return write_obj(f, m);
       }
     });
     out << "wrote " << o.output << ": " << summary(m) << '\n';
@@ -144,15 +161,26 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   app.name("versor");
   app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
   app.add_option("script", o.script, "the Lua script to run")->required()->check(CLI::ExistingFile);
-  app.add_option("-o,--output", o.output, "write the returned solid here (.stl)");
+  app.add_option(
+      "-o,--output", o.output,
+      "write the returned solid here; the format follows the extension: .stl, .off, .obj");
   app.add_flag("--ascii", o.ascii, "write ASCII STL instead of binary");
+  app.add_option("--allow-import", o.allow_import,
+                 "a folder import() may also read from (absolute paths are then allowed inside it)")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
     if (!o.output.empty()) {
-      const std::string ext = std::filesystem::path(o.output).extension().string();
-      if (ext != ".stl" && ext != ".STL") {
-        throw CLI::ValidationError("--output", "unsupported format '" + ext + "' for " + o.output +
-                                                   " (this version writes .stl)");
+      const auto format = format_from_extension(o.output);
+      if (!format) {
+        throw CLI::ValidationError(
+            "--output", "unsupported format '" +
+                            std::filesystem::path(o.output).extension().string() + "' for " +
+                            o.output + " (use .stl, .off or .obj)");
+      }
+      o.format = *format;
+      if (o.ascii && o.format != MeshFormat::Stl) {
+        throw CLI::ValidationError("--ascii", "--ascii is for .stl output only");
       }
     }
   } catch (const CLI::ParseError& e) {

@@ -7,7 +7,11 @@ add_executable(versor_tests
   transform_test.cpp
   styles_test.cpp
   mesh_test.cpp
+  shapes_test.cpp
+  csg_test.cpp
+  clip_test.cpp
   io_test.cpp
+  formats_test.cpp
   lua_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
@@ -18,15 +22,78 @@ target_compile_definitions(versor_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(versor_tests DISCOVERY_TIMEOUT 60)
 
-# The bundled example, written by the real executable and read by admesh as a
-# slicer would: zero repairs allowed.
+# Every bundled example and every shape script in tests/shapes/ (each asserts
+# its own closed-form values) is written by the real executable and read by
+# admesh as a slicer would: zero repairs allowed.
 find_program(ADMESH admesh)
-if(ADMESH)
-  add_test(NAME admesh.origin_circle
-           COMMAND ${CMAKE_COMMAND} -DVERSOR=$<TARGET_FILE:versor> -DADMESH=${ADMESH}
-                   -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/examples/origin_circle.lua
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/origin_circle.stl
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/admesh_check.cmake)
-else()
+if(NOT ADMESH)
   message(WARNING "admesh not found: the STL check against a slicer-like reader is skipped")
 endif()
+file(GLOB shape_scripts CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/examples/*.lua
+     ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*.lua)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/shapes)
+foreach(script IN LISTS shape_scripts)
+  get_filename_component(name ${script} NAME_WE)
+  if(ADMESH)
+    add_test(NAME admesh.${name}
+             COMMAND ${CMAKE_COMMAND} -DVERSOR=$<TARGET_FILE:versor> -DADMESH=${ADMESH}
+                     -DSCRIPT=${script} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/shapes/${name}.stl
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/admesh_check.cmake)
+  else()
+    add_test(NAME script.${name} COMMAND versor ${script})
+  endif()
+endforeach()
+
+# ---- reader fuzz targets --------------------------------------------------------
+# One libFuzzer entry point per reader (fuzz/fuzz_{stl,off,obj}.cpp). By default
+# each is linked with fuzz/standalone_main.cpp and CTest runs it once over the
+# corpus in data/, so every build exercises the entry points. With
+# -DVERSOR_FUZZ=ON and Clang they are real libFuzzer binaries instead, built
+# with the kernel compiled again under -fsanitize=fuzzer-no-link for coverage
+# (how to run them: the comment at the top of fuzz/standalone_main.cpp).
+option(VERSOR_FUZZ "Build the reader fuzz targets with libFuzzer, ASan and UBSan (Clang only)" OFF)
+set(VERSOR_LIBFUZZER OFF)
+if(VERSOR_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(VERSOR_LIBFUZZER ON)
+  else()
+    message(WARNING "VERSOR_FUZZ needs Clang (CXX=clang++); building the standalone fuzz drivers")
+  endif()
+endif()
+
+set(VERSOR_FUZZ_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/broken ${CMAKE_CURRENT_SOURCE_DIR}/data/good
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/parses_but_open)
+if(VERSOR_LIBFUZZER)
+  set(VERSOR_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+  # The kernel's own sources, instrumented for coverage.
+  get_target_property(kernel_sources versor_kernel SOURCES)
+  get_target_property(kernel_dir versor_kernel SOURCE_DIR)
+  list(TRANSFORM kernel_sources PREPEND "${kernel_dir}/")
+  add_library(versor_kernel_fuzz STATIC ${kernel_sources})
+  target_include_directories(versor_kernel_fuzz PUBLIC ${kernel_dir}/include PRIVATE ${kernel_dir})
+  target_compile_features(versor_kernel_fuzz PUBLIC cxx_std_20)
+  target_compile_options(versor_kernel_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                                    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL)
+  # libFuzzer runs the files it is given once (a folder would start fuzzing).
+  set(fuzz_inputs)
+  foreach(dir IN LISTS VERSOR_FUZZ_DATA)
+    file(GLOB dir_files CONFIGURE_DEPENDS ${dir}/*)
+    list(APPEND fuzz_inputs ${dir_files})
+  endforeach()
+endif()
+
+foreach(reader stl off obj)
+  if(VERSOR_LIBFUZZER)
+    add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp)
+    target_compile_options(fuzz_${reader} PRIVATE ${VERSOR_FUZZ_FLAGS})
+    target_link_options(fuzz_${reader} PRIVATE ${VERSOR_FUZZ_FLAGS})
+    target_link_libraries(fuzz_${reader} PRIVATE versor_kernel_fuzz versor_warnings)
+    add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${fuzz_inputs})
+  else()
+    add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp fuzz/standalone_main.cpp)
+    target_link_libraries(fuzz_${reader} PRIVATE versor_kernel versor_warnings)
+    add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${VERSOR_FUZZ_DATA})
+  endif()
+endforeach()

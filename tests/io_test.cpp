@@ -52,7 +52,7 @@ TEST(Stl, BinaryLayoutHeaderAndNormals) {
 }
 
 TEST(Stl, SameMeshSameBytes) {
-  const Mesh m = linear_extrude(circle_polygon(3, 40), {2, false});
+  const Mesh m = linear_extrude(circle_polygon(3, 40), {.height = 2});
   std::ostringstream a, b;
   write_stl_binary(a, m);
   write_stl_binary(b, m);
@@ -121,7 +121,23 @@ TEST(Export, RefusesMeshesThatAreNotPrintable) {
   // Two vertices 1e-12 apart are distinct doubles but the same float.
   Mesh close = linear_extrude(
       Polygon2{{{{0, 0}, {1, 0}, {1, 0.5}, {1, 0.5 + 1e-12}, {1, 1}, {0, 1}}}}, {1, false});
-  EXPECT_EQ(message(close), "rounding to float merges vertices 2 and 3 at (1, 0.5, 0)");
+  // check_printable alone refuses it; export_stl welds the pair first
+  // (round_for_export) and then writes a valid mesh.
+  try {
+    check_printable(close, Precision::Float);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "rounding to float merges vertices 2 and 3 at (1, 0.5, 0)");
+  }
+  RoundingRepair repair;
+  const Mesh welded = round_for_export(close, Precision::Float, &repair);
+  EXPECT_EQ(repair.welded, 2u);   // one on each cap
+  EXPECT_EQ(repair.dropped, 4u);  // the wall quad between them, and a cap triangle on each end
+  EXPECT_NO_THROW(check_printable(welded, Precision::Float));
+  Mesh huge = cube_mesh({1, 1, 1}, false);
+  huge.vertices[7] = {1e39, 1, 1};
+  EXPECT_EQ(message(huge).rfind("vertex 7 at (1e+39, 1, 1) is beyond the range of a float", 0), 0u)
+      << message(huge);
 
   EXPECT_EQ(message(Mesh{}), "nothing to write: the mesh has no triangles");
   EXPECT_EQ(test::read_file(out), "earlier");  // never touched

@@ -81,7 +81,7 @@ TEST(Geometry, CirclePolygonIsTheInscribedNgon) {
 
 TEST(Geometry, ExtrudedCircleIsAClosedPrism) {
   for (int n : {3, 5, 64, 256}) {
-    const Mesh m = linear_extrude(circle_polygon(10, n), {2.5, false});
+    const Mesh m = linear_extrude(circle_polygon(10, n), {.height = 2.5});
     EXPECT_LT(rel(volume(m), ngon_area(10, n) * 2.5), 1e-12) << n;
     // Side area: n rectangles of side 2r sin(π/n) by h, plus two caps.
     const double side = n * 2 * 10 * std::sin(std::numbers::pi / n) * 2.5;
@@ -90,7 +90,7 @@ TEST(Geometry, ExtrudedCircleIsAClosedPrism) {
     EXPECT_EQ(genus(m), 0);
     EXPECT_EQ(m.triangles.size(), static_cast<std::size_t>(2 * (n - 2) + 2 * n));
   }
-  const Box b = bounds(linear_extrude(circle_polygon(1, 4), {2, true}));
+  const Box b = bounds(linear_extrude(circle_polygon(1, 4), {.height = 2, .center = true}));
   EXPECT_EQ(b.min.z, -1);
   EXPECT_EQ(b.max.z, 1);
 }
@@ -100,7 +100,7 @@ TEST(Geometry, ExtrudedRingWithHoleHasGenusOne) {
   std::vector<Vec2> hole = circle_polygon(4, 16).rings[0];
   std::reverse(hole.begin(), hole.end());  // holes wind clockwise
   p.rings.push_back(hole);
-  const Mesh m = linear_extrude(p, {3, false});
+  const Mesh m = linear_extrude(p, {.height = 3});
   EXPECT_LT(rel(volume(m), (ngon_area(10, 32) - ngon_area(4, 16)) * 3), 1e-12);
   EXPECT_TRUE(check_manifold(m).ok());
   EXPECT_EQ(genus(m), 1);
@@ -109,7 +109,7 @@ TEST(Geometry, ExtrudedRingWithHoleHasGenusOne) {
 TEST(Geometry, TriangulationIgnoresRingWindingForWalls) {
   Polygon2 cw = circle_polygon(3, 12);
   std::reverse(cw.rings[0].begin(), cw.rings[0].end());
-  const Mesh m = linear_extrude(cw, {1, false});
+  const Mesh m = linear_extrude(cw, {.height = 1});
   EXPECT_GT(volume(m), 0);
   EXPECT_TRUE(check_manifold(m).ok());
 }
@@ -117,12 +117,12 @@ TEST(Geometry, TriangulationIgnoresRingWindingForWalls) {
 TEST(Geometry, BadPolygonsAreErrors) {
   Polygon2 crossing{{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}}};  // a bow tie
   EXPECT_THROW(triangulate(crossing), Error);
-  Polygon2 repeated{{{{0, 0}, {1, 0}, {1, 1}, {1, 0}}}};
+  Polygon2 repeated{{{{0, 0}, {1, 0}, {2, 0}, {2, 2}, {1, 0}}}};
   try {
     triangulate(repeated);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "polygon repeats the point (1, 0) (points 2 and 4)");
+    EXPECT_STREQ(e.what(), "polygon repeats the point (1, 0) (points 2 and 5)");
   }
   EXPECT_THROW(triangulate(Polygon2{{{{0, 0}, {1, 0}}}}), Error);
 }
@@ -141,7 +141,7 @@ TEST(Shape, CircleRecordStartsAtItsCenter) {
   EXPECT_EQ(c.transform().translation(), (Vec3{5, 6, 0}));
   // Spinning about its own center leaves it in place.
   const Shape spun = c.rotated(Quat::from_axis_angle({0, 0, 1}, 45));
-  const Box b = bounds(to_mesh(spun.linear_extrude({1, false})));
+  const Box b = bounds(to_mesh(spun.linear_extrude({.height = 1})));
   EXPECT_TRUE(near(b.min, {3, 4, 0}, 1e-14));
   EXPECT_TRUE(near(b.max, {7, 8, 1}, 1e-14));
 }
@@ -157,10 +157,10 @@ TEST(Shape, TwoDimensionalShapesStayInTheirPlane) {
   }
   EXPECT_THROW(c.translated({0, 0, 1}), Error);
   EXPECT_THROW(to_mesh(c), Error);
-  EXPECT_THROW(Shape::cube({1, 1, 1}).linear_extrude({1, false}), Error);
+  EXPECT_THROW(Shape::cube({1, 1, 1}).linear_extrude({.height = 1}), Error);
   // A half turn about x flips the plane onto itself: allowed, still outward.
   const Mesh m =
-      to_mesh(c.rotated(Quat::from_axis_angle({1, 0, 0}, 180)).linear_extrude({1, false}));
+      to_mesh(c.rotated(Quat::from_axis_angle({1, 0, 0}, 180)).linear_extrude({.height = 1}));
   EXPECT_GT(volume(m), 0);
 }
 

@@ -2,14 +2,9 @@
 
 #include <algorithm>
 #include <numeric>
-#include <unordered_map>
 
 namespace versor {
 namespace {
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (std::uint64_t{a} << 32) | b;
-}
 
 struct UnionFind {
   std::vector<std::uint32_t> parent;
@@ -63,28 +58,42 @@ ManifoldReport check_manifold(const Mesh& m) {
     sampled = true;
   };
   const std::size_t n = m.vertices.size();
-  std::unordered_map<std::uint64_t, std::uint32_t> uses;
-  uses.reserve(m.triangles.size() * 3);
+  auto valid = [n](const Triangle& t) {
+    return t[0] < n && t[1] < n && t[2] < n && t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
+  };
+  // Outgoing directed edges per vertex (compressed rows, sorted), so each
+  // lookup scans a vertex's few neighbours instead of hashing 3·F keys.
+  std::vector<std::uint32_t> start(n + 1, 0);
   for (const Triangle& t : m.triangles) {
-    if (t[0] >= n || t[1] >= n || t[2] >= n || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+    if (!valid(t)) continue;
+    for (int i = 0; i < 3; ++i) ++start[t[i] + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> to(start[n]);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const Triangle& t : m.triangles) {
+    if (!valid(t)) continue;
+    for (int i = 0; i < 3; ++i) to[fill[t[i]]++] = t[(i + 1) % 3];
+  }
+  for (std::size_t v = 0; v < n; ++v) std::sort(to.begin() + start[v], to.begin() + start[v + 1]);
+  auto uses = [&](std::uint32_t a, std::uint32_t b) {
+    const auto first = to.begin() + start[a], last = to.begin() + start[a + 1];
+    const auto range = std::equal_range(first, last, b);
+    return static_cast<std::size_t>(range.second - range.first);
+  };
+  // Walk the triangles in order so the sample is deterministic.
+  for (const Triangle& t : m.triangles) {
+    if (!valid(t)) {
       ++r.bad_indices;
       if (t[0] < n) note(m.vertices[t[0]]);
       continue;
     }
-    for (int i = 0; i < 3; ++i) ++uses[edge_key(t[i], t[(i + 1) % 3])];
-  }
-  // Walk the triangles (not the hash map) so the sample is deterministic.
-  for (const Triangle& t : m.triangles) {
-    if (t[0] >= n || t[1] >= n || t[2] >= n) continue;
     for (int i = 0; i < 3; ++i) {
       const std::uint32_t a = t[i], b = t[(i + 1) % 3];
-      if (a == b) continue;
-      const auto fwd = uses.find(edge_key(a, b));
-      const auto rev = uses.find(edge_key(b, a));
-      if (fwd->second > 1) {
+      if (uses(a, b) > 1) {
         ++r.overused_edges;
         note(0.5 * (m.vertices[a] + m.vertices[b]));
-      } else if (rev == uses.end()) {
+      } else if (uses(b, a) == 0) {
         ++r.boundary_edges;
         note(0.5 * (m.vertices[a] + m.vertices[b]));
       }

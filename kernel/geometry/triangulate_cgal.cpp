@@ -1,5 +1,5 @@
-// Polygon triangulation with CGAL's constrained Delaunay triangulation. The
-// only translation unit of geometry/ that includes CGAL.
+// Polygon triangulation and validation with CGAL's constrained Delaunay
+// triangulation. The only translation unit of geometry/ that includes CGAL.
 #include <versor/error.h>
 #include <versor/polygon.h>
 
@@ -31,6 +31,10 @@ using Fbb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbb>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+
+std::string point_text(double x, double y) {
+  return "(" + format_number(x) + ", " + format_number(y) + ")";
+}
 
 // Flood-fill nesting levels from the infinite face, crossing one ring (a
 // constrained edge) per level.
@@ -64,18 +68,31 @@ void mark_nesting(Cdt& cdt) {
   }
 }
 
-}  // namespace
+bool collinear(const std::vector<Vec2>& ring) {
+  std::size_t j = 1;
+  while (j < ring.size() && ring[j] == ring[0]) ++j;
+  if (j == ring.size()) return true;
+  const Vec2 d = ring[j] - ring[0];
+  for (const Vec2& v : ring)
+    if (cross(v - ring[0], d) != 0) return false;
+  return true;
+}
 
-std::vector<Triangle> triangulate(const Polygon2& p) {
+// The validated triangulation of a polygon, with a handle per input point.
+struct Built {
   Cdt cdt;
+  std::vector<std::vector<Cdt::Vertex_handle>> handles;  // [ring][point]
+};
+
+void build(const Polygon2& p, Built& b) {
+  Cdt& cdt = b.cdt;
   std::uint32_t index = 0;
   for (std::size_t r = 0; r < p.rings.size(); ++r) {
     const auto& ring = p.rings[r];
-    if (ring.size() < 3) {
-      fail(ErrorCode::Geometry,
-           "polygon ring " + std::to_string(r + 1) + " has fewer than 3 points");
-    }
-    std::vector<Cdt::Vertex_handle> handles;
+    const std::string which = "polygon ring " + std::to_string(r + 1);
+    if (ring.size() < 3) fail(ErrorCode::Geometry, which + " has fewer than 3 points");
+    if (collinear(ring)) fail(ErrorCode::Geometry, which + " is flat (all its points on one line)");
+    auto& handles = b.handles.emplace_back();
     handles.reserve(ring.size());
     for (Vec2 v : ring) {
       if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
@@ -83,27 +100,48 @@ std::vector<Triangle> triangulate(const Polygon2& p) {
       }
       const Cdt::Vertex_handle h = cdt.insert(K::Point_2(v.x, v.y));
       if (h->info().index != kNoIndex) {
-        fail(ErrorCode::Geometry, "polygon repeats the point (" + format_number(v.x) + ", " +
-                                      format_number(v.y) + ") (points " +
-                                      std::to_string(h->info().index + 1) + " and " +
+        fail(ErrorCode::Geometry, "polygon repeats the point " + point_text(v.x, v.y) +
+                                      " (points " + std::to_string(h->info().index + 1) + " and " +
                                       std::to_string(index + 1) + ")");
       }
       h->info().index = index++;
       handles.push_back(h);
     }
+  }
+  for (const auto& handles : b.handles) {
     for (std::size_t i = 0; i < handles.size(); ++i) {
       cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
     }
   }
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().index == kNoIndex) {
-      fail(ErrorCode::Geometry, "polygon edges cross near (" + format_number(v->point().x()) +
-                                    ", " + format_number(v->point().y()) + ")");
+      fail(ErrorCode::Geometry,
+           "polygon edges cross near " + point_text(v->point().x(), v->point().y()));
+    }
+  }
+  // A point lying on another ring's edge (or a later edge of its own ring)
+  // splits that constraint: the input edge is then no edge of the result.
+  for (const auto& handles : b.handles) {
+    for (std::size_t i = 0; i < handles.size(); ++i) {
+      const auto a = handles[i], c = handles[(i + 1) % handles.size()];
+      if (!cdt.is_edge(a, c)) {
+        fail(ErrorCode::Geometry, "polygon touches itself: an edge from " +
+                                      point_text(a->point().x(), a->point().y()) + " to " +
+                                      point_text(c->point().x(), c->point().y()) +
+                                      " passes through another point");
+      }
     }
   }
   mark_nesting(cdt);
+}
+
+}  // namespace
+
+std::vector<Triangle> triangulate(const Polygon2& p) {
+  Built b;
+  build(p, b);
   std::vector<Triangle> out;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+  for (auto f = b.cdt.finite_faces_begin(); f != b.cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 != 1) continue;
     Triangle t{f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index};
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the winding
@@ -112,6 +150,22 @@ std::vector<Triangle> triangulate(const Polygon2& p) {
   // Canonical order (each triangle starts at its smallest index), so output
   // does not depend on CGAL's internal face order.
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+Polygon2 normalized(const Polygon2& p) {
+  Built b;
+  build(p, b);
+  Polygon2 out = p;
+  for (std::size_t r = 0; r < p.rings.size(); ++r) {
+    // The face left of the ring's first edge a->b must be inside.
+    const auto a = b.handles[r][0], c = b.handles[r][1];
+    Cdt::Face_handle f;
+    int i = 0;
+    if (!b.cdt.is_edge(a, c, f, i)) fail(ErrorCode::Geometry, "polygon ring lost an edge");
+    if (f->vertex(f->ccw(i)) != a) f = f->neighbor(i);  // f is now left of a->b
+    if (f->info().nesting % 2 != 1) std::reverse(out.rings[r].begin(), out.rings[r].end());
+  }
   return out;
 }
 

@@ -2,9 +2,10 @@
 
 #include <array>
 #include <bit>
+#include <charconv>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
+#include <string>
 
 namespace versor {
 namespace {
@@ -35,26 +36,36 @@ Vec3 float_normal(Vec3 a, Vec3 b, Vec3 c) {
 }  // namespace
 
 void write_stl_ascii(std::ostream& out, const Mesh& m) {
-  char line[128];
+  std::string text;
   auto vec = [&](const char* what, Vec3 v) {
-    std::snprintf(line, sizeof line, "%s %.9g %.9g %.9g\n", what,
-                  static_cast<double>(static_cast<float>(v.x)),
-                  static_cast<double>(static_cast<float>(v.y)),
-                  static_cast<double>(static_cast<float>(v.z)));
-    out << line;
+    text += what;
+    for (int i = 0; i < 3; ++i) {
+      char buffer[32];
+      // 9 significant digits read back to the same float; to_chars is
+      // locale-free, unlike printf.
+      const auto r = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(v[i]),
+                                   std::chars_format::general, 9);
+      text += ' ';
+      text.append(buffer, r.ptr);
+    }
+    text += '\n';
   };
   out << "solid versor\n";
   for (const Triangle& t : m.triangles) {
     const Vec3 a = to_float(m.vertices[t[0]]), b = to_float(m.vertices[t[1]]),
                c = to_float(m.vertices[t[2]]);
     vec("  facet normal", float_normal(a, b, c));
-    out << "    outer loop\n";
+    text += "    outer loop\n";
     vec("      vertex", a);
     vec("      vertex", b);
     vec("      vertex", c);
-    out << "    endloop\n  endfacet\n";
+    text += "    endloop\n  endfacet\n";
+    if (text.size() > (1 << 16)) {
+      out << text;
+      text.clear();
+    }
   }
-  out << "endsolid versor\n";
+  out << text << "endsolid versor\n";
 }
 
 void write_stl_binary(std::ostream& out, const Mesh& m) {

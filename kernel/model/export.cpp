@@ -2,8 +2,12 @@
 #include <versor/export.h>
 #include <versor/io.h>
 
-#include <map>
+#include <algorithm>
+#include <cmath>
 #include <tuple>
+#include <vector>
+
+#include "model/validate.h"
 
 namespace versor {
 namespace {
@@ -30,14 +34,19 @@ void check_printable(const Mesh& input, Precision precision) {
 
   // Two vertices that rounding puts on one point are welded by any reader,
   // which changes the topology that was just checked.
-  std::map<std::tuple<double, double, double>, std::uint32_t> seen;
-  for (std::uint32_t i = 0; i < m.vertices.size(); ++i) {
-    const Vec3 v = m.vertices[i];
-    const auto [it, fresh] = seen.emplace(std::tuple{v.x, v.y, v.z}, i);
-    if (!fresh) {
+  std::vector<std::uint32_t> order(m.vertices.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 p = m.vertices[a], q = m.vertices[b];
+    return std::tie(p.x, p.y, p.z, a) < std::tie(q.x, q.y, q.z, b);
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    if (m.vertices[order[k]] == m.vertices[order[k - 1]]) {
       fail(ErrorCode::Geometry, "rounding to " + precision_name(precision) + " merges vertices " +
-                                    std::to_string(it->second) + " and " + std::to_string(i) +
-                                    " at " + to_string(v));
+                                    std::to_string(order[k - 1]) + " and " +
+                                    std::to_string(order[k]) + " at " +
+                                    to_string(m.vertices[order[k]]));
     }
   }
 
@@ -59,9 +68,110 @@ void check_printable(const Mesh& input, Precision precision) {
   if (!(v > 0)) {
     fail(ErrorCode::Geometry, "mesh is inside out or flat (volume " + format_number(v) + ")");
   }
+
+  const SelfIntersections si = find_self_intersections(m);
+  if (si.pairs > 0) {
+    fail(ErrorCode::Geometry, "mesh intersects itself after rounding to " +
+                                  precision_name(precision) + ": " + std::to_string(si.pairs) +
+                                  " pairs of triangles cross, first near " + to_string(si.sample));
+  }
 }
 
-void export_stl(const std::filesystem::path& path, const Mesh& m) {
+Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report) {
+  Mesh m;
+  m.vertices.reserve(input.vertices.size());
+  std::vector<std::uint32_t> order(input.vertices.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<Vec3> r(input.vertices.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Vec3 v = input.vertices[i];
+    if (!is_finite(v))
+      fail(ErrorCode::Geometry, "vertex " + std::to_string(i) + " is not finite: " + to_string(v));
+    if (precision == Precision::Float) {
+      constexpr double kFloatMax = 3.4028234663852886e38;
+      if (std::fabs(v.x) > kFloatMax || std::fabs(v.y) > kFloatMax || std::fabs(v.z) > kFloatMax) {
+        fail(ErrorCode::Geometry, "vertex " + std::to_string(i) + " at " + to_string(v) +
+                                      " is beyond the range of a float (STL stores floats)");
+      }
+    }
+    r[i] = rounded(v, precision);
+  }
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::tie(r[a].x, r[a].y, r[a].z, a) < std::tie(r[b].x, r[b].y, r[b].z, b);
+  });
+  // Each vertex maps to the first (lowest-index) vertex at its rounded point;
+  // survivors keep their relative order, so output stays deterministic.
+  std::vector<std::uint32_t> rep(r.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    rep[order[k]] = (k > 0 && r[order[k]] == r[order[k - 1]]) ? rep[order[k - 1]] : order[k];
+  }
+  std::vector<std::uint32_t> index(r.size(), 0);
+  RoundingRepair repair;
+  for (std::uint32_t v = 0; v < r.size(); ++v) {
+    if (rep[v] != v) {
+      ++repair.welded;
+      continue;
+    }
+    index[v] = static_cast<std::uint32_t>(m.vertices.size());
+    m.vertices.push_back(r[v]);
+  }
+  std::vector<Triangle> kept;
+  kept.reserve(input.triangles.size());
+  for (const Triangle& t : input.triangles) {
+    const Triangle u{index[rep[t[0]]], index[rep[t[1]]], index[rep[t[2]]]};
+    if (u[0] == u[1] || u[1] == u[2] || u[0] == u[2]) {
+      ++repair.dropped;
+      continue;
+    }
+    kept.push_back(u);
+  }
+  // Coincident triangles of opposite orientation (a fin left by a collapse)
+  // bound nothing: remove both.
+  auto canonical = [](Triangle t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  std::vector<std::pair<Triangle, std::size_t>> keyed;
+  keyed.reserve(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    Triangle c = canonical(kept[i]);
+    if (c[1] > c[2]) std::swap(c[1], c[2]);  // the vertex set, orientation ignored
+    keyed.emplace_back(c, i);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<bool> drop(kept.size(), false);
+  for (std::size_t k = 0; k + 1 < keyed.size(); ++k) {
+    if (keyed[k].first != keyed[k + 1].first) continue;
+    const Triangle a = canonical(kept[keyed[k].second]), b = canonical(kept[keyed[k + 1].second]);
+    if (a[1] == b[2] && a[2] == b[1] && !drop[keyed[k].second]) {
+      drop[keyed[k].second] = drop[keyed[k + 1].second] = true;
+      repair.dropped += 2;
+      ++k;
+    }
+  }
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (!drop[i]) m.triangles.push_back(kept[i]);
+  // Vertices no triangle uses any more are left out.
+  std::vector<bool> used(m.vertices.size(), false);
+  for (const Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
+  if (std::find(used.begin(), used.end(), false) != used.end()) {
+    std::vector<std::uint32_t> compact(m.vertices.size(), 0);
+    Mesh c;
+    for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
+      if (!used[v]) continue;
+      compact[v] = static_cast<std::uint32_t>(c.vertices.size());
+      c.vertices.push_back(m.vertices[v]);
+    }
+    for (const Triangle& t : m.triangles)
+      c.triangles.push_back({compact[t[0]], compact[t[1]], compact[t[2]]});
+    m = std::move(c);
+  }
+  if (report) *report = repair;
+  return m;
+}
+
+void export_stl(const std::filesystem::path& path, const Mesh& input) {
+  const Mesh m = round_for_export(input, Precision::Float);
   check_printable(m, Precision::Float);
   write_file_atomically(path, [&](std::ostream& out) { write_stl_binary(out, m); });
 }

@@ -1,9 +1,16 @@
-// The shape tree's nodes (private to the kernel). A node describes geometry
-// in its own frame; the Shape holding it adds the record.
+// The shape tree's nodes (private to the kernel). A node holds geometry in
+// its own frame; the Shape holding it adds the record. Primitives and
+// extrusions are built when the node is made, so a bad parameter is reported
+// by the call that made it; only MatrixNode works at evaluation.
 #pragma once
 
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include <versor/csg.h>
 #include <versor/error.h>
 #include <versor/geometry.h>
 #include <versor/shape.h>
@@ -16,45 +23,55 @@ class Node {
   virtual Dim dim() const = 0;
   virtual std::string kind() const = 0;
   virtual Mesh mesh() const {
-    fail(ErrorCode::InvalidArgument, kind() + " is 2D and has no solid");
+    fail(ErrorCode::InvalidArgument, kind() + " is 2D; extrude it to get a solid");
   }
   virtual Polygon2 polygon() const { fail(ErrorCode::InvalidArgument, kind() + " is 3D, not 2D"); }
+  // The exact solid in the node's frame; booleans compute it, others convert mesh().
+  virtual Solid solid() const { return Solid::from_mesh(mesh()); }
 };
 
-class CubeNode final : public Node {
+// A solid: primitives, extrusions, polyhedra, imported meshes.
+class MeshNode final : public Node {
  public:
-  CubeNode(Vec3 size, bool center);
+  MeshNode(std::string kind, Mesh mesh)
+      : kind_(std::move(kind)), mesh_(std::make_shared<const Mesh>(std::move(mesh))) {}
   Dim dim() const override { return Dim::Three; }
-  std::string kind() const override;
-  Mesh mesh() const override { return cube_mesh(size_, center_); }
+  std::string kind() const override { return kind_; }
+  Mesh mesh() const override { return *mesh_; }
 
  private:
-  Vec3 size_;
-  bool center_;
+  std::string kind_;
+  std::shared_ptr<const Mesh> mesh_;
 };
 
-class CircleNode final : public Node {
+// A region of the plane: circle, square, polygon (normalized).
+class PolygonNode final : public Node {
  public:
-  CircleNode(double r, int segments);
+  PolygonNode(std::string kind, Polygon2 polygon)
+      : kind_(std::move(kind)), polygon_(std::move(polygon)) {}
   Dim dim() const override { return Dim::Two; }
-  std::string kind() const override;
-  Polygon2 polygon() const override { return circle_polygon(r_, segments_); }
+  std::string kind() const override { return kind_; }
+  Polygon2 polygon() const override { return polygon_; }
 
  private:
-  double r_;
-  int segments_;
+  std::string kind_;
+  Polygon2 polygon_;
 };
 
-class LinearExtrudeNode final : public Node {
+// A 3D boolean of shapes; the exact result is computed once and kept.
+class BooleanNode final : public Node {
  public:
-  LinearExtrudeNode(Shape child, const LinearExtrude& options);
+  BooleanNode(BoolOp op, std::vector<Shape> operands);
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override;
-  Mesh mesh() const override;
+  Mesh mesh() const override { return solid().to_mesh(); }
+  Solid solid() const override;
 
  private:
-  Shape child_;
-  LinearExtrude options_;
+  BoolOp op_;
+  std::vector<Shape> operands_;
+  mutable std::once_flag once_;
+  mutable std::optional<Solid> result_;
 };
 
 // A general affine map the child's record could not hold.

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <versor/clip.h>
+
 #include "model/node.h"
 
 namespace versor {
@@ -26,52 +28,58 @@ std::string dims(Vec3 v) {
   return format_number(v.x) + "×" + format_number(v.y) + "×" + format_number(v.z);
 }
 
+std::string res_text(int segments) {
+  return " fn=" + std::to_string(segments);
+}
+
 }  // namespace
 
 // ---- nodes ------------------------------------------------------------------
 
-CubeNode::CubeNode(Vec3 size, bool center) : size_(size), center_(center) {
-  if (!is_finite(size) || !(size.x > 0 && size.y > 0 && size.z > 0)) {
-    fail(ErrorCode::InvalidArgument, "cube size must be positive, got " + to_string(size));
+BooleanNode::BooleanNode(BoolOp op, std::vector<Shape> operands)
+    : op_(op), operands_(std::move(operands)) {
+  if (operands_.empty()) fail(ErrorCode::InvalidArgument, "a boolean needs at least one shape");
+  for (const Shape& s : operands_) {
+    if (s.dim() != Dim::Three) {
+      fail(ErrorCode::InvalidArgument,
+           "cannot mix 2D and 3D shapes in one boolean (" + s.kind() + ")");
+    }
   }
 }
 
-std::string CubeNode::kind() const {
-  return "cube " + dims(size_) + (center_ ? " centered" : "");
+std::string BooleanNode::kind() const {
+  const char* name = op_ == BoolOp::Union        ? "union"
+                     : op_ == BoolOp::Difference ? "difference"
+                                                 : "intersection";
+  return std::string(name) + " of " + std::to_string(operands_.size());
 }
 
-CircleNode::CircleNode(double r, int segments) : r_(r), segments_(segments) {
-  if (!std::isfinite(r) || !(r > 0)) {
-    fail(ErrorCode::InvalidArgument, "circle radius must be positive, got " + format_number(r));
-  }
-}
-
-std::string CircleNode::kind() const {
-  return "circle r=" + format_number(r_) + " fn=" + std::to_string(segments_);
-}
-
-LinearExtrudeNode::LinearExtrudeNode(Shape child, const LinearExtrude& options)
-    : child_(std::move(child)), options_(options) {
-  if (child_.dim() != Dim::Two)
-    fail(ErrorCode::InvalidArgument, "linear_extrude needs a 2D shape, got " + child_.kind());
-  if (!std::isfinite(options.height) || !(options.height > 0)) {
-    fail(ErrorCode::InvalidArgument,
-         "linear_extrude height must be positive, got " + format_number(options.height));
-  }
-}
-
-std::string LinearExtrudeNode::kind() const {
-  return "linear_extrude h=" + format_number(options_.height) + " of (" + child_.describe() + ")";
-}
-
-Mesh LinearExtrudeNode::mesh() const {
-  return linear_extrude(to_polygon(child_), options_);
+Solid BooleanNode::solid() const {
+  std::call_once(once_, [this] {
+    std::vector<Solid> parts;
+    parts.reserve(operands_.size());
+    for (const Shape& s : operands_) parts.push_back(to_solid(s));
+    switch (op_) {
+      case BoolOp::Union:
+        result_ = unite_all(std::move(parts));
+        break;
+      case BoolOp::Intersection:
+        result_ = intersect_all(std::move(parts));
+        break;
+      case BoolOp::Difference: {
+        const Solid first = parts.front();
+        parts.erase(parts.begin());
+        result_ = subtract_all(first, std::move(parts));
+        break;
+      }
+    }
+  });
+  return *result_;
 }
 
 Mesh MatrixNode::mesh() const {
   return transformed(to_mesh(child_), m_);
 }
-
 Polygon2 MatrixNode::polygon() const {
   return transformed(to_polygon(child_), m_);
 }
@@ -82,16 +90,152 @@ Shape::Shape(std::shared_ptr<const Node> node, const Transform& record)
     : node_(std::move(node)), record_(record) {}
 
 Shape Shape::cube(Vec3 size, bool center) {
-  return {std::make_shared<CubeNode>(size, center), {}};
+  return {std::make_shared<MeshNode>("cube " + dims(size) + (center ? " centered" : ""),
+                                     cube_mesh(size, center)),
+          {}};
 }
 
-Shape Shape::circle(double r, const Resolution& res, Vec2 center) {
-  auto node = std::make_shared<CircleNode>(r, circle_segments(r, res));
-  return {std::move(node), Transform().translated({center.x, center.y, 0})};
+Shape Shape::sphere(double r, const Resolution& res) {
+  const int n = circle_segments(r, res);
+  return {
+      std::make_shared<MeshNode>("sphere r=" + format_number(r) + res_text(n), sphere_mesh(r, n)),
+      {}};
 }
 
-Shape Shape::linear_extrude(const LinearExtrude& options) const {
-  return {std::make_shared<LinearExtrudeNode>(*this, options), {}};
+Shape Shape::cylinder(double h, double r1, double r2, const Resolution& res, bool center) {
+  const int n = circle_segments(std::max(r1, r2), res);
+  std::string kind = "cylinder h=" + format_number(h) +
+                     (r1 == r2 ? " r=" + format_number(r1)
+                               : " r1=" + format_number(r1) + " r2=" + format_number(r2)) +
+                     res_text(n) + (center ? " centered" : "");
+  return {std::make_shared<MeshNode>(std::move(kind), cylinder_mesh(h, r1, r2, n, center)), {}};
+}
+
+Shape Shape::torus(double R, double r, const Resolution& res) {
+  const int major = circle_segments(R + r, res), minor = circle_segments(r, res);
+  return {
+      std::make_shared<MeshNode>("torus R=" + format_number(R) + " r=" + format_number(r) +
+                                     " fn=" + std::to_string(major) + "×" + std::to_string(minor),
+                                 torus_mesh(R, r, major, minor)),
+      {}};
+}
+
+Shape Shape::polyhedron(const std::vector<Vec3>& points,
+                        const std::vector<std::vector<std::uint32_t>>& faces) {
+  Mesh m = polyhedron_mesh(points, faces);
+  return {std::make_shared<MeshNode>("polyhedron " + std::to_string(points.size()) + " points " +
+                                         std::to_string(faces.size()) + " faces",
+                                     std::move(m)),
+          {}};
+}
+
+Shape Shape::from_mesh(Mesh mesh, const std::string& name) {
+  const ManifoldReport r = check_manifold(mesh);
+  if (!r.ok()) fail(ErrorCode::Geometry, name + " is not a closed solid: " + r.describe());
+  const double v = volume(mesh);
+  if (!(v > 0)) {
+    fail(ErrorCode::Geometry,
+         name + (v < 0 ? " is inside out (its faces wind inward)" : " is flat (zero volume)"));
+  }
+  std::string kind =
+      "import " + name + " (" + std::to_string(mesh.triangles.size()) + " triangles)";
+  return {std::make_shared<MeshNode>(std::move(kind), std::move(mesh)), {}};
+}
+
+Shape Shape::circle(double r, const Resolution& res, Vec2 center, Fit fit) {
+  const int n = circle_segments(r, res);
+  std::string kind =
+      "circle r=" + format_number(r) + res_text(n) + (fit == Fit::Outer ? " outer" : "");
+  return {std::make_shared<PolygonNode>(std::move(kind), circle_polygon(r, n, fit)),
+          Transform().translated({center.x, center.y, 0})};
+}
+
+Shape Shape::square(Vec2 size, bool center) {
+  return {std::make_shared<PolygonNode>("square " + format_number(size.x) + "×" +
+                                            format_number(size.y) + (center ? " centered" : ""),
+                                        square_polygon(size, center)),
+          {}};
+}
+
+Shape Shape::polygon(const Polygon2& p) {
+  if (p.rings.empty()) fail(ErrorCode::Geometry, "polygon has no points");
+  Polygon2 n = normalized(p);
+  std::string kind = "polygon " + std::to_string(point_count(n)) + " points" +
+                     (n.rings.size() > 1 ? " " + std::to_string(n.rings.size()) + " rings" : "");
+  return {std::make_shared<PolygonNode>(std::move(kind), std::move(n)), {}};
+}
+
+Shape Shape::linear_extrude(const LinearExtrude& o) const {
+  if (dim() != Dim::Two)
+    fail(ErrorCode::InvalidArgument, "linear_extrude needs a 2D shape, got " + kind());
+  std::string kind = "linear_extrude h=" + format_number(o.height);
+  if (o.twist != 0) kind += " twist=" + format_number(o.twist);
+  if (o.scale.x != 1 || o.scale.y != 1) {
+    kind += " scale=(" + format_number(o.scale.x) + ", " + format_number(o.scale.y) + ")";
+  }
+  kind += " of (" + describe() + ")";
+  return {std::make_shared<MeshNode>(std::move(kind), versor::linear_extrude(to_polygon(*this), o)),
+          {}};
+}
+
+Shape Shape::rotate_extrude(const RotateExtrude& o) const {
+  if (dim() != Dim::Two)
+    fail(ErrorCode::InvalidArgument, "rotate_extrude needs a 2D shape, got " + kind());
+  std::string kind = "rotate_extrude";
+  if (o.angle != 360) kind += " angle=" + format_number(o.angle);
+  kind += " of (" + describe() + ")";
+  return {std::make_shared<MeshNode>(std::move(kind), versor::rotate_extrude(to_polygon(*this), o)),
+          {}};
+}
+
+Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
+  if (operands.size() == 1) return operands.front();
+  const bool flat = !operands.empty() && operands.front().dim() == Dim::Two;
+  if (!flat) return {std::make_shared<BooleanNode>(op, operands), {}};
+  // 2D: Clipper on the placed polygons, at once (cheap, and errors land here).
+  std::vector<Polygon2> regions;
+  for (const Shape& s : operands) {
+    if (s.dim() != Dim::Two) {
+      fail(ErrorCode::InvalidArgument,
+           "cannot mix 2D and 3D shapes in one boolean (" + s.kind() + ")");
+    }
+    regions.push_back(to_polygon(s));
+  }
+  const char* name = op == BoolOp::Union        ? "union"
+                     : op == BoolOp::Difference ? "difference"
+                                                : "intersection";
+  return {std::make_shared<PolygonNode>(
+              std::string(name) + " of " + std::to_string(operands.size()) + " (2D)",
+              boolean2d(regions, op)),
+          {}};
+}
+
+Shape Shape::offset(const Offset& o) const {
+  if (dim() != Dim::Two) fail(ErrorCode::InvalidArgument, "offset needs a 2D shape, got " + kind());
+  const char* join = o.join == Join::Round ? "r" : o.join == Join::Miter ? "delta" : "chamfer";
+  return {std::make_shared<PolygonNode>("offset " + std::string(join) + "=" +
+                                            format_number(o.delta) + " of (" + describe() + ")",
+                                        offset2d(to_polygon(*this), o)),
+          {}};
+}
+
+Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points) {
+  std::vector<Vec3> all = points;
+  for (const Shape& s : shapes) {
+    if (s.dim() == Dim::Two) {
+      for (const auto& ring : to_polygon(s).rings)
+        for (Vec2 v : ring) all.push_back({v.x, v.y, 0});
+    } else {
+      const Mesh m = to_mesh(s);
+      all.insert(all.end(), m.vertices.begin(), m.vertices.end());
+    }
+  }
+  Mesh m = convex_hull(all);
+  return {std::make_shared<MeshNode>(
+              "hull of " + std::to_string(shapes.size()) + " shapes" +
+                  (points.empty() ? "" : " and " + std::to_string(points.size()) + " points"),
+              std::move(m)),
+          {}};
 }
 
 Shape Shape::with_record(const Transform& record) const {
@@ -150,6 +294,14 @@ Mesh to_mesh(const Shape& s) {
   if (s.dim() != Dim::Three)
     fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
   return transformed(s.node().mesh(), s.transform().matrix());
+}
+
+Solid to_solid(const Shape& s) {
+  if (s.dim() != Dim::Three)
+    fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
+  // The record is applied exactly, so nested booleans never round in between.
+  const Solid own = s.node().solid();
+  return s.transform().is_identity() ? own : own.transformed(s.transform().matrix());
 }
 
 Polygon2 to_polygon(const Shape& s) {

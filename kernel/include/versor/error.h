@@ -11,6 +11,7 @@ enum class ErrorCode {
   InvalidArgument,  // a caller passed a value the operation cannot take
   Geometry,         // a valid request whose geometry is broken (open mesh, ...)
   Io,               // a file could not be read or written
+  Format,           // a file's content is malformed (the message names file and line/byte)
   Limit,            // a configured limit was reached
 };
 

@@ -11,12 +11,24 @@ enum class Precision { Double, Float };
 
 // Throws Error(Geometry) saying what failed and where, unless the mesh, with
 // its coordinates rounded to `precision`, is closed, 2-manifold and
-// consistently oriented, has positive volume, no zero-area triangles and no
-// two vertices that rounding merges. (Self-intersection checks come with the
-// CGAL validity work.)
+// consistently oriented, has positive volume, no zero-area triangles, no two
+// vertices that rounding merges, and no self-intersections.
 void check_printable(const Mesh& m, Precision precision);
 
-// check_printable(Float), then an atomic binary STL write.
+// What round_for_export changed.
+struct RoundingRepair {
+  std::size_t welded = 0;   // vertices merged into another
+  std::size_t dropped = 0;  // triangles removed (collapsed, or a coincident opposite pair)
+};
+
+// The mesh as a file of `precision` will hold it: coordinates rounded,
+// vertices that land on one point welded, and the triangles that collapse
+// (a repeated corner) or become coincident opposite pairs removed — the edge
+// collapses rounding already made, finished topologically. The result still
+// goes through check_printable, which reports what this cannot fix.
+Mesh round_for_export(const Mesh& m, Precision precision, RoundingRepair* report = nullptr);
+
+// round_for_export(Float), check_printable(Float), then an atomic binary STL write.
 void export_stl(const std::filesystem::path& path, const Mesh& m);
 
 }  // namespace versor

@@ -1,9 +1,13 @@
 // Mesh files. Streams first, paths on top; one explicit function per format.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <istream>
+#include <optional>
 #include <ostream>
+#include <string>
 
 #include <versor/mesh.h>
 
@@ -18,6 +22,82 @@ void write_stl_binary(std::ostream& out, const Mesh& m);
 // float a binary STL would store, printed with 9 significant digits, which
 // reads back to the same float.
 void write_stl_ascii(std::ostream& out, const Mesh& m);
+
+// OFF: "OFF", counts, vertices with %.17g (exact round trip), triangles.
+void write_off(std::ostream& out, const Mesh& m);
+// OBJ: "v x y z" with %.17g, "f a b c" with 1-based indices.
+void write_obj(std::ostream& out, const Mesh& m);
+
+// ---- reading ------------------------------------------------------------------
+//
+// Readers treat every file as hostile: counts are checked against the bytes
+// actually present before anything is allocated, indices are range-checked,
+// NaN and infinite coordinates are rejected, and any problem throws
+// Error(ErrorCode::Format) with a one-line message naming the file and the
+// line (text formats) or byte offset (binary STL): "part.off: line 7: ...".
+// They never crash, whatever the input.
+//
+// Also common to all readers:
+// - `name` is used only in messages; read_mesh_file passes the path as given.
+// - Passing a ReadLimits bound throws Error(ErrorCode::Limit) (same message
+//   form); a stream that fails to read throws Error(Io).
+// - The input is read into memory whole (at most max_bytes), then parsed.
+// - A file that holds no triangle at all (empty, only comments, an OBJ
+//   without "f" lines, a count of 0) is refused: it is no mesh.
+// - Topology is not judged: open, non-manifold or inconsistently oriented
+//   meshes read fine; check_manifold() is the caller's.
+// - Polygons (OFF, OBJ) of more than 3 corners are triangulated in the plane
+//   of their Newell normal with versor::triangulate, so concave faces come
+//   out right, every triangle winding as the face does. A polygon that uses
+//   a vertex twice, has no area, or is not simple in that plane (crosses or
+//   touches itself) is refused.
+
+struct ReadLimits {
+  std::size_t max_bytes = std::size_t{1} << 31;  // 2 GiB; bytes of input
+  std::size_t max_triangles = 50'000'000;        // after triangulating polygons
+};
+
+// Binary or ASCII STL, told apart by content (a binary file whose header
+// starts with "solid" is still read as binary when its size matches
+// 84 + 50·count). Corners with bit-identical float coordinates are welded
+// into one vertex, so a closed solid comes back as a closed mesh.
+// Detection: a file of exactly 84 + 50·count bytes (count: the uint32 at
+// byte 80) is binary; otherwise one that starts with "solid" (after white
+// space, followed by white space) is ASCII; anything else is reported as a
+// binary file whose size does not match. Welding treats -0 and +0 as the same
+// coordinate; vertices come in the order first seen (deterministic). A facet
+// whose corners weld into fewer than 3 vertices is kept as it is
+// (check_manifold() counts it). Normals and attribute bytes are ignored.
+// ASCII: keywords in any case, several solid ... endsolid blocks, and
+// "endsolid" required (a file cut short is an error, not a smaller mesh);
+// numbers are read as the nearest float.
+Mesh read_stl(std::istream& in, const std::string& name, const ReadLimits& limits = {});
+// OFF and COFF (colours read and ignored for now), '#' comments, polygons
+// triangulated.
+// The header line is "OFF" or "COFF"; the counts "V F [E]" follow on it or on
+// the next line (E is ignored). Then one vertex a line ("x y z", extra numbers
+// ignored) and one face a line ("n i1 .. in", indices from 0, extra numbers
+// ignored). Counts are refused before anything is reserved when the bytes
+// left could not hold them (6 a vertex, 8 a face at the least); anything but
+// comments after the last face is an error.
+Mesh read_off(std::istream& in, const std::string& name, const ReadLimits& limits = {});
+// OBJ: "v" and "f" lines (polygons triangulated, "a/b/c" forms, negative
+// relative indices); other statements are ignored.
+// "v x y z [w]" (numbers after z ignored); "f" corners i, i/t, i//n, i/t/n
+// with i from 1, or negative counting back from the last vertex so far. A
+// face may only use vertices defined above it; t and n must be integers but
+// are not used. vt, vn, o, g, s, usemtl, mtllib, l and unknown statements are
+// skipped.
+Mesh read_obj(std::istream& in, const std::string& name, const ReadLimits& limits = {});
+
+enum class MeshFormat { Stl, Off, Obj };
+// By extension, case-insensitive: .stl .off .obj; std::nullopt otherwise.
+std::optional<MeshFormat> format_from_extension(const std::filesystem::path& path);
+// Opens `path` and dispatches on its extension. Error(Io) when it cannot be
+// opened, Error(Format) for an unknown extension or bad content.
+// A regular file larger than limits.max_bytes is refused from its size,
+// before it is read (Error(Limit)). Messages start with path.string().
+Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits = {});
 
 // Runs `write` on a temporary file beside `path`, flushes it and renames it
 // over `path`. If anything fails the temporary file is removed and `path` is

@@ -1,6 +1,7 @@
 // Planar polygons with holes, in the z = 0 plane.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include <versor/mesh.h>
@@ -8,8 +9,13 @@
 
 namespace versor {
 
+struct Box2 {
+  Vec2 min{}, max{};
+  bool empty = true;
+};
+
 // Rings are closed implicitly (the last point joins the first). Outer rings
-// wind counter-clockwise, holes clockwise.
+// wind counter-clockwise, holes clockwise (normalized() makes it so).
 struct Polygon2 {
   std::vector<std::vector<Vec2>> rings;
 };
@@ -17,16 +23,32 @@ struct Polygon2 {
 double signed_area(const std::vector<Vec2>& ring);
 double area(const Polygon2& p);  // outer rings count positive, holes negative
 std::size_t point_count(const Polygon2& p);
+Box2 bounds(const Polygon2& p);
 
 // The polygon under an affine map that keeps the z = 0 plane (only the x and
 // y rows are used); rings are reversed when the map mirrors, so outer rings
 // stay counter-clockwise.
 Polygon2 transformed(const Polygon2& p, const Mat4& map);
 
-// Triangles of the polygon's interior (even-odd nesting of the rings), by
-// index into the rings' points taken in order, counter-clockwise, using only
-// the polygon's own points. Robust with holes (CGAL constrained Delaunay).
-// Throws Error(Geometry) when rings cross or repeat a point.
+// The region is the even-odd nesting of the rings: a ring inside an odd
+// number of others is a hole. Throws Error(Geometry) when rings cross, touch
+// (a point on another edge, or a point repeated) or have fewer than 3 points,
+// with a message giving the place.
+//
+// normalized(): the same rings, each wound the way its nesting says (outer
+// counter-clockwise, holes clockwise).
+Polygon2 normalized(const Polygon2& p);
+// triangulate(): triangles of the region, by index into the rings' points
+// taken in order, counter-clockwise, using only the polygon's own points.
+// Robust with holes (CGAL constrained Delaunay).
 std::vector<Triangle> triangulate(const Polygon2& p);
+
+// Triangles of one planar (or nearly planar) polygon face of a 3D mesh, given
+// as indices into `points`, projected on the plane of its Newell normal;
+// returned with the face's own indices and its winding. Throws
+// Error(Geometry) for a face with a zero normal (collinear points) or that
+// crosses itself.
+std::vector<Triangle> triangulate_face(const std::vector<Vec3>& points,
+                                       std::span<const std::uint32_t> face);
 
 }  // namespace versor

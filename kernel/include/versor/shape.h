@@ -5,10 +5,14 @@
 // mesh is asked for (eval.h).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <versor/affine.h>
+#include <versor/clip.h>
+#include <versor/csg.h>
 #include <versor/geometry.h>
 #include <versor/transform.h>
 
@@ -20,16 +24,43 @@ class Node;  // model/node.h: private
 
 class Shape {
  public:
-  // @name 3D primitives
+  // @name 3D primitives (parameters are validated here: a bad one throws)
   static Shape cube(Vec3 size, bool center = false);
+  static Shape sphere(double r, const Resolution& res = {});
+  static Shape cylinder(double h, double r1, double r2, const Resolution& res = {},
+                        bool center = false);
+  // Segments: around the axis from R + r, around the tube from r.
+  static Shape torus(double R, double r, const Resolution& res = {});
+  // 0-based indices; see polyhedron_mesh for the validation.
+  static Shape polyhedron(const std::vector<Vec3>& points,
+                          const std::vector<std::vector<std::uint32_t>>& faces);
+  // An imported mesh; it must be a closed, outward-oriented 2-manifold.
+  // `name` (the file) appears in messages and in kind().
+  static Shape from_mesh(Mesh mesh, const std::string& name);
+
   // @name 2D primitives (in the z = 0 plane)
   // The circle's record starts translated to `center`, so rotate() spins it
   // about its own center, as in the origin paper.
-  static Shape circle(double r, const Resolution& res = {}, Vec2 center = {});
+  static Shape circle(double r, const Resolution& res = {}, Vec2 center = {}, Fit fit = Fit::Inner);
+  static Shape square(Vec2 size, bool center = false);
+  // Rings normalised (outer counter-clockwise, holes clockwise); crossing or
+  // touching rings are an error.
+  static Shape polygon(const Polygon2& p);
 
   // @name 2D -> 3D. The 2D shape's record is applied first; the solid's own
   // record starts fresh.
   Shape linear_extrude(const LinearExtrude& options) const;
+  Shape rotate_extrude(const RotateExtrude& options) const;
+
+  // @name Booleans, hulls, offsets
+  // Union and intersection of all operands; difference: the first minus the
+  // rest. All operands 3D (evaluated exactly, when a mesh is asked for:
+  // csg.h) or all 2D (Clipper, at once: clip.h).
+  static Shape boolean(BoolOp op, const std::vector<Shape>& operands);
+  // Convex hull of shapes (their vertices) and extra points.
+  static Shape hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points = {});
+  // A 2D shape grown (delta > 0) or shrunk by |delta| (clip.h).
+  Shape offset(const Offset& o) const;
 
   // @name Record steps (see transform.h for the rules)
   Shape translated(Vec3 d) const;

@@ -1,0 +1,590 @@
+// 2D booleans and offsets with Clipper 6 (Debian's libpolyclipping). The only
+// translation unit that includes Clipper.
+//
+// Every operation runs on integers (coordinates times kClipScale) and ends in
+// finish(): near-collinear points are cleaned, a strictly simple union gives a
+// PolyTree, and places where rings still meet (a point shared by two rings, or
+// a point lying on another ring's edge) are separated, because Polygon2 and
+// triangulate() refuse them.
+#include <versor/clip.h>
+#include <versor/error.h>
+#include <versor/geometry.h>
+
+#include <polyclipping/clipper.hpp>
+
+#include <algorithm>
+#ifdef CLIP_DEBUG
+#include <cstdio>
+#endif
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+
+namespace versor {
+namespace {
+
+namespace cl = ClipperLib;
+
+// Exact products of coordinate differences (up to 2^54 each).
+__extension__ typedef __int128 Wide;
+
+// |coordinate| < 2^33, i.e. below 2^53 once scaled: the scaled integers and
+// every point Clipper computes from them convert back to double exactly, and
+// stay far below Clipper's own limit (hiRange, about 2^62).
+constexpr double kMaxCoordinate = 8589934592.0;  // 2^33
+// Clipper's default for CleanPolygons: points closer than ~√2 grid units to
+// a neighbour, or to the line through their neighbours, are dropped.
+constexpr double kCleanDistance = 1.415;
+// Unions run on a result until its rings neither cross nor overlap.
+constexpr int kMaxPasses = 8;
+
+std::string point_text(Vec2 v) {
+  return "(" + format_number(v.x) + ", " + format_number(v.y) + ")";
+}
+
+[[noreturn]] void fail_point(const std::string& where, Vec2 v) {
+  const bool finite = std::isfinite(v.x) && std::isfinite(v.y);
+  fail(ErrorCode::InvalidArgument,
+       where + " " + point_text(v) +
+           (finite ? " is outside the range of 2D operations (|x|, |y| < 2^33 = 8589934592)"
+                   : " is not finite"));
+}
+
+// The scaled ring; `where` names it in messages ("operand 2, ring 1").
+cl::Path to_path(const std::vector<Vec2>& ring, const std::string& where) {
+  cl::Path path;
+  path.reserve(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 v = ring[i];
+    if (!(std::fabs(v.x) < kMaxCoordinate && std::fabs(v.y) < kMaxCoordinate)) {
+      fail_point(where + ", point " + std::to_string(i + 1), v);
+    }
+    path.emplace_back(static_cast<cl::cInt>(std::llround(v.x * kClipScale)),
+                      static_cast<cl::cInt>(std::llround(v.y * kClipScale)));
+  }
+  return path;
+}
+
+cl::Paths to_paths(const Polygon2& p, const std::string& where) {
+  cl::Paths paths;
+  paths.reserve(p.rings.size());
+  for (std::size_t r = 0; r < p.rings.size(); ++r) {
+    paths.push_back(to_path(p.rings[r], where + "ring " + std::to_string(r + 1)));
+  }
+  return paths;
+}
+
+cl::Paths run(cl::ClipType type, const cl::Paths& subject, const cl::Paths& clip,
+              cl::PolyFillType fill) {
+  cl::Clipper c;
+  c.AddPaths(subject, cl::ptSubject, true);
+  c.AddPaths(clip, cl::ptClip, true);
+  cl::Paths out;
+  c.Execute(type, out, fill, fill);
+  return out;
+}
+
+// The region of rings under even-odd nesting, as Clipper's normalized paths
+// (outer rings positive, holes negative), ready for non-zero filling.
+cl::Paths region(const cl::Paths& rings) {
+  return run(cl::ctUnion, rings, {}, cl::pftEvenOdd);
+}
+
+cl::Paths unite(const std::vector<cl::Paths>& regions, std::size_t first) {
+  cl::Paths all;
+  for (std::size_t i = first; i < regions.size(); ++i) {
+    all.insert(all.end(), regions[i].begin(), regions[i].end());
+  }
+  return run(cl::ctUnion, all, {}, cl::pftNonZero);
+}
+
+// ---- touching rings ------------------------------------------------------------
+
+bool less_point(const cl::IntPoint& a, const cl::IntPoint& b) {
+  return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+}
+
+Wide cross(cl::IntPoint o, cl::IntPoint a, cl::IntPoint b) {
+  return static_cast<Wide>(a.X - o.X) * static_cast<Wide>(b.Y - o.Y) -
+         static_cast<Wide>(a.Y - o.Y) * static_cast<Wide>(b.X - o.X);
+}
+
+// Does the segment a-b pass through the unit square centred on v (its "hot
+// pixel", closed)? Exact, in doubled coordinates.
+bool through_pixel(cl::IntPoint a, cl::IntPoint b, cl::IntPoint v) {
+  const cl::IntPoint A(2 * a.X, 2 * a.Y), B(2 * b.X, 2 * b.Y);
+  int below = 0, above = 0;
+  for (const cl::IntPoint c :
+       {cl::IntPoint(2 * v.X - 1, 2 * v.Y - 1), cl::IntPoint(2 * v.X + 1, 2 * v.Y - 1),
+        cl::IntPoint(2 * v.X - 1, 2 * v.Y + 1), cl::IntPoint(2 * v.X + 1, 2 * v.Y + 1)}) {
+    const Wide side = cross(A, B, c);
+    below += side < 0 ? 1 : 0;
+    above += side > 0 ? 1 : 0;
+  }
+  return below < 4 && above < 4;
+}
+
+// Puts vertices into the edges that pass them: with `snap`, every vertex
+// whose hot pixel an edge passes through (snap rounding: the edge is
+// rerouted through the vertex, moving it less than a grid unit, which
+// removes the crossings that rounded intersection points leave next to a
+// vertex); without, the vertices lying exactly inside an edge, so that each
+// place where rings meet becomes a repeated point. Returns whether any
+// vertex was put in.
+bool put_vertices_into_edges(std::vector<cl::Path>& rings, bool snap) {
+  std::vector<cl::IntPoint> points;
+  for (const auto& ring : rings) points.insert(points.end(), ring.begin(), ring.end());
+  std::sort(points.begin(), points.end(), less_point);
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  const cl::cInt margin = snap ? 1 : 0;  // a pixel reaches half a unit beyond its centre
+
+  bool changed = false;
+  for (auto& ring : rings) {
+    const std::size_t n = ring.size();
+    // (edge index, position along the edge, point)
+    std::vector<std::tuple<std::size_t, Wide, cl::IntPoint>> inserts;
+    for (std::size_t i = 0; i < n; ++i) {
+      const cl::IntPoint a = ring[i], b = ring[(i + 1) % n];
+      const cl::cInt ylo = std::min(a.Y, b.Y) - margin, yhi = std::max(a.Y, b.Y) + margin;
+      const cl::cInt xhi = std::max(a.X, b.X) + margin;
+      auto it = std::lower_bound(points.begin(), points.end(),
+                                 cl::IntPoint(std::min(a.X, b.X) - margin, ylo), less_point);
+      for (; it != points.end() && it->X <= xhi; ++it) {
+        const cl::IntPoint v = *it;
+        if (v.Y < ylo || v.Y > yhi || v == a || v == b) continue;
+        if (snap ? !through_pixel(a, b, v) : cross(a, b, v) != 0) continue;
+        const Wide along = static_cast<Wide>(v.X - a.X) * static_cast<Wide>(b.X - a.X) +
+                           static_cast<Wide>(v.Y - a.Y) * static_cast<Wide>(b.Y - a.Y);
+        inserts.emplace_back(i, along, v);
+      }
+    }
+    if (inserts.empty()) continue;
+    changed = true;
+    std::sort(inserts.begin(), inserts.end(), [](const auto& x, const auto& y) {
+      if (std::get<0>(x) != std::get<0>(y)) return std::get<0>(x) < std::get<0>(y);
+      if (std::get<1>(x) != std::get<1>(y)) return std::get<1>(x) < std::get<1>(y);
+      return less_point(std::get<2>(x), std::get<2>(y));
+    });
+    cl::Path out;
+    out.reserve(n + inserts.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      out.push_back(ring[i]);
+      for (; k < inserts.size() && std::get<0>(inserts[k]) == i; ++k) {
+        out.push_back(std::get<2>(inserts[k]));
+      }
+    }
+    ring = std::move(out);
+  }
+  return changed;
+}
+
+Vec2 unscaled(cl::IntPoint p) {
+  return {static_cast<double>(p.X) / kClipScale, static_cast<double>(p.Y) / kClipScale};
+}
+
+// One end of an edge at a shared point: the direction from the point along
+// the edge, and whether the ring leaves the point by it (out) or arrives.
+struct End {
+  cl::IntPoint dir;
+  std::size_t edge;
+  bool out;
+};
+
+int half(cl::IntPoint d) {
+  return d.Y < 0 || (d.Y == 0 && d.X < 0) ? 1 : 0;
+}
+
+// Counter-clockwise order of directions, starting at +x.
+bool angle_less(const End& a, const End& b) {
+  const int ha = half(a.dir), hb = half(b.dir);
+  if (ha != hb) return ha < hb;
+  return cross({0, 0}, a.dir, b.dir) > 0;
+}
+
+// The point at distance d (scaled units) from p towards p + dir.
+Vec2 along(cl::IntPoint p, cl::IntPoint dir, double d) {
+  const double dx = static_cast<double>(dir.X), dy = static_cast<double>(dir.Y);
+  const double len = std::hypot(dx, dy);
+  return {(static_cast<double>(p.X) + d * dx / len) / kClipScale,
+          (static_cast<double>(p.Y) + d * dy / len) / kClipScale};
+}
+
+double length(cl::IntPoint d) {
+  return std::hypot(static_cast<double>(d.X), static_cast<double>(d.Y));
+}
+
+struct DirectedEdge {
+  cl::IntPoint from, to;
+};
+
+// How a ring goes on after an edge: by edge `next`, either through the
+// shared end point itself or, cutting the corner, through two points `a` (on
+// the arriving edge) and `b` (on the leaving one).
+struct Link {
+  std::size_t next = 0;
+  bool cut = false;
+  Vec2 a{}, b{};
+};
+
+// Links the edges meeting at p (ends sorted around it), or false when they do
+// not alternate between leaving and arriving (rings overlap there).
+bool link_at(cl::IntPoint p, std::vector<End>& ends, std::vector<Link>& links) {
+  if (ends.size() == 2) {  // a plain vertex
+    const std::size_t in = ends[0].out ? ends[1].edge : ends[0].edge;
+    const std::size_t out = ends[0].out ? ends[0].edge : ends[1].edge;
+    if (ends[0].out == ends[1].out) return false;
+    links[in].next = out;
+    return true;
+  }
+  std::sort(ends.begin(), ends.end(), angle_less);
+  const std::size_t m = ends.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const End &e = ends[k], &f = ends[(k + 1) % m];
+    if (e.out == f.out || (cross({0, 0}, e.dir, f.dir) == 0 && half(e.dir) == half(f.dir))) {
+      return false;  // not alternating, or two ends in one direction
+    }
+  }
+  // Filled sectors: a leaving end followed (counter-clockwise) by an arriving one.
+  const std::size_t start = ends[0].out ? 0 : 1;
+  std::size_t widest = start;
+  double widest_angle = -1;
+  for (std::size_t k = start; k < m; k += 2) {
+    const End &a = ends[k], &b = ends[(k + 1) % m];
+    const double c = static_cast<double>(cross({0, 0}, a.dir, b.dir));
+    const double d = static_cast<double>(a.dir.X) * static_cast<double>(b.dir.X) +
+                     static_cast<double>(a.dir.Y) * static_cast<double>(b.dir.Y);
+    double angle = std::atan2(c, d);
+    if (angle < 0) angle += 2 * std::numbers::pi;
+    if (angle > widest_angle) {
+      widest_angle = angle;
+      widest = k;
+    }
+  }
+  const double scale =
+      std::max(std::fabs(static_cast<double>(p.X)), std::fabs(static_cast<double>(p.Y)));
+  for (std::size_t k = start; k < m; k += 2) {
+    const End &leave = ends[k], &arrive = ends[(k + 1) % m];
+    Link& link = links[arrive.edge];
+    link.next = leave.edge;
+    if (k == widest) continue;
+    if (cross({0, 0}, leave.dir, arrive.dir) <= 0) return false;  // only the widest may be ≥ 180°
+    const double d = std::min(std::max(0.125, std::ldexp(scale, -40)),
+                              0.25 * std::min(length(leave.dir), length(arrive.dir)));
+    link.cut = true;
+    link.a = along(p, arrive.dir, d);
+    link.b = along(p, leave.dir, d);
+  }
+  return true;
+}
+
+// Rings (filled region on the left of every edge) in which no point repeats,
+// or nothing when the rings overlap in a way this cannot resolve.
+//
+// The rings are taken apart into directed edges. Two opposite copies of an
+// edge (an outer ring and a hole that Clipper left sharing a wall with empty
+// space on both sides) add nothing to the winding number anywhere and are
+// dropped. Around a point P where k edges arrive, the 2k edge ends alternate
+// between leaving and arriving, and the filled sectors are those from a
+// leaving end counter-clockwise to the next arriving end. The widest sector
+// keeps P; in every other one (all narrower than 180°) the arriving edge is
+// joined to the leaving edge by a chord across the sector at distance d from
+// P, which removes a triangle of area below d²/2 from the region. d is 1/8 of
+// a grid unit, so the triangle holds no other grid point and no other edge,
+// and grows with the precision of doubles only far from the origin (beyond
+// 2^17 units). Rings may merge (a hole touching its outer ring opens into a
+// bay) or split (a ring pinched at a point) on the way.
+std::optional<std::vector<std::vector<Vec2>>> separate(const std::vector<cl::Path>& rings) {
+  std::vector<DirectedEdge> all;
+  for (const auto& ring : rings) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const cl::IntPoint a = ring[i], b = ring[(i + 1) % ring.size()];
+      if (a != b) all.push_back({a, b});
+    }
+  }
+  // Cancel opposite copies: sort by segment (forward copies first), then
+  // count the copies each way.
+  auto forward = [](const DirectedEdge& e) { return less_point(e.from, e.to); };
+  auto segment = [&](const DirectedEdge& e) {
+    return forward(e) ? std::pair(e.from, e.to) : std::pair(e.to, e.from);
+  };
+  auto segment_less = [&](const DirectedEdge& e, const DirectedEdge& f) {
+    const auto [e0, e1] = segment(e);
+    const auto [f0, f1] = segment(f);
+    if (e0 != f0) return less_point(e0, f0);
+    return less_point(e1, f1);
+  };
+  std::sort(all.begin(), all.end(), [&](const DirectedEdge& e, const DirectedEdge& f) {
+    if (segment_less(e, f) || segment_less(f, e)) return segment_less(e, f);
+    return forward(e) && !forward(f);
+  });
+  std::vector<DirectedEdge> edges;
+  edges.reserve(all.size());
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i + 1;
+    while (j < all.size() && !segment_less(all[i], all[j])) ++j;
+    std::size_t ahead = 0;  // all[i, i + ahead) go forward, the rest of all[i, j) back
+    while (i + ahead < j && forward(all[i + ahead])) ++ahead;
+    const std::size_t back = j - i - ahead;
+    if (ahead > back + 1 || back > ahead + 1) return std::nullopt;  // an edge twice one way
+    if (ahead > back) edges.push_back(all[i]);
+    if (back > ahead) edges.push_back(all[j - 1]);
+    i = j;
+  }
+
+  // Ends of edges at each point: (point, edge, leaving).
+  std::vector<std::tuple<cl::IntPoint, std::size_t, bool>> at;
+  at.reserve(2 * edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    at.emplace_back(edges[e].from, e, true);
+    at.emplace_back(edges[e].to, e, false);
+  }
+  std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) {
+    if (std::get<0>(x) != std::get<0>(y)) return less_point(std::get<0>(x), std::get<0>(y));
+    return std::get<1>(x) != std::get<1>(y) ? std::get<1>(x) < std::get<1>(y)
+                                            : std::get<2>(x) < std::get<2>(y);
+  });
+  std::vector<Link> links(edges.size());
+  std::vector<End> ends;
+  for (std::size_t i = 0; i < at.size();) {
+    const cl::IntPoint p = std::get<0>(at[i]);
+    ends.clear();
+    for (; i < at.size() && std::get<0>(at[i]) == p; ++i) {
+      const auto& [q, e, out] = at[i];
+      const cl::IntPoint other = out ? edges[e].to : edges[e].from;
+      ends.push_back({{other.X - p.X, other.Y - p.Y}, e, out});
+    }
+    if (ends.size() % 2 != 0 || !link_at(p, ends, links)) return std::nullopt;
+  }
+
+  std::vector<std::vector<Vec2>> out;
+  std::vector<bool> done(edges.size(), false);
+  for (std::size_t e0 = 0; e0 < edges.size(); ++e0) {
+    if (done[e0]) continue;
+    std::vector<Vec2> ring;
+    std::size_t e = e0;
+    do {
+      done[e] = true;
+      const Link& link = links[e];
+      if (link.cut) {
+        ring.push_back(link.a);
+        ring.push_back(link.b);
+      } else {
+        ring.push_back(unscaled(edges[e].to));
+      }
+      e = link.next;
+    } while (e != e0 && !done[e]);
+    if (e != e0) return std::nullopt;  // cannot happen when every point is balanced
+    if (ring.size() >= 3) out.push_back(std::move(ring));
+  }
+  return out;
+}
+
+bool less_vec(Vec2 a, Vec2 b) {
+  return a.x != b.x ? a.x < b.x : a.y < b.y;
+}
+
+// The rings of a strictly simple union (non-zero filling), outer rings
+// counter-clockwise (positive), holes clockwise, without degenerate rings.
+std::vector<cl::Path> simple_rings(const cl::Paths& paths) {
+  cl::Clipper c;
+  c.StrictlySimple(true);
+  c.AddPaths(paths, cl::ptSubject, true);
+  cl::PolyTree tree;
+  c.Execute(cl::ctUnion, tree, cl::pftNonZero, cl::pftNonZero);
+  std::vector<cl::Path> rings;
+  for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
+    cl::Path ring = node->Contour;
+    if (ring.size() < 3 || cl::Area(ring) == 0) continue;
+    if (cl::Orientation(ring) == node->IsHole()) std::reverse(ring.begin(), ring.end());
+    rings.push_back(std::move(ring));
+  }
+  return rings;
+}
+
+int sign(Wide w) {
+  return w > 0 ? 1 : w < 0 ? -1 : 0;
+}
+
+// No two edges cross properly (meeting at a point or overlapping along a
+// line is left to separate()). A sweep along x.
+bool crossing_free(const std::vector<cl::Path>& rings) {
+  struct Edge {
+    cl::IntPoint a, b;  // a before b in (x, y) order
+  };
+  std::vector<Edge> edges;
+  for (const auto& ring : rings) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      cl::IntPoint a = ring[i], b = ring[(i + 1) % ring.size()];
+      if (less_point(b, a)) std::swap(a, b);
+      edges.push_back({a, b});
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& e, const Edge& f) { return less_point(e.a, f.a); });
+  std::vector<const Edge*> active;
+  for (const Edge& e : edges) {
+    std::erase_if(active, [&](const Edge* f) { return f->b.X < e.a.X; });
+    const cl::cInt lo = std::min(e.a.Y, e.b.Y), hi = std::max(e.a.Y, e.b.Y);
+    for (const Edge* f : active) {
+      if (std::max(f->a.Y, f->b.Y) < lo || std::min(f->a.Y, f->b.Y) > hi) continue;
+      const int d1 = sign(cross(e.a, e.b, f->a)), d2 = sign(cross(e.a, e.b, f->b));
+      const int d3 = sign(cross(f->a, f->b, e.a)), d4 = sign(cross(f->a, f->b, e.b));
+      if (d1 * d2 < 0 && d3 * d4 < 0) return false;
+    }
+    active.push_back(&e);
+  }
+  return true;
+}
+
+// The Polygon2 of Clipper paths (filled where the winding number is
+// non-zero). Clipper rounds the points where edges cross to the grid, which
+// can leave an edge crossing a point it passed near, or rings overlapping
+// along a sliver. Another union computes and rounds those crossings in turn,
+// so the union is repeated until the rings are clean (one more pass is
+// usually enough).
+Polygon2 finish(cl::Paths paths) {
+  cl::CleanPolygons(paths, kCleanDistance);
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    std::vector<cl::Path> rings = simple_rings(paths);
+    if (crossing_free(rings)) {
+      std::vector<cl::Path> split = rings;
+      put_vertices_into_edges(split, false);
+      if (auto separated = separate(split)) {
+        Polygon2 out{std::move(*separated)};
+        // Deterministic order: each ring starts at its lowest-leftmost point,
+        // and rings are sorted by that point (so an outer ring precedes its
+        // holes).
+        for (auto& ring : out.rings) {
+          std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end(), less_vec),
+                      ring.end());
+        }
+        std::sort(out.rings.begin(), out.rings.end(),
+                  [](const auto& a, const auto& b) { return less_vec(a.front(), b.front()); });
+        return out;
+      }
+    }
+#ifdef CLIP_DEBUG
+    std::fprintf(stderr, "pass %d failed: crossing_free %d\n", pass,
+                 int(crossing_free(simple_rings(paths))));
+    if (pass == 0)
+      for (auto& r : rings) {
+        std::fprintf(stderr, "ring %zu:", r.size());
+        for (auto& q : r) std::fprintf(stderr, " %lld,%lld", q.X, q.Y);
+        std::fprintf(stderr, "\n");
+      }
+#endif
+    put_vertices_into_edges(rings, true);
+    paths = std::move(rings);
+  }
+  fail(ErrorCode::Geometry,
+       "2D result: Clipper's rounding left crossing or overlapping edges after " +
+           std::to_string(kMaxPasses) + " passes");
+}
+
+template <class F>
+Polygon2 guarded(const char* what, F&& f) {
+  try {
+    return f();
+  } catch (const cl::clipperException& e) {
+    fail(ErrorCode::Geometry, std::string(what) + " failed in Clipper: " + e.what());
+  }
+}
+
+}  // namespace
+
+Polygon2 boolean2d(const std::vector<Polygon2>& operands, BoolOp op) {
+  std::vector<cl::Paths> regions;
+  regions.reserve(operands.size());
+  for (std::size_t i = 0; i < operands.size(); ++i) {
+    regions.push_back(to_paths(operands[i], "2D boolean: operand " + std::to_string(i + 1) + ", "));
+  }
+  return guarded("2D boolean", [&] {
+    for (auto& r : regions) r = region(r);
+    if (regions.empty()) return Polygon2{};
+    cl::Paths result;
+    switch (op) {
+      case BoolOp::Union:
+        result = unite(regions, 0);
+        break;
+      case BoolOp::Intersection:
+        result = regions[0];
+        for (std::size_t i = 1; i < regions.size() && !result.empty(); ++i) {
+          result = run(cl::ctIntersection, result, regions[i], cl::pftNonZero);
+        }
+        break;
+      case BoolOp::Difference:
+        result = regions.size() == 1
+                     ? regions[0]
+                     : run(cl::ctDifference, regions[0], unite(regions, 1), cl::pftNonZero);
+        break;
+    }
+    return finish(std::move(result));
+  });
+}
+
+Polygon2 offset2d(const Polygon2& p, const Offset& o) {
+  if (!std::isfinite(o.delta)) {
+    fail(ErrorCode::InvalidArgument, "offset: delta " + format_number(o.delta) + " is not finite");
+  }
+  cl::JoinType join = cl::jtRound;
+  double reach = 1;  // how far from the polygon a point of the result can be, in |delta|
+  switch (o.join) {
+    case Join::Round:
+      if (o.segments < 3 || o.segments > kMaxSegments) {
+        fail(ErrorCode::InvalidArgument, "offset: round joins need 3 to " +
+                                             std::to_string(kMaxSegments) + " segments, got " +
+                                             std::to_string(o.segments));
+      }
+      break;
+    case Join::Miter:
+      if (!(o.miter_limit >= 2) || !std::isfinite(o.miter_limit)) {
+        fail(ErrorCode::InvalidArgument,
+             "offset: miter_limit must be a number of at least 2 (Clipper's minimum), got " +
+                 format_number(o.miter_limit));
+      }
+      join = cl::jtMiter;
+      reach = o.miter_limit;
+      break;
+    case Join::Square:
+      join = cl::jtSquare;
+      reach = std::numbers::sqrt2;
+      break;
+  }
+  const cl::Paths rings = to_paths(p, "offset: ");
+  double extent = 0;
+  for (const auto& ring : p.rings) {
+    for (Vec2 v : ring) extent = std::max({extent, std::fabs(v.x), std::fabs(v.y)});
+  }
+  if (!(extent + std::fabs(o.delta) * reach < kMaxCoordinate)) {
+    fail(ErrorCode::InvalidArgument, "offset: delta " + format_number(o.delta) +
+                                         " would take the polygon outside the range of 2D "
+                                         "operations (|x|, |y| < 2^33 = 8589934592)");
+  }
+  return guarded("offset", [&] {
+    const cl::Paths area = region(rings);
+    if (area.empty() || o.delta == 0) return finish(area);
+    const double delta = o.delta * kClipScale;
+    // Clipper's round joins step by 2π/steps with steps = π / acos(1 - tol/|delta|);
+    // this tolerance makes steps = segments. 1 - cos(x) = 2 sin²(x/2), without
+    // cancellation. Clipper caps tol at |delta|/4, so fewer than 5 segments act
+    // as about 4.4.
+    double tolerance = 0.25;  // Clipper's default; unused by miter and square joins
+    if (o.join == Join::Round) {
+      const double half_step = std::sin(std::numbers::pi / (2 * o.segments));
+      tolerance = 2 * half_step * half_step * std::fabs(delta);
+    }
+    cl::ClipperOffset offset(o.join == Join::Miter ? o.miter_limit : 2, tolerance);
+    offset.AddPaths(area, join, cl::etClosedPolygon);
+    cl::Paths out;
+    offset.Execute(out, delta);
+    return finish(std::move(out));
+  });
+}
+
+}  // namespace versor

@@ -1,0 +1,40 @@
+// Convex hulls with CGAL's convex_hull_3 (exact predicates; the hull's
+// points are input points, so no constructions are needed).
+#include <versor/csg.h>
+#include <versor/error.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <cmath>
+
+#include "csg/surface_mesh.h"
+
+namespace versor {
+
+Mesh convex_hull(const std::vector<Vec3>& points) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<K::Point_3> pts;
+  pts.reserve(points.size());
+  for (const Vec3& p : points) {
+    if (!is_finite(p))
+      fail(ErrorCode::InvalidArgument, "hull point is not finite: " + to_string(p));
+    pts.emplace_back(p.x, p.y, p.z);
+  }
+  if (pts.size() < 4) fail(ErrorCode::Geometry, "hull needs at least 4 points not in one plane");
+  CGAL::Surface_mesh<K::Point_3> sm;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), sm);
+  Mesh m;
+  try {
+    m = cgal::from_surface_mesh(sm, [](double x) { return x; });
+  } catch (const Error&) {
+    fail(ErrorCode::Geometry, "hull of points in one plane has no volume");
+  }
+  if (m.triangles.size() < 4 || !(volume(m) > 0)) {
+    fail(ErrorCode::Geometry, "hull of points in one plane has no volume");
+  }
+  return m;
+}
+
+}  // namespace versor

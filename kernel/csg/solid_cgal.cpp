@@ -1,0 +1,160 @@
+// Exact solids on CGAL Surface_mesh with Epeck, and their corefinement
+// booleans. The only translation unit of csg/ with the corefinement headers.
+#include <versor/csg.h>
+#include <versor/error.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "csg/surface_mesh.h"
+
+namespace versor {
+namespace {
+
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+using ExactMesh = CGAL::Surface_mesh<EK::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+Box box_of(const ExactMesh& m) {
+  Box b;
+  for (const auto v : m.vertices()) {
+    const EK::Point_3& p = m.point(v);
+    const Vec3 d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    if (b.empty) {
+      b = {d, d, false};
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) {
+      b.min[i] = std::min(b.min[i], d[i]);
+      b.max[i] = std::max(b.max[i], d[i]);
+    }
+  }
+  return b;
+}
+
+// Replaces each point's lazy construction history by its exact value, so
+// chained operations do not grow the lazy DAG without bound.
+void make_exact(ExactMesh& m) {
+  for (const auto v : m.vertices()) CGAL::exact(m.point(v));
+}
+
+// Appends `src` to `dst` as a separate component.
+void append(ExactMesh& dst, const ExactMesh& src) {
+  std::vector<ExactMesh::Vertex_index> map(src.number_of_vertices() +
+                                           src.number_of_removed_vertices());
+  for (const auto v : src.vertices()) map[v] = dst.add_vertex(src.point(v));
+  for (const auto f : src.faces()) {
+    std::array<ExactMesh::Vertex_index, 3> t;
+    int i = 0;
+    for (const auto v : CGAL::vertices_around_face(src.halfedge(f), src)) t[i++] = map[v];
+    dst.add_face(t[0], t[1], t[2]);
+  }
+}
+
+}  // namespace
+
+struct Solid::Impl {
+  ExactMesh mesh;
+  Box box;
+};
+
+namespace {
+
+Solid make(ExactMesh mesh) {
+  auto impl = std::make_shared<Solid::Impl>();
+  impl->box = box_of(mesh);
+  impl->mesh = std::move(mesh);
+  return Solid(std::move(impl));
+}
+
+}  // namespace
+
+Solid::Solid() : impl_(std::make_shared<const Impl>()) {}
+
+Solid Solid::from_mesh(const Mesh& m) {
+  const ManifoldReport r = check_manifold(m);
+  if (!r.ok()) fail(ErrorCode::Geometry, "an operand is not a closed solid: " + r.describe());
+  if (m.triangles.empty()) return {};
+  if (!(volume(m) > 0)) fail(ErrorCode::Geometry, "an operand is inside out or flat");
+  ExactMesh e;
+  if (!cgal::to_surface_mesh(m, e)) fail(ErrorCode::Geometry, "an operand is not a 2-manifold");
+  return make(std::move(e));
+}
+
+bool Solid::empty() const {
+  return impl_->mesh.number_of_faces() == 0;
+}
+std::size_t Solid::triangles() const {
+  return impl_->mesh.number_of_faces();
+}
+Box Solid::bounds() const {
+  return impl_->box;
+}
+
+Mesh Solid::to_mesh() const {
+  return cgal::from_surface_mesh(impl_->mesh, [](const EK::FT& x) { return CGAL::to_double(x); });
+}
+
+Solid Solid::transformed(const Mat4& m) const {
+  if (empty()) return *this;
+  const EK::Aff_transformation_3 a(m.m[0][0], m.m[0][1], m.m[0][2], m.m[0][3], m.m[1][0], m.m[1][1],
+                                   m.m[1][2], m.m[1][3], m.m[2][0], m.m[2][1], m.m[2][2],
+                                   m.m[2][3]);
+  ExactMesh e = impl_->mesh;
+  for (const auto v : e.vertices()) e.point(v) = a.transform(e.point(v));
+  if (m.determinant3() < 0) PMP::reverse_face_orientations(e);
+  make_exact(e);
+  return make(std::move(e));
+}
+
+Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
+  ExactMesh e;
+  for (const Solid& s : parts) append(e, s.impl_->mesh);
+  return make(std::move(e));
+}
+
+Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
+  if (a.empty() || b.empty()) {
+    switch (op) {
+      case BoolOp::Union:
+        return a.empty() ? b : a;
+      case BoolOp::Difference:
+        return a;
+      case BoolOp::Intersection:
+        return {};
+    }
+  }
+  // Corefinement refines its inputs in place: work on copies, Solids are values.
+  ExactMesh x = a.impl().mesh, y = b.impl().mesh, out;
+  bool ok = false;
+  const char* name = "union";
+  switch (op) {
+    case BoolOp::Union:
+      ok = PMP::corefine_and_compute_union(x, y, out);
+      break;
+    case BoolOp::Difference:
+      name = "difference";
+      ok = PMP::corefine_and_compute_difference(x, y, out);
+      break;
+    case BoolOp::Intersection:
+      name = "intersection";
+      ok = PMP::corefine_and_compute_intersection(x, y, out);
+      break;
+  }
+  if (!ok) {
+    fail(ErrorCode::Geometry, std::string("the ") + name +
+                                  " has no valid result: it would not be a closed 2-manifold "
+                                  "(operands that touch only along an edge or at a point, or "
+                                  "an operand that intersects itself)");
+  }
+  make_exact(out);
+  return make(std::move(out));
+}
+
+}  // namespace versor

@@ -1,0 +1,64 @@
+// Exact solids and the boolean operations on them (CGAL corefinement with
+// exact constructions behind a pimpl: no CGAL type appears here).
+//
+// A Solid is a closed, outward-oriented triangle mesh whose coordinates are
+// exact numbers. Booleans on Solids are exact, so chains of them stay valid;
+// rounding happens once, in to_mesh(). Solids are immutable values that share
+// their data.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <versor/matrix.h>
+#include <versor/mesh.h>
+
+namespace versor {
+
+enum class BoolOp { Union, Difference, Intersection };
+
+class Solid {
+ public:
+  Solid();  // empty
+  // The mesh must be a closed, outward 2-manifold (Error(Geometry) otherwise).
+  static Solid from_mesh(const Mesh& m);
+
+  bool empty() const;
+  std::size_t triangles() const;
+  Box bounds() const;  // of the coordinates rounded to double
+  // Coordinates rounded to the nearest double.
+  Mesh to_mesh() const;
+  // Exact image under an affine map (its entries are taken as exact).
+  Solid transformed(const Mat4& m) const;
+
+  // Several solids with pairwise disjoint bounding boxes, as one: their
+  // union, made without any corefinement.
+  static Solid disjoint_union(const std::vector<Solid>& parts);
+
+  struct Impl;
+  explicit Solid(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+// One exact boolean operation. Throws Error(Geometry) when CGAL cannot
+// produce a closed 2-manifold result (e.g. an operand intersects itself).
+Solid boolean(const Solid& a, const Solid& b, BoolOp op);
+
+// N-ary operations, never evaluated left to right: operands whose bounding
+// boxes touch no other are joined without corefinement; the rest are
+// combined in a balanced tree ordered along a space-filling curve, so that
+// near operands meet first. difference(first, rest) subtracts the union of
+// the rest.
+Solid unite_all(std::vector<Solid> operands);
+Solid intersect_all(std::vector<Solid> operands);
+Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends);
+
+// Convex hull of points (CGAL convex_hull_3); Error(Geometry) when the points
+// are all coplanar (no volume).
+Mesh convex_hull(const std::vector<Vec3>& points);
+
+}  // namespace versor

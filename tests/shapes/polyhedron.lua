@@ -1,0 +1,7 @@
+-- A square pyramid from points and faces (1-based, counter-clockwise from outside).
+local p = polyhedron{
+  points = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {5, 5, 8}},
+  faces = {{1, 4, 3, 2}, {1, 2, 5}, {2, 3, 5}, {3, 4, 5}, {4, 1, 5}},
+}
+assert(math.abs(p:volume() - 100 * 8 / 3) < 1e-12)
+return p
