@@ -56,6 +56,14 @@ TEST(Mesh, ManifoldCheckFindsOpenAndFlippedMeshes) {
   EXPECT_EQ(check_manifold(bad).bad_indices, 1u);
 }
 
+// GCC 12 at -O2 folds (double)(float)x back to x; the helper must not.
+TEST(Mesh, RoundToFloatReallyRounds) {
+  volatile double tiny = 1e-12;  // not a constant the compiler can fold
+  EXPECT_EQ(round_to_float(0.5 + tiny), 0.5);
+  EXPECT_EQ(round_to_float(Vec3{0.1, 1.0 / 3, 2}),
+            (Vec3{0.100000001490116119384765625, 0.3333333432674407958984375, 2}));
+}
+
 TEST(Mesh, MirrorKeepsOutwardOrientation) {
   const Mesh m = transformed(cube_mesh({1, 2, 3}, false), Mat4::scaling({-1, 1, 1}));
   EXPECT_DOUBLE_EQ(volume(m), 6);

@@ -79,28 +79,31 @@ cl::Paths to_paths(const Polygon2& p, const std::string& where) {
   return paths;
 }
 
-cl::Paths run(cl::ClipType type, const cl::Paths& subject, const cl::Paths& clip,
-              cl::PolyFillType fill) {
+// Regions travel between steps as Clipper's output rings and are always
+// read even-odd: their rings neither cross nor overlap, so even-odd needs no
+// orientation, and Clipper 6.4.2 can give a ring the wrong orientation for
+// degenerate input (collinear overlapping edges), which non-zero filling
+// would turn into a wrong region once regions are combined.
+cl::Paths run(cl::ClipType type, const cl::Paths& subject, const cl::Paths& clip) {
   cl::Clipper c;
   c.AddPaths(subject, cl::ptSubject, true);
   c.AddPaths(clip, cl::ptClip, true);
   cl::Paths out;
-  c.Execute(type, out, fill, fill);
+  c.Execute(type, out, cl::pftEvenOdd, cl::pftEvenOdd);
   return out;
 }
 
-// The region of rings under even-odd nesting, as Clipper's normalized paths
-// (outer rings positive, holes negative), ready for non-zero filling.
+// The region of an operand's rings (even-odd nesting).
 cl::Paths region(const cl::Paths& rings) {
-  return run(cl::ctUnion, rings, {}, cl::pftEvenOdd);
+  return run(cl::ctUnion, rings, {});
 }
 
-cl::Paths unite(const std::vector<cl::Paths>& regions, std::size_t first) {
-  cl::Paths all;
-  for (std::size_t i = first; i < regions.size(); ++i) {
-    all.insert(all.end(), regions[i].begin(), regions[i].end());
-  }
-  return run(cl::ctUnion, all, {}, cl::pftNonZero);
+// Union of regions[first, last), two at a time in a balanced tree.
+cl::Paths unite(const std::vector<cl::Paths>& regions, std::size_t first, std::size_t last) {
+  if (last - first == 0) return {};
+  if (last - first == 1) return regions[first];
+  const std::size_t mid = first + (last - first) / 2;
+  return run(cl::ctUnion, unite(regions, first, mid), unite(regions, mid, last));
 }
 
 // ---- touching rings ------------------------------------------------------------
@@ -114,34 +117,33 @@ Wide cross(cl::IntPoint o, cl::IntPoint a, cl::IntPoint b) {
          static_cast<Wide>(a.Y - o.Y) * static_cast<Wide>(b.X - o.X);
 }
 
-// Does the segment a-b pass through the unit square centred on v (its "hot
-// pixel", closed)? Exact, in doubled coordinates.
-bool through_pixel(cl::IntPoint a, cl::IntPoint b, cl::IntPoint v) {
-  const cl::IntPoint A(2 * a.X, 2 * a.Y), B(2 * b.X, 2 * b.Y);
+// Does the segment a-b pass through the square of half-width r centred on v
+// (closed)? Exact.
+bool passes_near(cl::IntPoint a, cl::IntPoint b, cl::IntPoint v, cl::cInt r) {
   int below = 0, above = 0;
-  for (const cl::IntPoint c :
-       {cl::IntPoint(2 * v.X - 1, 2 * v.Y - 1), cl::IntPoint(2 * v.X + 1, 2 * v.Y - 1),
-        cl::IntPoint(2 * v.X - 1, 2 * v.Y + 1), cl::IntPoint(2 * v.X + 1, 2 * v.Y + 1)}) {
-    const Wide side = cross(A, B, c);
+  for (const cl::IntPoint c : {cl::IntPoint(v.X - r, v.Y - r), cl::IntPoint(v.X + r, v.Y - r),
+                               cl::IntPoint(v.X - r, v.Y + r), cl::IntPoint(v.X + r, v.Y + r)}) {
+    const Wide side = cross(a, b, c);
     below += side < 0 ? 1 : 0;
     above += side > 0 ? 1 : 0;
   }
   return below < 4 && above < 4;
 }
 
-// Puts vertices into the edges that pass them: with `snap`, every vertex
-// whose hot pixel an edge passes through (snap rounding: the edge is
-// rerouted through the vertex, moving it less than a grid unit, which
-// removes the crossings that rounded intersection points leave next to a
-// vertex); without, the vertices lying exactly inside an edge, so that each
-// place where rings meet becomes a repeated point. Returns whether any
+// Puts vertices into the edges that pass them. With reach 0, the vertices
+// lying exactly inside an edge, so that each place where rings meet becomes a
+// repeated point. With reach r > 0, every vertex whose square of half-width r
+// grid units an edge passes through (snap rounding): the edge is rerouted
+// through the vertex, moving it by at most ~1.5r units. Clipper decides the
+// order of edges on rounded scanline positions, so it can miss a crossing
+// that lies within a unit of a vertex, and no later union finds it; the
+// reroute turns such a crossing into a shared point. Returns whether any
 // vertex was put in.
-bool put_vertices_into_edges(std::vector<cl::Path>& rings, bool snap) {
+bool put_vertices_into_edges(std::vector<cl::Path>& rings, cl::cInt reach) {
   std::vector<cl::IntPoint> points;
   for (const auto& ring : rings) points.insert(points.end(), ring.begin(), ring.end());
   std::sort(points.begin(), points.end(), less_point);
   points.erase(std::unique(points.begin(), points.end()), points.end());
-  const cl::cInt margin = snap ? 1 : 0;  // a pixel reaches half a unit beyond its centre
 
   bool changed = false;
   for (auto& ring : rings) {
@@ -150,14 +152,14 @@ bool put_vertices_into_edges(std::vector<cl::Path>& rings, bool snap) {
     std::vector<std::tuple<std::size_t, Wide, cl::IntPoint>> inserts;
     for (std::size_t i = 0; i < n; ++i) {
       const cl::IntPoint a = ring[i], b = ring[(i + 1) % n];
-      const cl::cInt ylo = std::min(a.Y, b.Y) - margin, yhi = std::max(a.Y, b.Y) + margin;
-      const cl::cInt xhi = std::max(a.X, b.X) + margin;
+      const cl::cInt ylo = std::min(a.Y, b.Y) - reach, yhi = std::max(a.Y, b.Y) + reach;
+      const cl::cInt xhi = std::max(a.X, b.X) + reach;
       auto it = std::lower_bound(points.begin(), points.end(),
-                                 cl::IntPoint(std::min(a.X, b.X) - margin, ylo), less_point);
+                                 cl::IntPoint(std::min(a.X, b.X) - reach, ylo), less_point);
       for (; it != points.end() && it->X <= xhi; ++it) {
         const cl::IntPoint v = *it;
         if (v.Y < ylo || v.Y > yhi || v == a || v == b) continue;
-        if (snap ? !through_pixel(a, b, v) : cross(a, b, v) != 0) continue;
+        if (reach > 0 ? !passes_near(a, b, v, reach) : cross(a, b, v) != 0) continue;
         const Wide along = static_cast<Wide>(v.X - a.X) * static_cast<Wide>(b.X - a.X) +
                            static_cast<Wide>(v.Y - a.Y) * static_cast<Wide>(b.Y - a.Y);
         inserts.emplace_back(i, along, v);
@@ -389,14 +391,14 @@ bool less_vec(Vec2 a, Vec2 b) {
   return a.x != b.x ? a.x < b.x : a.y < b.y;
 }
 
-// The rings of a strictly simple union (non-zero filling), outer rings
+// The rings of a strictly simple union (even-odd filling), outer rings
 // counter-clockwise (positive), holes clockwise, without degenerate rings.
 std::vector<cl::Path> simple_rings(const cl::Paths& paths) {
   cl::Clipper c;
   c.StrictlySimple(true);
   c.AddPaths(paths, cl::ptSubject, true);
   cl::PolyTree tree;
-  c.Execute(cl::ctUnion, tree, cl::pftNonZero, cl::pftNonZero);
+  c.Execute(cl::ctUnion, tree, cl::pftEvenOdd, cl::pftEvenOdd);
   std::vector<cl::Path> rings;
   for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
     cl::Path ring = node->Contour;
@@ -442,9 +444,8 @@ bool crossing_free(const std::vector<cl::Path>& rings) {
   return true;
 }
 
-// The Polygon2 of Clipper paths (filled where the winding number is
-// non-zero). Clipper rounds the points where edges cross to the grid, which
-// can leave an edge crossing a point it passed near, or rings overlapping
+// The Polygon2 of a region's Clipper paths (read even-odd). Clipper rounds the points where edges
+// cross to the grid, which can leave an edge crossing a point it passed near, or rings overlapping
 // along a sliver. Another union computes and rounds those crossings in turn,
 // so the union is repeated until the rings are clean (one more pass is
 // usually enough).
@@ -454,7 +455,7 @@ Polygon2 finish(cl::Paths paths) {
     std::vector<cl::Path> rings = simple_rings(paths);
     if (crossing_free(rings)) {
       std::vector<cl::Path> split = rings;
-      put_vertices_into_edges(split, false);
+      put_vertices_into_edges(split, 0);
       if (auto separated = separate(split)) {
         Polygon2 out{std::move(*separated)};
         // Deterministic order: each ring starts at its lowest-leftmost point,
@@ -479,7 +480,7 @@ Polygon2 finish(cl::Paths paths) {
         std::fprintf(stderr, "\n");
       }
 #endif
-    put_vertices_into_edges(rings, true);
+    put_vertices_into_edges(rings, cl::cInt{1} << (pass / 2));  // 1, 1, 2, 2, 4, ...
     paths = std::move(rings);
   }
   fail(ErrorCode::Geometry,
@@ -510,18 +511,16 @@ Polygon2 boolean2d(const std::vector<Polygon2>& operands, BoolOp op) {
     cl::Paths result;
     switch (op) {
       case BoolOp::Union:
-        result = unite(regions, 0);
+        result = unite(regions, 0, regions.size());
         break;
       case BoolOp::Intersection:
         result = regions[0];
         for (std::size_t i = 1; i < regions.size() && !result.empty(); ++i) {
-          result = run(cl::ctIntersection, result, regions[i], cl::pftNonZero);
+          result = run(cl::ctIntersection, result, regions[i]);
         }
         break;
       case BoolOp::Difference:
-        result = regions.size() == 1
-                     ? regions[0]
-                     : run(cl::ctDifference, regions[0], unite(regions, 1), cl::pftNonZero);
+        result = run(cl::ctDifference, regions[0], unite(regions, 1, regions.size()));
         break;
     }
     return finish(std::move(result));

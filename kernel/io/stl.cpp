@@ -23,7 +23,7 @@ void put_vec(char*& p, Vec3 v) {
   put_f32(p, static_cast<float>(v.z));
 }
 Vec3 to_float(Vec3 v) {
-  return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+  return round_to_float(v);
 }
 
 // The normal a reader would compute from the stored (float) corners.

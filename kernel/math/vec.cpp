@@ -4,6 +4,11 @@
 
 namespace versor {
 
+double round_to_float(double v) {
+  volatile float f = static_cast<float>(v);  // the store forces the rounding
+  return f;
+}
+
 std::string format_number(double v) {
   if (v == 0) v = 0;  // -0 prints as 0
   char buf[32];

@@ -14,7 +14,7 @@ namespace {
 
 Vec3 rounded(Vec3 v, Precision p) {
   if (p == Precision::Double) return v;
-  return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+  return round_to_float(v);
 }
 
 std::string precision_name(Precision p) {

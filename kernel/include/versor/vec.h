@@ -50,6 +50,14 @@ inline bool is_finite(Vec3 a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 
+// The nearest float to v, as a double. Use this rather than a plain
+// static_cast: GCC 12 (C++, -fexcess-precision=fast) folds
+// (double)(float)v back to v at -O2, which silently skips the rounding.
+double round_to_float(double v);
+inline Vec3 round_to_float(Vec3 v) {
+  return {round_to_float(v.x), round_to_float(v.y), round_to_float(v.z)};
+}
+
 // Fixed, locale-free text: "(1, -0.57735, 2.5)", six significant digits,
 // -0 shown as 0. The same numbers always print the same way.
 std::string to_string(Vec3 v);
