@@ -209,6 +209,27 @@ TEST(Transform, BadValuesAreErrors) {
             "matrix is not affine (last row must be 0, 0, 0, 1)");
 }
 
+// The paper's problem through the record itself: for 10,000 random pairs and
+// points, a shape turned (θ1, R1) then (θ2, R2) about its center keeps one
+// angle and axis, and its record moves each point where the two rotations
+// applied in sequence (Rodrigues, about the world center) move it.
+TEST(Transform, MergedRecordMovesPointsLikeTheTwoRotations) {
+  test::Random rnd(28);
+  double worst = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const Vec3 t = rnd.point(), c = rnd.point(), r1 = rnd.unit(), r2 = rnd.unit(), p = rnd.point();
+    const double a1 = rnd.angle(), a2 = rnd.angle();
+    const Transform start = Transform(t, {1, 1, 1}, {}, c);
+    const Transform merged =
+        start.rotated(Quat::from_axis_angle(r1, a1)).rotated(Quat::from_axis_angle(r2, a2));
+    const Vec3 w = t + c;  // the center in the world
+    const Vec3 expected =
+        w + test::rodrigues_point(r2, a2, test::rodrigues_point(r1, a1, start.apply(p) - w));
+    worst = std::max(worst, norm(merged.apply(p) - expected) / std::max(1.0, norm(expected)));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 // 10^6 successive random merges: the quaternion stays unit and the record
 // follows the accumulated matrix product.
 TEST(Transform, MillionMergesStayUnitAndFollowTheMatrixProduct) {
