@@ -1,9 +1,11 @@
 // 2D booleans and offsets (Clipper behind versor/clip.h), against closed
 // forms: inclusion–exclusion on squares, areas of regular polygons, and an
-// independent exact sweep for a union of many rectangles. All inputs are
-// dyadic (multiples of a power of two), so scaling by 2^20 is exact and
-// results of booleans are exact too, except where rings meet at a point: the
-// separating chord there removes less than 2^-47 of area per cut.
+// independent exact sweep for a union of many rectangles. Inputs are dyadic
+// (multiples of a power of two), so scaling by 2^20 is exact, and booleans
+// whose edges cross only at grid points (axis-parallel rectangles) are exact
+// too, except where rings meet at a point: the separating chord there
+// removes less than 2^-47 of area per cut. Elsewhere crossing points are
+// rounded to the 2^-20 grid, which bounds the tolerances used.
 #include <versor/clip.h>
 #include <versor/error.h>
 #include <versor/geometry.h>
@@ -179,6 +181,65 @@ TEST(Clip2d, DifferenceLeavingNothingIsEmpty) {
                   .rings.empty());
 }
 
+TEST(Clip2d, DegenerateInputGivesConsistentRegions) {
+  // Self-intersecting rings with collinear overlapping edges (found by a
+  // random search). Clipper 6.4.2 orients one output ring of A's even-odd
+  // region wrongly; read non-zero, that ring cancelled part of B and the
+  // union lost 0.77 of area. Regions are read even-odd between steps, so
+  // inclusion–exclusion holds (up to the rounding of crossing points).
+  const Polygon2 a{{{{8, 8}, {4, 9}, {7, 6}, {8, 6}, {2, 6}, {6, 0}, {10, 0}},
+                    {{9, 7}, {9, 8}, {6, 8}, {3, 9}},
+                    {{10, 10}, {0, 8}, {10, 8}, {4, 2}, {5, 2}, {6, 8}, {9, 1}}}};
+  const Polygon2 b{{{{8, 9}, {5, 9}, {2, 9}, {4, 4}, {8, 5}, {3, 7}, {2, 7}},
+                    {{10, 0}, {10, 10}, {1, 8}, {7, 0}, {5, 6}, {6, 10}}}};
+  const double ra = area(boolean2d({a}, BoolOp::Union)), rb = area(boolean2d({b}, BoolOp::Union));
+  const double both = area(boolean2d({a, b}, BoolOp::Intersection));
+  EXPECT_NEAR(area(boolean2d({a, b}, BoolOp::Union)), ra + rb - both, 1e-5);
+  EXPECT_NEAR(area(boolean2d({a, b}, BoolOp::Difference)), ra - both, 1e-5);
+  EXPECT_NEAR(area(boolean2d({b, a}, BoolOp::Difference)), rb - both, 1e-5);
+  for (BoolOp op : {BoolOp::Union, BoolOp::Intersection, BoolOp::Difference}) {
+    expect_valid(boolean2d({a, b}, op));
+  }
+}
+
+TEST(Clip2d, RandomSelfIntersectingPolygonsGiveValidResults) {
+  // Rings of 3 to 7 points on the 1/2 grid in [0, 4]²: crossings, repeated
+  // points, collinear overlaps and touching everywhere. Every result must be
+  // accepted by triangulate(), be normalized, and satisfy inclusion–exclusion
+  // (to the rounding of crossing points to the 2^-20 grid); so must offsets.
+  test::Random random(2001);
+  auto polygon = [&] {
+    Polygon2 p;
+    for (int r = random.integer(1, 3); r > 0; --r) {
+      auto& ring = p.rings.emplace_back();
+      for (int k = random.integer(3, 7); k > 0; --k) {
+        ring.push_back({random.integer(0, 8) / 2.0, random.integer(0, 8) / 2.0});
+      }
+    }
+    return p;
+  };
+  for (int i = 0; i < 200; ++i) {
+    const Polygon2 a = polygon(), b = polygon();
+    const Polygon2 u = boolean2d({a, b}, BoolOp::Union);
+    const Polygon2 n = boolean2d({a, b}, BoolOp::Intersection);
+    const Polygon2 d = boolean2d({a, b}, BoolOp::Difference);
+    const double ra = area(boolean2d({a}, BoolOp::Union));
+    const double rb = area(boolean2d({b}, BoolOp::Union));
+    EXPECT_NEAR(area(u), ra + rb - area(n), 1e-5) << "case " << i;
+    EXPECT_NEAR(area(d), ra - area(n), 1e-5) << "case " << i;
+    for (const Polygon2* p : {&u, &n, &d}) {
+      if (p->rings.empty()) continue;
+      expect_valid(*p);
+      const Polygon2 grown = offset2d(*p, {.delta = 0.25, .join = Join::Round, .segments = 16});
+      const Polygon2 shrunk = offset2d(*p, {.delta = -0.25, .join = Join::Miter});
+      expect_valid(grown);
+      EXPECT_GT(area(grown), area(*p));
+      if (!shrunk.rings.empty()) expect_valid(shrunk);
+      EXPECT_LT(area(shrunk), area(*p));
+    }
+  }
+}
+
 TEST(Clip2d, OffsetWithMiterJoinsIsExact) {
   const Polygon2 grown = offset2d(square(0, 0, 10), {.delta = 1, .join = Join::Miter});
   EXPECT_EQ(grown.rings, square(-1, -1, 12).rings);
@@ -288,6 +349,8 @@ TEST(Clip2d, UnionOfManyRectanglesMatchesAnExactSweep) {
       if (covered[i * (ys.size() - 1) + j]) reference += (xs[i + 1] - xs[i]) * (ys[j + 1] - ys[j]);
     }
   }
+  // Exact but for the chords cutting corners where rectangles touch only at a
+  // point (< 2^-47 each).
   const Polygon2 u = boolean2d(rects, BoolOp::Union);
   EXPECT_NEAR(area(u), reference, 1e-9);
   EXPECT_GT(holes(u), 0);  // the sample is sparse enough to leave holes

@@ -13,12 +13,8 @@
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
-#ifdef CLIP_DEBUG
-#include <cstdio>
-#endif
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -357,7 +353,8 @@ std::optional<std::vector<std::vector<Vec2>>> separate(const std::vector<cl::Pat
     const cl::IntPoint p = std::get<0>(at[i]);
     ends.clear();
     for (; i < at.size() && std::get<0>(at[i]) == p; ++i) {
-      const auto& [q, e, out] = at[i];
+      const std::size_t e = std::get<1>(at[i]);
+      const bool out = std::get<2>(at[i]);
       const cl::IntPoint other = out ? edges[e].to : edges[e].from;
       ends.push_back({{other.X - p.X, other.Y - p.Y}, e, out});
     }
@@ -444,11 +441,15 @@ bool crossing_free(const std::vector<cl::Path>& rings) {
   return true;
 }
 
-// The Polygon2 of a region's Clipper paths (read even-odd). Clipper rounds the points where edges
-// cross to the grid, which can leave an edge crossing a point it passed near, or rings overlapping
-// along a sliver. Another union computes and rounds those crossings in turn,
-// so the union is repeated until the rings are clean (one more pass is
-// usually enough).
+// The Polygon2 of a region's Clipper paths (read even-odd).
+//
+// Clipper rounds the points where edges cross to the grid, which can leave
+// an edge crossing another next to a vertex, or rings meeting in ways
+// separate() cannot resolve. Then the rings are snapped (vertices put into
+// the edges passing within `reach` of them, reach growing from 1 grid unit)
+// and united again, until they are clean; in the stress runs (thousands of
+// random self-intersecting polygons on coarse grids) one extra pass always
+// sufficed.
 Polygon2 finish(cl::Paths paths) {
   cl::CleanPolygons(paths, kCleanDistance);
   for (int pass = 0; pass < kMaxPasses; ++pass) {
@@ -470,16 +471,6 @@ Polygon2 finish(cl::Paths paths) {
         return out;
       }
     }
-#ifdef CLIP_DEBUG
-    std::fprintf(stderr, "pass %d failed: crossing_free %d\n", pass,
-                 int(crossing_free(simple_rings(paths))));
-    if (pass == 0)
-      for (auto& r : rings) {
-        std::fprintf(stderr, "ring %zu:", r.size());
-        for (auto& q : r) std::fprintf(stderr, " %lld,%lld", q.X, q.Y);
-        std::fprintf(stderr, "\n");
-      }
-#endif
     put_vertices_into_edges(rings, cl::cInt{1} << (pass / 2));  // 1, 1, 2, 2, 4, ...
     paths = std::move(rings);
   }
@@ -532,7 +523,7 @@ Polygon2 offset2d(const Polygon2& p, const Offset& o) {
     fail(ErrorCode::InvalidArgument, "offset: delta " + format_number(o.delta) + " is not finite");
   }
   cl::JoinType join = cl::jtRound;
-  double reach = 1;  // how far from the polygon a point of the result can be, in |delta|
+  double spread = 1;  // how far from the polygon a point of the result can be, in |delta|
   switch (o.join) {
     case Join::Round:
       if (o.segments < 3 || o.segments > kMaxSegments) {
@@ -548,11 +539,11 @@ Polygon2 offset2d(const Polygon2& p, const Offset& o) {
                  format_number(o.miter_limit));
       }
       join = cl::jtMiter;
-      reach = o.miter_limit;
+      spread = o.miter_limit;
       break;
     case Join::Square:
       join = cl::jtSquare;
-      reach = std::numbers::sqrt2;
+      spread = std::numbers::sqrt2;
       break;
   }
   const cl::Paths rings = to_paths(p, "offset: ");
@@ -560,7 +551,7 @@ Polygon2 offset2d(const Polygon2& p, const Offset& o) {
   for (const auto& ring : p.rings) {
     for (Vec2 v : ring) extent = std::max({extent, std::fabs(v.x), std::fabs(v.y)});
   }
-  if (!(extent + std::fabs(o.delta) * reach < kMaxCoordinate)) {
+  if (!(extent + std::fabs(o.delta) * spread < kMaxCoordinate)) {
     fail(ErrorCode::InvalidArgument, "offset: delta " + format_number(o.delta) +
                                          " would take the polygon outside the range of 2D "
                                          "operations (|x|, |y| < 2^33 = 8589934592)");
@@ -568,6 +559,9 @@ Polygon2 offset2d(const Polygon2& p, const Offset& o) {
   return guarded("offset", [&] {
     const cl::Paths area = region(rings);
     if (area.empty() || o.delta == 0) return finish(area);
+    // ClipperOffset needs outer rings positive and holes negative; take the
+    // orientation from the nesting (see run()).
+    const std::vector<cl::Path> oriented = simple_rings(area);
     const double delta = o.delta * kClipScale;
     // Clipper's round joins step by 2π/steps with steps = π / acos(1 - tol/|delta|);
     // this tolerance makes steps = segments. 1 - cos(x) = 2 sin²(x/2), without
@@ -579,7 +573,7 @@ Polygon2 offset2d(const Polygon2& p, const Offset& o) {
       tolerance = 2 * half_step * half_step * std::fabs(delta);
     }
     cl::ClipperOffset offset(o.join == Join::Miter ? o.miter_limit : 2, tolerance);
-    offset.AddPaths(area, join, cl::etClosedPolygon);
+    offset.AddPaths(oriented, join, cl::etClosedPolygon);
     cl::Paths out;
     offset.Execute(out, delta);
     return finish(std::move(out));

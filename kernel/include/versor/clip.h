@@ -2,14 +2,21 @@
 // libpolyclipping, behind this interface: no Clipper type appears here).
 //
 // Coordinates are scaled by a power of two (kClipScale) to Clipper's
-// integers and back, so the results are exact multiples of 1/kClipScale and
-// round trips of integer or dyadic input are exact. The one exception: where
-// rings of a result would meet at a point (two squares sharing a corner, a
-// hole touching its outer ring), every sector there but the widest is cut
-// off by a chord 1/8 of a grid unit (2^-23) from the point (more beyond 2^17,
-// where doubles get coarser), which changes the area by less than 2^-47 per
-// cut and makes the result acceptable to triangulate(). Coordinates must satisfy |x|, |y| < 2^33
-// (8589934592), so the scaled integers stay exact in a double (Clipper itself takes ~2^62).
+// integers and back, so results are multiples of 1/kClipScale (points where
+// edges cross are rounded to that grid) and round trips of integer or dyadic
+// input are exact. Coordinates must satisfy |x|, |y| < 2^33 (8589934592), so
+// the scaled integers stay exact in a double (Clipper itself takes ~2^62).
+//
+// Two exceptions keep results acceptable to triangulate():
+// - Where rings of a result would meet at a point (two squares sharing a
+//   corner, a hole touching its outer ring), every filled sector there but
+//   the widest is cut off by a chord 1/8 of a grid unit (2^-23) from the
+//   point (more beyond 2^17, where doubles get coarser): less than 2^-47 of
+//   area per cut. A hole touching its outer ring thus opens into a bay.
+// - Where Clipper's rounding leaves edges crossing next to a vertex
+//   (degenerate input: many collinear or nearly touching edges), the edges
+//   near the vertex are snapped through it, moving them by a few grid units
+//   at most.
 #pragma once
 
 #include <vector>
