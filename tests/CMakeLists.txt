@@ -75,7 +75,7 @@ if(VERSOR_LIBFUZZER)
   target_compile_features(versor_kernel_fuzz PUBLIC cxx_std_20)
   target_compile_options(versor_kernel_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                                     -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL)
+  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING)
   # libFuzzer runs the files it is given once (a folder would start fuzzing).
   set(fuzz_inputs)
   foreach(dir IN LISTS VERSOR_FUZZ_DATA)

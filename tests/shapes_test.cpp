@@ -238,6 +238,20 @@ TEST(Polygon, NormalisesNestedRingsAndRejectsTouching) {
             "polygon ring 1 is flat (all its points on one line)");
 }
 
+// A boolean can leave an empty region; extruding it gives an empty solid,
+// not a crash (exporting that is refused as "nothing to write").
+TEST(Polygon, EmptyRegionsExtrudeToNothing) {
+  EXPECT_TRUE(triangulate(Polygon2{}).empty());
+  EXPECT_TRUE(normalized(Polygon2{}).rings.empty());
+  EXPECT_TRUE(linear_extrude(Polygon2{}, {.height = 1}).triangles.empty());
+  EXPECT_TRUE(rotate_extrude(Polygon2{}, {}).triangles.empty());
+  const Shape nothing =
+      Shape::boolean(BoolOp::Difference, {Shape::square({1, 1}), Shape::square({2, 2})});
+  EXPECT_TRUE(to_mesh(nothing.linear_extrude({.height = 1})).triangles.empty());
+  EXPECT_THROW(check_printable(to_mesh(nothing.linear_extrude({.height = 1})), Precision::Float),
+               Error);
+}
+
 TEST(Polyhedron, CubeFromQuadsAndFirstBadFace) {
   const std::vector<Vec3> pts{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                               {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};

@@ -138,6 +138,7 @@ void build(const Polygon2& p, Built& b) {
 }  // namespace
 
 std::vector<Triangle> triangulate(const Polygon2& p) {
+  if (p.rings.empty()) return {};  // an empty region (a boolean can leave nothing)
   Built b;
   build(p, b);
   std::vector<Triangle> out;
@@ -154,6 +155,7 @@ std::vector<Triangle> triangulate(const Polygon2& p) {
 }
 
 Polygon2 normalized(const Polygon2& p) {
+  if (p.rings.empty()) return p;
   Built b;
   build(p, b);
   Polygon2 out = p;
