@@ -39,18 +39,7 @@ std::uint64_t morton(const Box& b, const Box& all) {
 Solid balanced(std::vector<Solid> s, BoolOp op) {
   if (s.empty()) return {};
   Box all;
-  for (const Solid& x : s) {
-    const Box b = x.bounds();
-    if (b.empty) continue;
-    if (all.empty) {
-      all = b;
-      continue;
-    }
-    for (int i = 0; i < 3; ++i) {
-      all.min[i] = std::min(all.min[i], b.min[i]);
-      all.max[i] = std::max(all.max[i], b.max[i]);
-    }
-  }
+  for (const Solid& x : s) all.add(x.bounds());
   std::vector<std::uint64_t> key(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) key[i] = morton(s[i].bounds(), all);
   std::vector<std::size_t> order(s.size());

@@ -25,15 +25,7 @@ Box box_of(const ExactMesh& m) {
   Box b;
   for (const auto v : m.vertices()) {
     const EK::Point_3& p = m.point(v);
-    const Vec3 d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    if (b.empty) {
-      b = {d, d, false};
-      continue;
-    }
-    for (int i = 0; i < 3; ++i) {
-      b.min[i] = std::min(b.min[i], d[i]);
-      b.max[i] = std::max(b.max[i], d[i]);
-    }
+    b.add(Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
   }
   return b;
 }

@@ -37,16 +37,7 @@ double area(const Mesh& m) {
 
 Box bounds(const Mesh& m) {
   Box b;
-  for (const Vec3& v : m.vertices) {
-    if (b.empty) {
-      b = {v, v, false};
-      continue;
-    }
-    for (int i = 0; i < 3; ++i) {
-      b.min[i] = std::min(b.min[i], v[i]);
-      b.max[i] = std::max(b.max[i], v[i]);
-    }
-  }
+  for (const Vec3& v : m.vertices) b.add(v);
   return b;
 }
 

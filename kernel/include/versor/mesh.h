@@ -26,6 +26,23 @@ struct Mesh {
 struct Box {
   Vec3 min{}, max{};
   bool empty = true;
+
+  // Grows the box to hold p (or another box).
+  void add(Vec3 p) {
+    if (empty) {
+      *this = {p, p, false};
+      return;
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (p[i] < min[i]) min[i] = p[i];
+      if (p[i] > max[i]) max[i] = p[i];
+    }
+  }
+  void add(const Box& b) {
+    if (b.empty) return;
+    add(b.min);
+    add(b.max);
+  }
 };
 
 double volume(const Mesh& m);  // signed: positive when outward-oriented and closed
