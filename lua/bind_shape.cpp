@@ -322,6 +322,12 @@ int binary(lua_State* L) {  // a + b, a - b, a * b
   return ret(L, Shape::boolean(op, {check<Shape>(L, 1), check<Shape>(L, 2)}));
 }
 
+int minkowski(lua_State* L) {  // minkowski{a, b, ...}
+  std::vector<Shape> shapes;
+  operand_list(L, shapes, nullptr);
+  return ret(L, Shape::minkowski(shapes));
+}
+
 int hull(lua_State* L) {  // hull{a, b, {x, y, z}, ...}
   std::vector<Shape> shapes;
   std::vector<Vec3> points;
@@ -580,6 +586,7 @@ void open_shapes(lua_State* L) {
                               {"difference", guarded<nary<BoolOp::Difference>>},
                               {"intersection", guarded<nary<BoolOp::Intersection>>},
                               {"hull", guarded<hull>},
+                              {"minkowski", guarded<minkowski>},
                               {"offset", guarded<offset>},
                               {"translate", guarded<global_translate>},
                               {"rotate", guarded<global_rotate>},

@@ -150,5 +150,32 @@ TEST(Hull, OfPointsAndShapes) {
   EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), Error);
 }
 
+// Minkowski of convex shapes: box ⊕ box is the box of the summed sizes; a
+// rounded plate (box ⊕ sphere) spans the box plus the sphere's widest ring.
+TEST(Minkowski, ConvexSumsAndNonConvexRefusal) {
+  const Shape a = Shape::cube({1, 2, 3}), b = Shape::cube({2, 2, 2}, true);
+  const Mesh m = to_mesh(Shape::minkowski({a, b}));
+  EXPECT_NEAR(volume(m), 3 * 4 * 5, 1e-12);
+  EXPECT_TRUE(test::near(bounds(m).min, {-1, -1, -1}, 1e-15));
+  const Mesh rounded =
+      to_mesh(Shape::minkowski({Shape::cube({10, 10, 2}), Shape::sphere(1, {.fn = 16})}));
+  const Box box = bounds(rounded);
+  // The sphere's widest ring (OpenSCAD latitudes: 8 rings, the 4th at 78.75°).
+  EXPECT_NEAR(box.max.x - box.min.x, 10 + 2 * std::sin(3.5 / 8 * std::numbers::pi), 1e-12);
+  EXPECT_TRUE(check_manifold(rounded).ok());
+  expect_exportable(Shape::minkowski({Shape::cube({10, 10, 2}), Shape::sphere(1, {.fn = 16})}));
+  const Shape l =
+      Shape::boolean(BoolOp::Difference,
+                     {Shape::cube({2, 2, 2}), Shape::cube({1, 1, 3}).translated({1, 1, -0.5})});
+  try {
+    Shape::minkowski({a, l});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("minkowski: operand 2 (difference of 2) is not convex"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace versor

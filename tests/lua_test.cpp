@@ -453,6 +453,7 @@ local rounded = offset{square(10), r = 1, fn = 64}:area()
 assert(rounded > 143 and rounded < 144, rounded)
 fails(function() return offset{square(1), r = 1, delta = 1} end, "give exactly one of r and delta")
 fails(function() return union{} end, "no shapes given")
+assert(math.abs(minkowski{cube(1), cube(2)}:volume() - 27) < 1e-12)
 fails(function() return union{cube(1), 3} end, "shape expected, got number")
 print("shapes ok")
 )LUA");

@@ -210,6 +210,35 @@ Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
           {}};
 }
 
+Shape Shape::minkowski(const std::vector<Shape>& shapes) {
+  if (shapes.empty()) fail(ErrorCode::InvalidArgument, "minkowski needs at least one shape");
+  std::vector<Vec3> sum{{0, 0, 0}};
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const Shape& s = shapes[k];
+    if (s.dim() != Dim::Three) {
+      fail(ErrorCode::InvalidArgument,
+           "minkowski of 2D shapes is not supported yet (" + s.kind() + ")");
+    }
+    const Mesh m = to_mesh(s);
+    // Convex exactly when the hull adds no volume (to 1e-9 relative).
+    const Mesh h = convex_hull(m.vertices);
+    const double v = volume(m), hv = volume(h);
+    if (std::fabs(hv - v) > 1e-9 * std::max(1.0, std::fabs(hv))) {
+      fail(ErrorCode::Geometry,
+           "minkowski: operand " + std::to_string(k + 1) + " (" + s.kind() +
+               ") is not convex; sums of non-convex shapes are not supported yet");
+    }
+    std::vector<Vec3> next;
+    next.reserve(sum.size() * h.vertices.size());
+    for (const Vec3& a : sum)
+      for (const Vec3& b : h.vertices) next.push_back(a + b);
+    sum = shapes.size() > k + 1 ? convex_hull(next).vertices : std::move(next);
+  }
+  return {std::make_shared<MeshNode>("minkowski of " + std::to_string(shapes.size()) + " shapes",
+                                     convex_hull(sum)),
+          {}};
+}
+
 Shape Shape::offset(const Offset& o) const {
   if (dim() != Dim::Two) fail(ErrorCode::InvalidArgument, "offset needs a 2D shape, got " + kind());
   const char* join = o.join == Join::Round ? "r" : o.join == Join::Miter ? "delta" : "chamfer";
