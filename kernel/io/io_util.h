@@ -110,7 +110,9 @@ inline std::string_view without_plus(std::string_view t) {
 
 // The whole token as a double ("1", "-2.5e3", "nan", "inf" — non-finite
 // values parse; callers that need coordinates check them).
-inline Parsed parse_number(std::string_view t, double& out) {
+// The whole token (after an optional '+') through std::from_chars.
+template <class T>
+Parsed parse_whole(std::string_view t, T& out) {
   t = without_plus(t);
   if (t.empty()) return Parsed::NotANumber;
   const char* end = t.data() + t.size();
@@ -119,6 +121,10 @@ inline Parsed parse_number(std::string_view t, double& out) {
   return r.ec == std::errc::result_out_of_range ? Parsed::OutOfRange
          : r.ec == std::errc{}                  ? Parsed::Ok
                                                 : Parsed::NotANumber;
+}
+
+inline Parsed parse_number(std::string_view t, double& out) {
+  return parse_whole(t, out);
 }
 
 // The whole token as the nearest float (what a float-based format stores).
@@ -139,14 +145,7 @@ inline Parsed parse_number(std::string_view t, float& out) {
 }
 
 inline Parsed parse_integer(std::string_view t, std::int64_t& out) {
-  t = without_plus(t);
-  if (t.empty()) return Parsed::NotANumber;
-  const char* end = t.data() + t.size();
-  const auto r = std::from_chars(t.data(), end, out);
-  if (r.ptr != end) return Parsed::NotANumber;
-  return r.ec == std::errc::result_out_of_range ? Parsed::OutOfRange
-         : r.ec == std::errc{}                  ? Parsed::Ok
-                                                : Parsed::NotANumber;
+  return parse_whole(t, out);
 }
 
 // A finite coordinate, or Error(Format) naming the line and the token.
