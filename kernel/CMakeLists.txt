@@ -23,11 +23,13 @@ add_library(versor_kernel
   io/off.cpp
   io/obj.cpp
   io/read_file.cpp
+  regress/compare.cpp
   # heavy: CGAL
   geometry/triangulate_cgal.cpp
   model/validate_cgal.cpp
   csg/solid_cgal.cpp
   csg/hull_cgal.cpp
+  regress/distance_cgal.cpp
 )
 target_include_directories(versor_kernel PUBLIC include PRIVATE .)
 target_compile_features(versor_kernel PUBLIC cxx_std_20)

@@ -11,6 +11,7 @@ add_executable(versor_tests
   csg_test.cpp
   clip_test.cpp
   io_test.cpp
+  regress_test.cpp
   formats_test.cpp
   lua_test.cpp
 )
