@@ -1,5 +1,6 @@
 // The regression comparator (regress.h): each measure against meshes whose
 // differences are known by construction.
+#include <versor/error.h>
 #include <versor/geometry.h>
 #include <versor/io.h>
 #include <versor/regress.h>
@@ -171,6 +172,21 @@ TEST(Regress, EmptyMeshes) {
   const Comparison c = compare(cube_mesh({1, 1, 1}, false), empty);
   EXPECT_FALSE(find(c, "hausdorff").pass);
   EXPECT_TRUE(std::isinf(find(c, "hausdorff").amount));
+}
+
+TEST(Regress, ToleranceMustBeFiniteAndNotNegative) {
+  EXPECT_NO_THROW(validate(Tolerance{}));
+  Tolerance t;
+  t.hausdorff = -0.5;
+  try {
+    validate(t);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "tolerance hausdorff must be a finite number >= 0, got -0.5");
+  }
+  t.hausdorff = 0;
+  t.volume = std::nan("");
+  EXPECT_THROW(validate(t), Error);
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
+
+#include <versor/error.h>
 
 namespace versor {
 namespace {
@@ -85,6 +88,21 @@ MeshMeasures measure(const Mesh& m) {
   r.manifold = check_manifold(m).ok();
   if (r.manifold) r.genus = genus(m);
   return r;
+}
+
+void validate(const Tolerance& t) {
+  const std::pair<const char*, double> fields[] = {{"volume", t.volume},
+                                                   {"area", t.area},
+                                                   {"bounds", t.bounds},
+                                                   {"triangles", t.triangles},
+                                                   {"hausdorff", t.hausdorff}};
+  for (const auto& [name, value] : fields) {
+    if (!(value >= 0) || std::isinf(value)) {
+      fail(ErrorCode::InvalidArgument, std::string("tolerance ") + name +
+                                           " must be a finite number >= 0, got " +
+                                           format_number(value));
+    }
+  }
 }
 
 bool Comparison::ok() const {

@@ -37,6 +37,8 @@ struct Tolerance {
   double hausdorff = 1e-6;  // absolute, in model units: the symmetric distance (below)
   // Genus and manifoldness have no tolerance: they must be equal.
 };
+// Error(InvalidArgument) naming the first tolerance that is not a number >= 0.
+void validate(const Tolerance& t);
 
 // One measure's outcome. `amount` is what was compared with `limit`: the
 // relative change for volume and area, the largest coordinate change for
