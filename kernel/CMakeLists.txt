@@ -13,6 +13,8 @@ add_library(versor_kernel
   geometry/primitives.cpp
   geometry/extrude.cpp
   model/shape.cpp
+  model/context.cpp
+  model/color.cpp
   csg/plan.cpp
   csg/clip_clipper.cpp
   model/export.cpp

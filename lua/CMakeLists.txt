@@ -3,6 +3,9 @@ add_library(versor_lua
   convert.cpp
   bind_math.cpp
   bind_shape.cpp
+  bind_script.cpp
+  output.cpp
+  script.cpp
   runner.cpp
 )
 target_include_directories(versor_lua PUBLIC .)

@@ -97,6 +97,16 @@ int matrix_scale(lua_State* L) {
   return 1;
 }
 
+int matrix_mirror(lua_State* L) {  // matrix.mirror{nx, ny, nz}
+  push(L, Affine(Step::matrix(Mat4::reflection(check_vec3_args(L, 1)))));
+  return 1;
+}
+
+int matrix_new(lua_State* L) {  // matrix.new{{...}, {...}, {...}[, {0, 0, 0, 1}]}
+  push(L, check_affine(L, 1));
+  return 1;
+}
+
 int matrix_identity(lua_State* L) {
   push(L, Affine());
   return 1;
@@ -231,11 +241,59 @@ Session& session(lua_State* L) {
   return *s;
 }
 
-Quat check_rotation(lua_State* L, int idx) {
-  if (const Quat* q = test<Quat>(L, idx)) return *q;
+int rotation_args(lua_State* L, int idx, Quat& q) {
+  if (const Quat* given = test<Quat>(L, idx)) {
+    q = *given;
+    return 1;
+  }
+  if (lua_istable(L, idx)) {  // {x =, y =, z =} or {x, y, z}: about x, then y, then z
+    const ArgTable t(L, idx, {"x", "y", "z"}, 3);
+    q = Quat::from_euler_xyz(
+        {t.number("x", 1).value_or(0), t.number("y", 2).value_or(0), t.number("z", 3).value_or(0)});
+    return 1;
+  }
   const double angle = luaL_checknumber(L, idx);
   const Vec3 axis = lua_isnoneornil(L, idx + 1) ? Vec3{0, 0, 1} : check_vec3(L, idx + 1);
-  return Quat::from_axis_angle(axis, angle);
+  q = Quat::from_axis_angle(axis, angle);
+  return 2;
+}
+
+Quat check_rotation(lua_State* L, int idx) {
+  Quat q;
+  rotation_args(L, idx, q);
+  return q;
+}
+
+Mat4 check_matrix(lua_State* L, int idx) {
+  if (const Affine* a = test<Affine>(L, idx)) return a->matrix();
+  if (!lua_istable(L, idx)) {
+    luaL_argerror(
+        L, idx, lua_pushfstring(L, "matrix or 4x4 table expected, got %s", luaL_typename(L, idx)));
+  }
+  const lua_Integer rows = luaL_len(L, idx);
+  if (rows != 3 && rows != 4) luaL_argerror(L, idx, "a matrix table has 3 or 4 rows of 4 numbers");
+  Mat4 m;
+  for (int i = 0; i < rows; ++i) {
+    if (lua_geti(L, idx, i + 1) != LUA_TTABLE || luaL_len(L, -1) != 4)
+      luaL_argerror(L, idx, lua_pushfstring(L, "matrix row %d must hold 4 numbers", i + 1));
+    for (int j = 0; j < 4; ++j) {
+      if (lua_geti(L, -1, j + 1) != LUA_TNUMBER) {
+        luaL_argerror(L, idx,
+                      lua_pushfstring(L, "matrix entry [%d][%d] must be a number", i + 1, j + 1));
+      }
+      m.m[i][j] = lua_tonumber(L, -1);
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+  }
+  if (rows == 4 && (m.m[3][0] != 0 || m.m[3][1] != 0 || m.m[3][2] != 0 || m.m[3][3] != 1))
+    luaL_argerror(L, idx, "the last row of an affine matrix must be {0, 0, 0, 1}");
+  return m;
+}
+
+Affine check_affine(lua_State* L, int idx) {
+  if (const Affine* a = test<Affine>(L, idx)) return *a;
+  return Affine(Step::matrix(check_matrix(L, idx)));
 }
 
 void open_math(lua_State* L) {
@@ -273,6 +331,8 @@ void open_math(lua_State* L) {
                                  {"rotate", guarded<matrix_rotate>},
                                  {"scale", guarded<matrix_scale>},
                                  {"identity", guarded<matrix_identity>},
+                                 {"mirror", guarded<matrix_mirror>},
+                                 {"new", guarded<matrix_new>},
                                  {nullptr, nullptr}};
   luaL_newlib(L, matrix_lib);
   lua_setglobal(L, "matrix");

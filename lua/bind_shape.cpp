@@ -1,5 +1,6 @@
 // Shape constructors, methods, queries; the world-frame and stack forms of
 // translate/rotate/scale; place().
+#include <versor/color.h>
 #include <versor/eval.h>
 #include <versor/io.h>
 #include <versor/mesh.h>
@@ -380,10 +381,89 @@ int shape_rotate(lua_State* L) {
   return ret(L, self(L).rotated(check_rotation(L, 2)));
 }
 
-int shape_rotate_about(lua_State* L) {  // (angle, axis, pivot) or (quat, pivot)
-  const Quat q = check_rotation(L, 2);
-  const int pivot = test<Quat>(L, 2) ? 3 : 4;
+int shape_rotate_about(lua_State* L) {  // (angle, axis, pivot), (quat, pivot), ({x=,y=,z=}, pivot)
+  Quat q;
+  const int pivot = 2 + rotation_args(L, 2, q);
   return ret(L, self(L).rotated_about(q, check_vec3(L, pivot)));
+}
+
+int shape_mirror(lua_State* L) {  // s:mirror{nx, ny, nz} or s:mirror(nx, ny, nz)
+  return ret(L, self(L).mirrored(check_vec3_args(L, 2)));
+}
+
+// The shape under a matrix value (its steps replayed, as place() does) or a
+// nested table (one general step); a singular map is refused.
+Shape multiplied(lua_State* L, const Shape& s, int idx) {
+  const Affine a = check_affine(L, idx);
+  if (!(std::fabs(a.matrix().determinant3()) > 1e-300)) return s.multmatrix(a.matrix());  // throws
+  return test<Affine>(L, idx) ? s.placed(a) : s.multmatrix(a.matrix());
+}
+
+int shape_multmatrix(lua_State* L) {
+  return ret(L, multiplied(L, self(L), 2));
+}
+
+// A colour at idx: a name or "#hex" (optionally followed by an alpha number)
+// or {r, g, b[, a]} in 0..1.
+Color check_color(lua_State* L, int idx) {
+  if (lua_type(L, idx) == LUA_TSTRING) {
+    const char* text = lua_tostring(L, idx);
+    auto c = parse_color(text);
+    if (!c) {
+      luaL_argerror(L, idx,
+                    lua_pushfstring(L,
+                                    "unknown colour '%s' (use a CSS name such as \"tomato\", "
+                                    "\"#ff6347\" or {r, g, b[, a]} in 0..1)",
+                                    text));
+    }
+    if (lua_type(L, idx + 1) == LUA_TNUMBER) c->a = lua_tonumber(L, idx + 1);
+    return checked_color(c->r, c->g, c->b, c->a);
+  }
+  if (!lua_istable(L, idx) || (luaL_len(L, idx) != 3 && luaL_len(L, idx) != 4)) {
+    luaL_argerror(L, idx,
+                  lua_pushfstring(L, "colour name or {r, g, b[, a]} expected, got %s",
+                                  luaL_typename(L, idx)));
+  }
+  double c[4] = {1, 1, 1, 1};
+  const lua_Integer n = luaL_len(L, idx);
+  for (int i = 0; i < n; ++i) {
+    if (lua_geti(L, idx, i + 1) != LUA_TNUMBER)
+      luaL_argerror(L, idx, lua_pushfstring(L, "colour component %d must be a number", i + 1));
+    c[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  return checked_color(c[0], c[1], c[2], c[3]);
+}
+
+void push_color(lua_State* L, const Color& c) {
+  lua_createtable(L, 4, 0);
+  const double v[] = {c.r, c.g, c.b, c.a};
+  for (int i = 0; i < 4; ++i) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+int shape_color(lua_State* L) {  // s:color("tomato"), s:color{r, g, b[, a]}; s:color() reads it
+  const Shape& s = self(L);
+  if (lua_isnoneornil(L, 2)) {
+    if (s.color()) {
+      push_color(L, *s.color());
+    } else {
+      lua_pushnil(L);
+    }
+    return 1;
+  }
+  return ret(L, s.with_color(check_color(L, 2)));
+}
+
+int shape_name(lua_State* L) {  // s:name("lid"); s:name() reads it
+  const Shape& s = self(L);
+  if (lua_isnoneornil(L, 2)) {
+    lua_pushstring(L, s.name().c_str());
+    return 1;
+  }
+  return ret(L, s.with_name(luaL_checkstring(L, 2)));
 }
 
 int shape_scale(lua_State* L) {
@@ -495,6 +575,10 @@ const luaL_Reg shape_methods[] = {{"translate", guarded<shape_translate>},
                                   {"rotate_about", guarded<shape_rotate_about>},
                                   {"scale", guarded<shape_scale>},
                                   {"with_center", guarded<shape_with_center>},
+                                  {"mirror", guarded<shape_mirror>},
+                                  {"multmatrix", guarded<shape_multmatrix>},
+                                  {"color", guarded<shape_color>},
+                                  {"name", guarded<shape_name>},
                                   {"linear_extrude", guarded<shape_linear_extrude>},
                                   {"rotate_extrude", guarded<shape_rotate_extrude>},
                                   {"offset", guarded<offset>},
@@ -513,7 +597,9 @@ int shape_index(lua_State* L) {  // s.transform, s:method
     push(L, s.transform());
     return 1;
   }
-  lua_getfield(L, lua_upvalueindex(1), key);
+  if (lua_getfield(L, lua_upvalueindex(1), key) == LUA_TNIL) {
+    return luaL_error(L, "%s has no field or method '%s'", s.kind().c_str(), key);
+  }
   return 1;
 }
 
@@ -557,6 +643,24 @@ int global_scale(lua_State* L) {
   return 0;
 }
 
+int global_mirror(lua_State* L) {  // mirror({nx, ny, nz}, s), or the stack form mirror{...}
+  if (const Shape* s = trailing_shape(L)) return ret(L, s->mirrored(check_vec3(L, 1)));
+  session(L).stack.multiply(Affine(Step::matrix(Mat4::reflection(check_vec3_args(L, 1)))));
+  return 0;
+}
+
+int global_multmatrix(lua_State* L) {  // multmatrix(m, s), or the stack form multmatrix(m)
+  if (const Shape* s = trailing_shape(L)) return ret(L, multiplied(L, *s, 1));
+  session(L).stack.multiply(check_affine(L, 1));
+  return 0;
+}
+
+int global_color(lua_State* L) {  // color(c, s), color("red", 0.5, s)
+  const Shape* s = trailing_shape(L);
+  if (!s) return luaL_error(L, "color(c, shape) needs the shape as its last argument");
+  return ret(L, s->with_color(check_color(L, 1)));
+}
+
 int global_place(lua_State* L) {
   return ret(L, check<Shape>(L, 1).placed(session(L).stack.current()));
 }
@@ -591,6 +695,9 @@ void open_shapes(lua_State* L) {
                               {"translate", guarded<global_translate>},
                               {"rotate", guarded<global_rotate>},
                               {"scale", guarded<global_scale>},
+                              {"mirror", guarded<global_mirror>},
+                              {"multmatrix", guarded<global_multmatrix>},
+                              {"color", guarded<global_color>},
                               {"place", guarded<global_place>},
                               {nullptr, nullptr}};
   lua_pushglobaltable(L);

@@ -11,6 +11,8 @@
 #include <versor/affine.h>
 #include <versor/geometry.h>
 
+#include "script.h"
+
 namespace versor::lua {
 
 // What one script run keeps beside the Lua state: the implicit matrix stack
@@ -24,15 +26,27 @@ struct Session {
   std::filesystem::path script_dir;                 // import() resolves against it
   std::vector<std::filesystem::path> import_roots;  // the folders import() may read
   bool allow_absolute_imports = false;
+  // Set by run_script: its options (defines, output folder, limits), the
+  // result param() and export() add to, and which -D values were used.
+  const ScriptOptions* options = nullptr;
+  ScriptResult* result = nullptr;
+  std::vector<bool> define_used;
 };
 
 Session& session(lua_State* L);
 
-// Quat from (angle, axis) or a quat value at idx; axis defaults to z.
+// A rotation at idx: a quat value, Euler angles {x =, y =, z =} (or {x, y, z};
+// OpenSCAD's order: about x, then y, then z), or angle[, axis] (axis
+// defaults to z). rotation_args also returns how many arguments it took.
+int rotation_args(lua_State* L, int idx, Quat& q);
 Quat check_rotation(lua_State* L, int idx);
+// A matrix value or a table of 3 or 4 rows of 4 numbers (affine).
+Mat4 check_matrix(lua_State* L, int idx);
+Affine check_affine(lua_State* L, int idx);
 
 void open_math(lua_State* L);    // quat, matrix, Transform, push/pop/translate/rotate/scale
 void open_shapes(lua_State* L);  // cube, circle, place, shape methods
+void open_script(lua_State* L);  // param, export
 // A whitelisted state's globals: the session, print to `out`, and the API.
 void open_versor(lua_State* L, std::ostream& out);
 

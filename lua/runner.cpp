@@ -3,131 +3,117 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-#include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include <versor/error.h>
 #include <versor/eval.h>
-#include <versor/export.h>
 #include <versor/io.h>
 
 #include "bindings.h"
 #include "convert.h"
+#include "output.h"
+#include "script.h"
 
 namespace versor::lua {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct Options {
-  std::string script;
+  ScriptOptions script;
   std::string output;
-  bool ascii = false;
-  std::vector<std::string> allow_import;  // extra folders import() may read
-  MeshFormat format = MeshFormat::Stl;
+  std::vector<std::string> defines;  // name=value
+  bool list_params = false;
 };
 
-// Lua's print, writing to the session's stream.
-int print(lua_State* L) {
-  std::ostream& out = *session(L).out;
-  const int n = lua_gettop(L);
-  for (int i = 1; i <= n; ++i) {
-    std::size_t len;
-    const char* s = luaL_tolstring(L, i, &len);
-    if (i > 1) out << '\t';
-    out.write(s, static_cast<std::streamsize>(len));
-    lua_pop(L, 1);
-  }
-  out << '\n';
-  return 0;
+bool is_directory_target(const std::string& output) {
+  return !output.empty() && (output.back() == '/' || fs::is_directory(output));
 }
 
-// As lua.c's msghandler: a message plus a traceback.
-int message_handler(lua_State* L) {
-  const char* msg = lua_tostring(L, 1);
-  if (msg == nullptr) {
-    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
-    msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+// Where each returned shape goes: -o FILE for one shape; FILE's stem plus
+// "-name" for several; DIR/name.stl (or the script's name) under -o DIR/.
+std::vector<fs::path> targets(const std::string& output, const fs::path& script,
+                              const std::vector<NamedShape>& shapes) {
+  std::vector<fs::path> out;
+  if (is_directory_target(output)) {
+    for (const NamedShape& s : shapes)
+      out.push_back(fs::path(output) /
+                    ((s.name.empty() ? script.stem().string() : s.name) + ".stl"));
+    return out;
   }
-  luaL_traceback(L, L, msg, 1);
-  return 1;
+  const fs::path file(output);
+  for (const NamedShape& s : shapes) {
+    if (shapes.size() == 1) {
+      out.push_back(file);
+    } else {
+      fs::path p = file;
+      p.replace_filename(file.stem().string() + "-" + s.name + file.extension().string());
+      out.push_back(p);
+    }
+  }
+  return out;
 }
 
-struct StateCloser {
-  void operator()(lua_State* L) const { lua_close(L); }
-};
-
-std::string summary(const Mesh& m) {
-  const Box b = bounds(m);
-  std::ostringstream s;
-  s << m.triangles.size() << " triangles, volume " << format_number(volume(m)) << ", bounds "
-    << to_string(b.min) << " to " << to_string(b.max);
-  return s.str();
+std::string describe(const Error& e) {
+  return e.site().empty() ? e.what() : e.site() + " " + e.what();
 }
 
-int run(const Options& o, std::ostream& out, std::ostream& err) {
-  std::unique_ptr<lua_State, StateCloser> state(luaL_newstate());
-  lua_State* L = state.get();
-  if (!L) {
-    err << "versor: cannot create a Lua state (out of memory)\n";
+int run(Options& o, std::ostream& out, std::ostream& err) {
+  o.script.out = &out;
+  if (!o.output.empty()) {
+    o.script.output_dir =
+        is_directory_target(o.output) ? fs::path(o.output) : fs::path(o.output).parent_path();
+    if (o.script.output_dir.empty()) o.script.output_dir = ".";
+  }
+  const ScriptResult r = run_script(o.script);
+  if (!r.ok) {
+    err << r.error << '\n';
     return 1;
   }
-  open_versor(L, out);
-  {
-    Session& s = session(L);
-    namespace fs = std::filesystem;
-    s.script_dir = fs::absolute(fs::path(o.script)).parent_path();
-    s.import_roots.push_back(fs::weakly_canonical(s.script_dir));
-    for (const std::string& dir : o.allow_import)
-      s.import_roots.push_back(fs::weakly_canonical(dir));
-    s.allow_absolute_imports = !o.allow_import.empty();
+  if (o.list_params) {
+    if (r.params.empty()) out << o.script.script.string() << " has no parameters\n";
+    for (const Param& p : r.params) {
+      out << p.name << " = " << p.default_text;
+      if (p.value_text != p.default_text) out << " (now " << p.value_text << ")";
+      if (!p.help.empty()) out << "  -- " << p.help;
+      out << '\n';
+    }
+    return 0;
   }
-
-  lua_pushcfunction(L, message_handler);
-  const int handler = lua_gettop(L);
-  if (luaL_loadfilex(L, o.script.c_str(), "t") != LUA_OK ||
-      lua_pcall(L, 0, LUA_MULTRET, handler) != LUA_OK) {
-    err << lua_tostring(L, -1) << '\n';
-    return 1;
-  }
-  const Session& s = session(L);
-  if (!s.push_sites.empty()) {
-    for (const std::string& where : s.push_sites)
-      err << where << " push() without a matching pop()\n";
-    return 1;
-  }
-
-  const Shape* result = lua_gettop(L) > handler ? test<Shape>(L, handler + 1) : nullptr;
-  if (!result) {
-    if (o.output.empty()) return 0;
-    err << o.script << ": the script returned "
-        << (lua_gettop(L) > handler ? luaL_typename(L, handler + 1) : "nothing")
-        << ", so there is nothing to write to " << o.output
-        << " (end the script with: return shape)\n";
-    return 1;
-  }
+  const std::string script = o.script.script.string();
   try {
-    const Mesh result_mesh = to_mesh(*result);
     if (o.output.empty()) {
-      out << "result: " << summary(result_mesh) << " (not written: give -o FILE.stl)\n";
+      for (const NamedShape& s : r.shapes) {
+        out << (s.name.empty() ? "result" : s.name) << ": " << summary(to_mesh(s.shape))
+            << " (not written: give -o FILE.stl)\n";
+      }
       return 0;
     }
-    const Precision precision = o.format == MeshFormat::Stl ? Precision::Float : Precision::Double;
-    const Mesh m = round_for_export(result_mesh, precision);
-    check_printable(m, precision);
-    write_file_atomically(o.output, [&](std::ostream& f) {
-      switch (o.format) {
-        case MeshFormat::Stl:
-          return o.ascii ? write_stl_ascii(f, m) : write_stl_binary(f, m);
-        case MeshFormat::Off:
-          return write_off(f, m);
-        case MeshFormat::Obj:
-          return write_obj(f, m);
-      }
-    });
-    out << "wrote " << o.output << ": " << summary(m) << '\n';
+    if (r.shapes.empty()) {
+      if (!r.exported.empty()) return 0;
+      err << script << ": the script returned nothing, so there is nothing to write to " << o.output
+          << " (end the script with: return shape)\n";
+      return 1;
+    }
+    const std::vector<fs::path> paths = targets(o.output, o.script.script, r.shapes);
+    if (is_directory_target(o.output)) {
+      std::error_code ec;
+      fs::create_directories(o.output, ec);
+      if (ec)
+        fail(ErrorCode::Io, "cannot create the output folder " + o.output + ": " + ec.message());
+    }
+    WriteOptions w;
+    w.ascii_stl = o.script.ascii_stl;
+    w.triangle_limit = o.script.limits.triangles;
+    std::size_t written = r.triangles_written;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const std::string what = write_shape(paths[i], r.shapes[i].shape, w, written);
+      out << "wrote " << paths[i].string() << ": " << what << '\n';
+    }
   } catch (const Error& e) {
-    err << o.script << ": " << e.what() << '\n';
+    err << script << ": " << describe(e) << '\n';
     return 1;
   }
   return 0;
@@ -135,53 +121,60 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-void open_versor(lua_State* L, std::ostream& out) {
-  // Whitelisted libraries only: no io, os, package, debug, coroutine.
-  const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},       {LUA_STRLIBNAME, luaopen_string},
-                           {LUA_TABLIBNAME, luaopen_table}, {LUA_MATHLIBNAME, luaopen_math},
-                           {LUA_UTF8LIBNAME, luaopen_utf8}, {nullptr, nullptr}};
-  for (const luaL_Reg* lib = libs; lib->func; ++lib) {
-    luaL_requiref(L, lib->name, lib->func, 1);
-    lua_pop(L, 1);
-  }
-  // Base functions that reach files or compile code at run time.
-  for (const char* name : {"dofile", "loadfile", "load", "require"}) {
-    lua_pushnil(L);
-    lua_setglobal(L, name);
-  }
-  open_math(L);
-  session(L).out = &out;
-  lua_register(L, "print", guarded<print>);
-  open_shapes(L);
-}
-
 int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   Options o;
-  CLI::App app{"Versor: runs a Lua modeling script and writes the solid it returns."};
+  Limits& lim = o.script.limits;
+  double memory_mib = static_cast<double>(lim.memory >> 20);
+  CLI::App app{"Versor: runs a Lua modeling script and writes the solids it returns."};
   app.name("versor");
   app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
-  app.add_option("script", o.script, "the Lua script to run")->required()->check(CLI::ExistingFile);
-  app.add_option(
-      "-o,--output", o.output,
-      "write the returned solid here; the format follows the extension: .stl, .off, .obj");
-  app.add_flag("--ascii", o.ascii, "write ASCII STL instead of binary");
-  app.add_option("--allow-import", o.allow_import,
+  std::string script;
+  app.add_option("script", script, "the Lua script to run")->required()->check(CLI::ExistingFile);
+  app.add_option("-o,--output", o.output,
+                 "write the returned solid here (.stl, .off, .obj); several returned shapes go to "
+                 "FILE-name.ext, or to DIR/name.stl when this ends with '/'; export() writes in "
+                 "this folder");
+  app.add_option("-D,--define", o.defines,
+                 "set a param(): name=value (numbers, true/false, "
+                 "strings, vectors as [1,2,3])");
+  app.add_flag("--params", o.list_params, "list the script's parameters and exit");
+  app.add_flag("--ascii", o.script.ascii_stl, "write ASCII STL instead of binary");
+  app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
       ->check(CLI::ExistingDirectory);
+  auto* limits = app.add_option_group("limits", "for untrusted scripts");
+  limits->add_option("--max-instructions", lim.instructions, "Lua instructions")
+      ->capture_default_str();
+  limits->add_option("--max-memory", memory_mib, "Lua memory in MiB")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1048576.0));
+  limits->add_option("--max-seconds", lim.seconds, "wall time, geometry included")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  limits->add_option("--max-triangles", lim.triangles, "triangles written, all files together")
+      ->capture_default_str();
+  limits->add_option("--max-depth", lim.depth, "Lua call depth")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 1'000'000));
   try {
     app.parse(argc, argv);
-    if (!o.output.empty()) {
+    o.script.script = script;
+    lim.memory = static_cast<std::size_t>(memory_mib * 1024 * 1024);
+    for (const std::string& d : o.defines) {
+      const auto eq = d.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw CLI::ValidationError("-D", "'" + d + "' is not name=value");
+      o.script.defines.push_back({d.substr(0, eq), d.substr(eq + 1)});
+    }
+    if (!o.output.empty() && !is_directory_target(o.output)) {
       const auto format = format_from_extension(o.output);
       if (!format) {
         throw CLI::ValidationError(
-            "--output", "unsupported format '" +
-                            std::filesystem::path(o.output).extension().string() + "' for " +
-                            o.output + " (use .stl, .off or .obj)");
+            "--output", "unsupported format '" + fs::path(o.output).extension().string() +
+                            "' for " + o.output + " (use .stl, .off or .obj, or DIR/)");
       }
-      o.format = *format;
-      if (o.ascii && o.format != MeshFormat::Stl) {
+      if (o.script.ascii_stl && *format != MeshFormat::Stl)
         throw CLI::ValidationError("--ascii", "--ascii is for .stl output only");
-      }
     }
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) {  // --help, --version

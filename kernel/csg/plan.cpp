@@ -1,5 +1,6 @@
 // Planned evaluation of n-ary booleans: disjoint groups without
 // corefinement, the rest in balanced trees ordered by spatial locality.
+#include <versor/context.h>
 #include <versor/csg.h>
 
 #include <algorithm>
@@ -52,8 +53,10 @@ Solid balanced(std::vector<Solid> s, BoolOp op) {
   while (level.size() > 1) {
     std::vector<Solid> next;
     next.reserve((level.size() + 1) / 2);
-    for (std::size_t i = 0; i + 1 < level.size(); i += 2)
+    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
+      poll();  // a time limit stops a long plan between operations
       next.push_back(boolean(level[i], level[i + 1], op));
+    }
     if (level.size() % 2) next.push_back(level.back());
     level = std::move(next);
   }

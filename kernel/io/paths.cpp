@@ -43,4 +43,20 @@ fs::path resolve_confined(const std::string& request, const fs::path& base,
                           "; allow more with --allow-import DIR)");
 }
 
+fs::path resolve_output(const std::string& request, const fs::path& dir) {
+  if (request.empty()) fail(ErrorCode::Io, "export needs a file name");
+  if (request.find('\0') != std::string::npos)
+    fail(ErrorCode::Io, "export: the file name has a NUL byte");
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) fail(ErrorCode::Io, "export: the output folder " + dir.string() + ": " + ec.message());
+  const fs::path asked(request);
+  const fs::path full = fs::weakly_canonical(asked.is_absolute() ? asked : root / asked, ec);
+  if (ec || !inside(full, root) || full == root) {
+    fail(ErrorCode::Io, "export: '" + request + "' is outside the output folder " + root.string() +
+                            " (export writes only inside the folder of -o)");
+  }
+  return full;
+}
+
 }  // namespace versor

@@ -119,4 +119,15 @@ std::string to_string(const Mat4& m) {
   return s + "}";
 }
 
+Mat4 Mat4::reflection(Vec3 n) {
+  const double len2 = dot(n, n);
+  if (!(len2 > 0) || !std::isfinite(len2))
+    fail(ErrorCode::InvalidArgument,
+         "a mirror needs a nonzero, finite normal, got " + to_string(n));
+  Mat4 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.m[i][j] -= 2 * n[i] * n[j] / len2;
+  return m;
+}
+
 }  // namespace versor

@@ -149,4 +149,10 @@ std::string to_string(const Quat& q) {
          ", " + format_number(q.z) + ")";
 }
 
+Quat Quat::from_euler_xyz(Vec3 d) {
+  return (from_axis_angle({0, 0, 1}, d.z) *
+          (from_axis_angle({0, 1, 0}, d.y) * from_axis_angle({1, 0, 0}, d.x)))
+      .normalized();
+}
+
 }  // namespace versor

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <versor/context.h>
 #include <versor/csg.h>
 #include <versor/error.h>
 #include <versor/geometry.h>
@@ -19,7 +20,10 @@ namespace versor {
 
 class Node {
  public:
+  Node() : site_(current_site()) {}
   virtual ~Node() = default;
+  // Where the script made this node ("file.lua:7:"), for errors found later.
+  const std::string& site() const { return site_; }
   virtual Dim dim() const = 0;
   virtual std::string kind() const = 0;
   virtual Mesh mesh() const {
@@ -28,6 +32,9 @@ class Node {
   virtual Polygon2 polygon() const { fail(ErrorCode::InvalidArgument, kind() + " is 3D, not 2D"); }
   // The exact solid in the node's frame; booleans compute it, others convert mesh().
   virtual Solid solid() const { return Solid::from_mesh(mesh()); }
+
+ private:
+  std::string site_;
 };
 
 // A solid: primitives, extrusions, polyhedra, imported meshes.

@@ -269,7 +269,9 @@ Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& poi
 
 Shape Shape::with_record(const Transform& record) const {
   if (dim() == Dim::Two) require_planar(record.matrix(), "this step");
-  return {node_, record};
+  Shape s = *this;
+  s.record_ = record;
+  return s;
 }
 
 Shape Shape::translated(Vec3 d) const {
@@ -292,7 +294,35 @@ Shape Shape::then(const Step& step) const {
   if (auto r = record_.then(step)) return with_record(*r);
   const Mat4 m = step.to_matrix();
   if (dim() == Dim::Two) require_planar(m, "this step");
-  return {std::make_shared<MatrixNode>(*this, m), {}};
+  Shape wrapped{std::make_shared<MatrixNode>(*this, m), {}};
+  wrapped.color_ = color_;
+  wrapped.name_ = name_;
+  return wrapped;
+}
+
+Shape Shape::mirrored(Vec3 n) const {
+  return then(Step::matrix(Mat4::reflection(n)));
+}
+
+Shape Shape::multmatrix(const Mat4& m) const {
+  const double det = m.determinant3();
+  if (!(std::fabs(det) > 1e-300)) {
+    fail(ErrorCode::InvalidArgument, "multmatrix: the matrix is singular (determinant " +
+                                         format_number(det) + "), so the image would be flat");
+  }
+  return then(Step::matrix(m));
+}
+
+Shape Shape::with_color(const Color& c) const {
+  Shape s = *this;
+  s.color_ = checked_color(c.r, c.g, c.b, c.a);
+  return s;
+}
+
+Shape Shape::with_name(std::string name) const {
+  Shape s = *this;
+  s.name_ = std::move(name);
+  return s;
 }
 
 Shape Shape::placed(const Affine& a) const {
@@ -314,28 +344,46 @@ std::string Shape::describe() const {
                   format_number(aa.degrees) + "° about " + to_string(aa.axis);
   if (record_.scale() != Vec3{1, 1, 1}) s += " scale " + to_string(record_.scale());
   if (record_.center() != Vec3{}) s += " center " + to_string(record_.center());
+  if (color_) s += " color " + to_hex(*color_);
+  if (!name_.empty()) s += " name \"" + name_ + "\"";
   return s;
 }
 
 // ---- evaluation ---------------------------------------------------------------
 
+namespace {
+
+// Runs f; an Error without a site gets the site of the node that failed, so
+// that a failure found at export names the script line that made the shape.
+template <class F>
+auto at_site(const Node& n, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (!e.site().empty() || n.site().empty()) throw;
+    throw Error(e.code(), e.what(), n.site());
+  }
+}
+
+}  // namespace
+
 Mesh to_mesh(const Shape& s) {
   if (s.dim() != Dim::Three)
     fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
-  return transformed(s.node().mesh(), s.transform().matrix());
+  return transformed(at_site(s.node(), [&] { return s.node().mesh(); }), s.transform().matrix());
 }
 
 Solid to_solid(const Shape& s) {
   if (s.dim() != Dim::Three)
     fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
   // The record is applied exactly, so nested booleans never round in between.
-  const Solid own = s.node().solid();
+  const Solid own = at_site(s.node(), [&] { return s.node().solid(); });
   return s.transform().is_identity() ? own : own.transformed(s.transform().matrix());
 }
 
 Polygon2 to_polygon(const Shape& s) {
   if (s.dim() != Dim::Two) fail(ErrorCode::InvalidArgument, s.kind() + " is 3D, not 2D");
-  return transformed(s.node().polygon(), s.transform().matrix());
+  return transformed(at_site(s.node(), [&] { return s.node().polygon(); }), s.transform().matrix());
 }
 
 }  // namespace versor

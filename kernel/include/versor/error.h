@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace versor {
 
@@ -17,11 +18,16 @@ enum class ErrorCode {
 
 class Error : public std::runtime_error {
  public:
-  Error(ErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  Error(ErrorCode code, const std::string& message, std::string site = {})
+      : std::runtime_error(message), code_(code), site_(std::move(site)) {}
   ErrorCode code() const noexcept { return code_; }
+  // Where the shape whose evaluation failed was made ("file.lua:7:"), when
+  // the failure came later than that (at export, in a query); else "".
+  const std::string& site() const noexcept { return site_; }
 
  private:
   ErrorCode code_;
+  std::string site_;
 };
 
 [[noreturn]] inline void fail(ErrorCode code, const std::string& message) {

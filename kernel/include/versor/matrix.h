@@ -14,6 +14,9 @@ struct Mat4 {
   static Mat4 translation(Vec3 t);
   static Mat4 scaling(Vec3 s);
   static Mat4 rotation(const Quat& q);  // q must be unit
+  // The reflection in the plane through the origin normal to n (nonzero):
+  // I - 2 n nᵀ / |n|², exact for axis normals.
+  static Mat4 reflection(Vec3 n);
 
   // Apply to a point (w = 1) or to a direction (w = 0, translation ignored).
   Vec3 apply_point(Vec3 p) const;

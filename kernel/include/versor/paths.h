@@ -1,4 +1,4 @@
-// Confinement of the files a script may read.
+// Confinement of the files a script may read and write.
 #pragma once
 
 #include <filesystem>
@@ -16,5 +16,11 @@ std::filesystem::path resolve_confined(const std::string& request,
                                        const std::filesystem::path& base,
                                        std::span<const std::filesystem::path> roots,
                                        bool allow_absolute);
+
+// Resolves the name a script gives export() against the output folder `dir`
+// and returns where to write, only if that lies inside `dir` once symbolic
+// links and ".." are resolved; an absolute name is taken only when it is
+// inside `dir` too. Throws Error(Io) saying which rule refused it.
+std::filesystem::path resolve_output(const std::string& request, const std::filesystem::path& dir);
 
 }  // namespace versor

@@ -32,6 +32,8 @@ struct Quat {
   // The rotation taking the columns of an orthonormal, right-handed 3×3
   // matrix (row-major m[r][c]); Shepperd's method, stable for every angle.
   static Quat from_rotation_matrix(const double m[3][3]);
+  // OpenSCAD's rotate([x, y, z]): about x, then y, then z (degrees).
+  static Quat from_euler_xyz(Vec3 degrees);
 
   Vec3 vector() const { return {x, y, z}; }
   double norm() const;

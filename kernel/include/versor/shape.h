@@ -7,11 +7,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <versor/affine.h>
 #include <versor/clip.h>
+#include <versor/color.h>
 #include <versor/csg.h>
 #include <versor/geometry.h>
 #include <versor/transform.h>
@@ -77,6 +79,17 @@ class Shape {
   Shape then(const Step& step) const;
   // The shape under an explicit matrix or the matrix stack: its steps in order.
   Shape placed(const Affine& a) const;
+  // Reflection in the plane through the origin with this normal (nonzero).
+  Shape mirrored(Vec3 normal) const;
+  // Any affine map with a nonzero determinant (a flat image has no volume).
+  Shape multmatrix(const Mat4& m) const;
+
+  // @name Attributes: kept by transforms, dropped by booleans and other
+  // operations that make a new solid from several shapes.
+  Shape with_color(const Color& c) const;
+  Shape with_name(std::string name) const;
+  const std::optional<Color>& color() const { return color_; }
+  const std::string& name() const { return name_; }
 
   // @name Inspection
   Dim dim() const;
@@ -91,6 +104,8 @@ class Shape {
 
   std::shared_ptr<const Node> node_;
   Transform record_;
+  std::optional<Color> color_;
+  std::string name_;
 };
 
 }  // namespace versor

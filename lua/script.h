@@ -1,0 +1,74 @@
+// Running one modeling script: a fresh, whitelisted and limited Lua state,
+// its parameters, and the shapes it returns. `versor SCRIPT` and `versor test`
+// are both built on run_script(); each call is independent, so several may
+// run at once on different threads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <versor/shape.h>
+
+namespace versor::lua {
+
+// Limits for untrusted scripts. The defaults are far above what a normal
+// model needs; each has a command-line flag (named in the message when hit).
+struct Limits {
+  std::uint64_t instructions = 500'000'000;     // Lua VM instructions: --max-instructions
+  std::size_t memory = std::size_t{512} << 20;  // Lua heap bytes: --max-memory (MiB)
+  double seconds = 120;                         // wall time, kernel work included: --max-seconds
+  std::size_t triangles = 50'000'000;           // all written meshes together: --max-triangles
+  int depth = 10'000;                           // Lua call depth: --max-depth
+};
+
+// -D name=value. The value is converted to the type of the parameter's
+// default: number, boolean (true/false), string, or vector ([1,2,3] or {1,2,3}).
+struct Define {
+  std::string name;
+  std::string value;
+};
+
+struct ScriptOptions {
+  std::filesystem::path script;
+  std::vector<Define> defines;
+  // Where export() writes (relative names only, confined to this folder);
+  // empty: export() is an error that says to give -o.
+  std::filesystem::path output_dir;
+  // Folders import() may read besides the script's own (absolute paths are
+  // then allowed inside them).
+  std::vector<std::filesystem::path> import_roots;
+  Limits limits;
+  bool ascii_stl = false;       // export() of .stl files
+  std::ostream* out = nullptr;  // print(); nullptr: discarded
+};
+
+// One param() the script called.
+struct Param {
+  std::string name;
+  std::string default_text;  // as Lua's tostring shows it
+  std::string value_text;    // after -D
+  std::string help;
+};
+
+struct NamedShape {
+  std::string name;  // from a table key, :name(), or "part1", "part2", ...
+  Shape shape;
+};
+
+struct ScriptResult {
+  bool ok = false;
+  // "file.lua:LINE: message" and a traceback, or the limit hit and where.
+  std::string error;
+  std::vector<NamedShape> shapes;               // what the script returned, in order
+  std::vector<Param> params;                    // in the order of their first call
+  std::vector<std::filesystem::path> exported;  // files export() wrote
+  std::size_t triangles_written = 0;            // by export(), for the triangle limit
+};
+
+ScriptResult run_script(const ScriptOptions& options);
+
+}  // namespace versor::lua
