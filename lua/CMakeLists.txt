@@ -4,6 +4,7 @@ add_library(versor_lua
   bind_math.cpp
   bind_shape.cpp
   bind_script.cpp
+  bind_testing.cpp
   output.cpp
   script.cpp
   runner.cpp

@@ -47,6 +47,7 @@ Affine check_affine(lua_State* L, int idx);
 void open_math(lua_State* L);    // quat, matrix, Transform, push/pop/translate/rotate/scale
 void open_shapes(lua_State* L);  // cube, circle, place, shape methods
 void open_script(lua_State* L);  // param, export
+void open_testing(lua_State* L);  // expect, tolerance (bind_testing.cpp)
 // A whitelisted state's globals: the session, print to `out`, and the API.
 void open_versor(lua_State* L, std::ostream& out);
 

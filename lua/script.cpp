@@ -220,6 +220,7 @@ void open_versor(lua_State* L, std::ostream& out) {
   lua_register(L, "print", guarded<print>);
   open_shapes(L);
   open_script(L);
+  open_testing(L);
 }
 
 ScriptResult run_script(const ScriptOptions& o) {

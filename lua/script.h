@@ -13,6 +13,8 @@
 
 #include <versor/shape.h>
 
+#include "testing.h"
+
 namespace versor::lua {
 
 // Limits for untrusted scripts. The defaults are far above what a normal
@@ -67,6 +69,7 @@ struct ScriptResult {
   std::vector<Param> params;                    // in the order of their first call
   std::vector<std::filesystem::path> exported;  // files export() wrote
   std::size_t triangles_written = 0;            // by export(), for the triangle limit
+  ScriptTesting testing;  // what expect() and tolerance{} leave, for versor test (testing.h)
 };
 
 ScriptResult run_script(const ScriptOptions& options);
