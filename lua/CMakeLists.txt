@@ -8,6 +8,7 @@ add_library(versor_lua
   output.cpp
   script.cpp
   runner.cpp
+  test_command.cpp
 )
 target_include_directories(versor_lua PUBLIC .)
 target_compile_features(versor_lua PUBLIC cxx_std_20)

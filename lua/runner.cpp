@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <versor/error.h>
@@ -15,6 +16,7 @@
 #include "convert.h"
 #include "output.h"
 #include "script.h"
+#include "test_command.h"
 
 namespace versor::lua {
 namespace {
@@ -122,6 +124,7 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  if (argc > 1 && std::string_view(argv[1]) == "test") return test_main(argc, argv, out, err);
   Options o;
   Limits& lim = o.script.limits;
   double memory_mib = static_cast<double>(lim.memory >> 20);

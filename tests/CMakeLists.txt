@@ -14,6 +14,7 @@ add_executable(versor_tests
   regress_test.cpp
   formats_test.cpp
   lua_test.cpp
+  test_command_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
 target_compile_definitions(versor_tests PRIVATE

@@ -11,9 +11,12 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <versor/matrix.h>
 #include <versor/vec.h>
+
+#include "runner.h"
 
 namespace versor::test {
 
@@ -122,6 +125,21 @@ inline std::string read_file(const std::filesystem::path& p) {
 
 inline void write_file(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
+}
+
+// The `versor` command run in-process, through the entry point main() uses:
+// versor_cmd({"test", "--update"}) is `versor test --update`.
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+inline Outcome versor_cmd(std::vector<std::string> args) {
+  args.insert(args.begin(), "versor");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int status = lua::main(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {status, out.str(), err.str()};
 }
 
 }  // namespace versor::test

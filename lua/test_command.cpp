@@ -1,0 +1,432 @@
+#include "test_command.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <versor/error.h>
+#include <versor/eval.h>
+#include <versor/io.h>
+#include <versor/regress.h>
+
+#include "script.h"
+
+namespace versor::lua {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Settings {
+  std::vector<std::string> paths;
+  bool update = false;
+  std::string junit;
+  unsigned jobs = 0;  // 0: the available cores
+  std::string root = ".";
+};
+
+enum class Verdict { Pass, Fail, Error };
+
+// One script's outcome. `summary` is the text after the verdict on the
+// script's line; `details` the whole story (a traceback), for JUnit.
+struct Outcome {
+  Verdict verdict = Verdict::Error;
+  std::string summary;
+  std::string details;
+  std::string printed;  // what the script print()ed
+  std::size_t expectations = 0;
+  double seconds = 0;
+};
+
+struct Job {
+  fs::path script;     // as the user would type it, relative to the current folder
+  fs::path reference;  // likewise
+};
+
+std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
+
+std::string signed_percent(double from, double to) {
+  char buf[48];
+  if (from == 0) return to == 0 ? "+0 %" : "new";
+  std::snprintf(buf, sizeof buf, "%+.3g %%", 100 * (to - from) / std::fabs(from));
+  return buf;
+}
+
+// The meshes of all returned shapes, as one mesh (not united: several
+// returned parts are compared together, part by part in order).
+Mesh result_mesh(const std::vector<NamedShape>& shapes) {
+  Mesh all;
+  for (const NamedShape& s : shapes) {
+    if (s.shape.dim() == Dim::Two) {
+      fail(ErrorCode::InvalidArgument, "the script returned a 2D shape" +
+                                           (s.name.empty() ? "" : " '" + s.name + "'") +
+                                           "; extrude it (linear_extrude) to test it");
+    }
+    const Mesh m = to_mesh(s.shape);
+    const auto base = static_cast<std::uint32_t>(all.vertices.size());
+    all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
+    for (const Triangle& t : m.triangles)
+      all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  if (all.triangles.empty()) {
+    fail(ErrorCode::Geometry, "the script's result is empty (no triangles): nothing to compare");
+  }
+  return all;
+}
+
+void write_reference(const fs::path& path, const Mesh& m) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  write_file_atomically(path, [&](std::ostream& f) { write_off(f, m); });
+}
+
+std::string describe_update(const MeshMeasures& before, const MeshMeasures& after) {
+  return "volume " + format_number(before.volume) + " -> " + format_number(after.volume) + " (" +
+         signed_percent(before.volume, after.volume) + "), triangles " +
+         std::to_string(before.triangles) + " -> " + std::to_string(after.triangles) + " (" +
+         (after.triangles >= before.triangles ? "+" : "-") +
+         std::to_string(after.triangles >= before.triangles ? after.triangles - before.triangles
+                                                            : before.triangles - after.triangles) +
+         ")";
+}
+
+Outcome error(std::string summary, std::string details = {}) {
+  Outcome o;
+  o.verdict = Verdict::Error;
+  o.details = details.empty() ? summary : std::move(details);
+  o.summary = std::move(summary);
+  return o;
+}
+
+Outcome verdict(Verdict v, std::string summary) {
+  Outcome o;
+  o.verdict = v;
+  o.details = summary;
+  o.summary = std::move(summary);
+  return o;
+}
+
+// Runs one script and compares (or, with --update, rewrites) its reference.
+Outcome check(const Job& job, bool update) {
+  std::ostringstream printed;
+  ScriptOptions options;
+  options.script = job.script;
+  options.out = &printed;
+  const ScriptResult r = run_script(options);
+  const std::string shown = job.script.generic_string();
+  if (!r.ok) {
+    // Messages name the script already ("file.lua:LINE: ..."); say it once.
+    const std::string head = first_line(r.error);
+    return error(head.rfind(shown, 0) == 0 ? head : shown + ": " + head, r.error);
+  }
+  if (r.shapes.empty()) {
+    return error(shown +
+                 ": the script returned nothing; a regression script must end with `return shape`");
+  }
+
+  const Mesh actual = result_mesh(r.shapes);
+  const Tolerance tolerance = r.testing.tolerance.value_or(Tolerance{});
+  const std::string ref = job.reference.generic_string();
+  std::optional<Mesh> reference;
+  std::string unreadable;
+  if (fs::exists(job.reference)) {
+    try {
+      reference = read_mesh_file(job.reference);
+    } catch (const Error& e) {
+      unreadable = e.what();
+    }
+  }
+
+  Outcome o;
+  if (reference) {
+    const Comparison c = compare(*reference, actual, tolerance);
+    if (c.ok()) {
+      o = verdict(Verdict::Pass, update ? "unchanged" : "");
+    } else if (update) {
+      write_reference(job.reference, actual);
+      o = verdict(Verdict::Pass,
+                  "updated " + ref + ": " + describe_update(measure(*reference), measure(actual)));
+    } else {
+      o = verdict(Verdict::Fail, c.describe_failures());
+    }
+  } else if (update) {
+    write_reference(job.reference, actual);
+    const MeshMeasures m = measure(actual);
+    o = verdict(Verdict::Pass, "created " + ref + ": volume " + format_number(m.volume) +
+                                   ", triangles " + std::to_string(m.triangles));
+  } else if (!unreadable.empty()) {
+    o = verdict(Verdict::Fail, "the reference cannot be read (" + unreadable +
+                                   "); rewrite it with: versor test --update " + shown);
+  } else {
+    o = verdict(Verdict::Fail,
+                "no reference " + ref + "; create it with: versor test --update " + shown);
+  }
+  o.expectations = r.testing.expectations;
+  o.printed = printed.str();
+  return o;
+}
+
+Outcome check_guarded(const Job& job, bool update) {
+  const auto start = std::chrono::steady_clock::now();
+  Outcome o;
+  try {
+    o = check(job, update);
+  } catch (const std::exception& e) {
+    o = error(job.script.generic_string() + ": " + e.what());
+  }
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return o;
+}
+
+// Every *.lua under the folders (following links to folders) and every file
+// named, sorted, once each. Empty and a message in `problem` on a bad path.
+std::vector<fs::path> collect(const std::vector<std::string>& paths, std::string& problem) {
+  std::vector<fs::path> found;
+  for (const std::string& arg : paths) {
+    const fs::path p = fs::path(arg).lexically_normal();
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      const auto opts = fs::directory_options::follow_directory_symlink |
+                        fs::directory_options::skip_permission_denied;
+      for (fs::recursive_directory_iterator it(p, opts, ec), end; !ec && it != end;
+           it.increment(ec)) {
+        if (it->is_regular_file(ec) && it->path().extension() == ".lua")
+          found.push_back(it->path().lexically_normal());
+      }
+      if (ec) {
+        problem = arg + ": " + ec.message();
+        return {};
+      }
+    } else if (fs::is_regular_file(p, ec) && p.extension() == ".lua") {
+      found.push_back(p);
+    } else {
+      problem = arg + " is neither a folder nor a .lua script";
+      return {};
+    }
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  if (found.empty()) problem = "no *.lua scripts found";
+  return found;
+}
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Pass:
+      return "PASS ";
+    case Verdict::Fail:
+      return "FAIL ";
+    case Verdict::Error:
+      return "ERROR";
+  }
+  return "";
+}
+
+std::string line_for(const Job& job, const Outcome& o) {
+  std::string s = std::string(verdict_name(o.verdict)) + " ";
+  if (o.verdict == Verdict::Error) return s + o.summary;  // names the script itself
+  s += job.script.generic_string();
+  if (o.expectations > 0) {
+    s += " (" + std::to_string(o.expectations) +
+         (o.expectations == 1 ? " expectation)" : " expectations)");
+  }
+  if (!o.summary.empty()) s += ": " + o.summary;
+  return s;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        // XML 1.0 allows no control characters but tab and line breaks.
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r') {
+          out += '?';
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out;
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", s);
+  return buf;
+}
+
+void write_junit(const fs::path& path, const std::vector<Job>& jobs,
+                 const std::vector<Outcome>& outcomes, std::size_t failures, std::size_t errors) {
+  double total = 0;
+  for (const Outcome& o : outcomes) total += o.seconds;
+  const std::string counts = " tests=\"" + std::to_string(jobs.size()) + "\" failures=\"" +
+                             std::to_string(failures) + "\" errors=\"" + std::to_string(errors) +
+                             "\" time=\"" + seconds_text(total) + "\"";
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<testsuites name=\"versor test\"" + counts + ">\n";
+  x += "  <testsuite name=\"versor test\"" + counts + ">\n";
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Outcome& o = outcomes[i];
+    const std::string name = jobs[i].script.generic_string();
+    std::string classname = jobs[i].script.parent_path().generic_string();
+    std::replace(classname.begin(), classname.end(), '/', '.');
+    x += "    <testcase name=\"" + xml_escape(name) + "\" classname=\"" + xml_escape(classname) +
+         "\" file=\"" + xml_escape(name) + "\" assertions=\"" + std::to_string(o.expectations) +
+         "\" time=\"" + seconds_text(o.seconds) + "\">\n";
+    if (o.verdict != Verdict::Pass) {
+      const char* tag = o.verdict == Verdict::Fail ? "failure" : "error";
+      x += std::string("      <") + tag + " message=\"" + xml_escape(first_line(o.summary)) +
+           "\">" + xml_escape(o.details) + "</" + tag + ">\n";
+    }
+    if (!o.printed.empty()) x += "      <system-out>" + xml_escape(o.printed) + "</system-out>\n";
+    x += "    </testcase>\n";
+  }
+  x += "  </testsuite>\n</testsuites>\n";
+  write_file_atomically(path, [&](std::ostream& f) { f << x; });
+}
+
+}  // namespace
+
+fs::path reference_path(const fs::path& script, const fs::path& root, const fs::path& models) {
+  const fs::path rel = fs::absolute(script).lexically_normal().lexically_relative(
+      fs::absolute(root).lexically_normal());
+  if (rel.empty() || *rel.begin() == "..") {
+    fail(ErrorCode::InvalidArgument, script.generic_string() + " is outside the project folder " +
+                                         root.generic_string() +
+                                         " (run versor test there, or give --root)");
+  }
+  fs::path tail;
+  auto it = rel.begin();
+  if (*it == "scripts" && std::next(it) != rel.end()) ++it;
+  for (; it != rel.end(); ++it) tail /= *it;
+  return (models / tail).replace_extension(".off");
+}
+
+int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  Settings s;
+  CLI::App app{
+      "Runs regression scripts, each in a fresh Lua state and in parallel, and compares the "
+      "shape each returns with its reference mesh in models/ (volume, area, bounds, triangles, "
+      "genus, manifoldness, Hausdorff distance; tolerances from tolerance{...})."};
+  app.name("versor test");
+  app.add_option("paths", s.paths,
+                 "folders (searched for *.lua) and scripts; default: scripts/regression");
+  app.add_flag("--update", s.update,
+               "write the references of the scripts run that are missing or no longer pass");
+  app.add_option("--junit", s.junit, "also write a JUnit XML report to this file");
+  app.add_option("-j,--jobs", s.jobs, "scripts run at once (default: the available cores)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--root", s.root,
+                 "the project folder, holding models/ (default: the current folder)")
+      ->check(CLI::ExistingDirectory);
+  try {
+    app.parse(argc - 1, argv + 1);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {
+      app.exit(e, out, err);
+      return 0;
+    }
+    err << "versor test: " << e.what() << "\nRun 'versor test --help' for usage.\n";
+    return 2;
+  }
+  if (s.paths.empty()) s.paths.push_back((fs::path(s.root) / "scripts/regression").string());
+
+  std::string problem;
+  const std::vector<fs::path> scripts = collect(s.paths, problem);
+  if (scripts.empty()) {
+    err << "versor test: " << problem << '\n';
+    return 2;
+  }
+  std::vector<Job> jobs;
+  for (const fs::path& p : scripts) {
+    try {
+      jobs.push_back(
+          {p, reference_path(p, s.root, fs::path(s.root) / "models").lexically_normal()});
+    } catch (const Error& e) {
+      err << "versor test: " << e.what() << '\n';
+      return 2;
+    }
+  }
+
+  // Workers take scripts in order; the results are printed in order as soon
+  // as each one and all before it are done, so the output is deterministic.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min<std::size_t>(s.jobs ? s.jobs : cores, jobs.size());
+  std::vector<Outcome> outcomes(jobs.size());
+  std::vector<bool> done(jobs.size(), false);
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w) {
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next++) < jobs.size();) {
+        Outcome o = check_guarded(jobs[i], s.update);
+        const std::lock_guard lock(mutex);
+        outcomes[i] = std::move(o);
+        done[i] = true;
+        ready.notify_all();
+      }
+    });
+  }
+  std::size_t passed = 0, failed = 0, errors = 0, expectations = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::unique_lock lock(mutex);
+    ready.wait(lock, [&] { return done[i]; });
+    const Outcome& o = outcomes[i];
+    lock.unlock();
+    out << line_for(jobs[i], o) << '\n' << std::flush;
+    expectations += o.expectations;
+    switch (o.verdict) {
+      case Verdict::Pass:
+        ++passed;
+        break;
+      case Verdict::Fail:
+        ++failed;
+        break;
+      case Verdict::Error:
+        ++errors;
+        break;
+    }
+  }
+  for (std::thread& t : pool) t.join();
+
+  out << passed << " passed, " << failed << " failed, " << errors << " errors (" << expectations
+      << (expectations == 1 ? " expectation" : " expectations") << " held)\n";
+  if (!s.junit.empty()) {
+    try {
+      write_junit(s.junit, jobs, outcomes, failed, errors);
+    } catch (const Error& e) {
+      err << "versor test: " << e.what() << '\n';
+      return 1;
+    }
+  }
+  return failed + errors > 0 ? 1 : 0;
+}
+
+}  // namespace versor::lua
