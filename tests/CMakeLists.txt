@@ -46,6 +46,11 @@ foreach(script IN LISTS shape_scripts)
   endif()
 endforeach()
 
+# The script regression suite, as a user runs it from their project folder:
+# every script under scripts/regression/ (the bundled examples included, by
+# the link scripts/regression/examples) against its reference in models/.
+add_test(NAME regression.suite COMMAND versor test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # ---- reader fuzz targets --------------------------------------------------------
 # One libFuzzer entry point per reader (fuzz/fuzz_{stl,off,obj}.cpp). By default
 # each is linked with fuzz/standalone_main.cpp and CTest runs it once over the
