@@ -202,8 +202,14 @@ int transform_index(lua_State* L) {
   return 1;
 }
 
-int read_only(lua_State* L) {
-  return luaL_error(L, "%s is read-only", luaL_typename(L, 1));
+int read_only(lua_State* L) {  // "a Transform is read-only", from the metatable's name
+  const char* type = luaL_typename(L, 1);
+  if (luaL_getmetafield(L, 1, "__name") == LUA_TSTRING) {
+    type = lua_tostring(L, -1);
+    if (std::strncmp(type, "versor.", 7) == 0) type += 7;
+  }
+  return luaL_error(L, "a %s is read-only ('%s' cannot be set; operations return new values)", type,
+                    luaL_tolstring(L, 2, nullptr));
 }
 
 // ---- the implicit matrix stack ----------------------------------------------

@@ -565,6 +565,11 @@ int shape_genus(lua_State* L) {
   return 1;
 }
 
+int shape_eq(lua_State* L) {
+  lua_pushboolean(L, check<Shape>(L, 1) == check<Shape>(L, 2));
+  return 1;
+}
+
 int shape_tostring(lua_State* L) {
   lua_pushstring(L, self(L).describe().c_str());
   return 1;
@@ -673,6 +678,7 @@ void open_shapes(lua_State* L) {
                            {"__mul", guarded<binary<BoolOp::Intersection>>},
                            {"__newindex", guarded<shape_newindex>},
                            {"__tostring", guarded<shape_tostring>},
+                           {"__eq", guarded<shape_eq>},
                            {nullptr, nullptr}};
   new_metatable<Shape>(L, meta, shape_methods, guarded<shape_index>);
 

@@ -35,6 +35,10 @@ int guarded(lua_State* L) {
       return F(L);
     } catch (const std::bad_alloc&) {
       message = "out of memory";
+    } catch (const Error& e) {
+      message = e.what();
+      // Geometry evaluated now but made earlier: say where it was made.
+      if (!e.site().empty()) message += " (in the shape made at " + e.site() + ")";
     } catch (const std::exception& e) {
       message = e.what();
     }

@@ -17,8 +17,10 @@ std::string summary(const Mesh& m) {
   return s.str();
 }
 
-std::string write_shape(const std::filesystem::path& path, const Shape& s, const WriteOptions& o,
-                        std::size_t& written) {
+namespace {
+
+std::string write_checked(const std::filesystem::path& path, const Shape& s, const WriteOptions& o,
+                          std::size_t& written) {
   const auto format = format_from_extension(path);
   if (!format) {
     fail(ErrorCode::InvalidArgument, "unsupported format '" + path.extension().string() + "' for " +
@@ -46,6 +48,19 @@ std::string write_shape(const std::filesystem::path& path, const Shape& s, const
   });
   written += m.triangles.size();
   return summary(m);
+}
+
+}  // namespace
+
+std::string write_shape(const std::filesystem::path& path, const Shape& s, const WriteOptions& o,
+                        std::size_t& written) {
+  try {
+    return write_checked(path, s, o, written);
+  } catch (const Error& e) {
+    // The export contract failed on this shape: name the line that made it.
+    if (!e.site().empty() || s.site().empty() || e.code() == ErrorCode::Limit) throw;
+    throw Error(e.code(), e.what(), s.site());
+  }
 }
 
 }  // namespace versor::lua

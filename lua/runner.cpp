@@ -57,7 +57,7 @@ std::vector<fs::path> targets(const std::string& output, const fs::path& script,
 }
 
 std::string describe(const Error& e) {
-  return e.site().empty() ? e.what() : e.site() + " " + e.what();
+  return e.site().empty() ? e.what() : e.site() + ": " + e.what();
 }
 
 int run(Options& o, std::ostream& out, std::ostream& err) {

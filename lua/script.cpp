@@ -101,8 +101,8 @@ void hook(lua_State* L, lua_Debug*) {
 // The kernel asks where a node is being made: the calling Lua line.
 std::string site_of(void* L) {
   std::string w = lua_where(static_cast<lua_State*>(L));
-  while (!w.empty() && w.back() == ' ') w.pop_back();
-  return w;
+  while (!w.empty() && (w.back() == ' ' || w.back() == ':')) w.pop_back();
+  return w;  // "file.lua:12"
 }
 
 // Lua's print, writing to the session's stream.

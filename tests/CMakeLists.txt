@@ -13,6 +13,7 @@ add_executable(versor_tests
   io_test.cpp
   formats_test.cpp
   lua_test.cpp
+  api_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
 target_compile_definitions(versor_tests PRIVATE

@@ -22,7 +22,7 @@ class Node {
  public:
   Node() : site_(current_site()) {}
   virtual ~Node() = default;
-  // Where the script made this node ("file.lua:7:"), for errors found later.
+  // Where the script made this node ("file.lua:7"), for errors found later.
   const std::string& site() const { return site_; }
   virtual Dim dim() const = 0;
   virtual std::string kind() const = 0;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <new>
 
 #include <versor/clip.h>
 
@@ -331,6 +333,10 @@ Shape Shape::placed(const Affine& a) const {
   return s;
 }
 
+const std::string& Shape::site() const {
+  return node_->site();
+}
+
 Dim Shape::dim() const {
   return node_->dim();
 }
@@ -362,6 +368,11 @@ auto at_site(const Node& n, F&& f) -> decltype(f()) {
   } catch (const Error& e) {
     if (!e.site().empty() || n.site().empty()) throw;
     throw Error(e.code(), e.what(), n.site());
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A library's own exception (CGAL's preconditions, ...): still one Error.
+    throw Error(ErrorCode::Geometry, n.kind() + " failed: " + e.what(), n.site());
   }
 }
 

@@ -13,7 +13,7 @@
 namespace versor {
 
 struct EvalContext {
-  // Returns a short "file.lua:12:" for the code running now ("" if unknown).
+  // Returns a short "file.lua:12" for the code running now ("" if unknown).
   using SiteFn = std::string (*)(void* arg);
   SiteFn site_fn = nullptr;
   void* site_arg = nullptr;

@@ -21,7 +21,7 @@ class Error : public std::runtime_error {
   Error(ErrorCode code, const std::string& message, std::string site = {})
       : std::runtime_error(message), code_(code), site_(std::move(site)) {}
   ErrorCode code() const noexcept { return code_; }
-  // Where the shape whose evaluation failed was made ("file.lua:7:"), when
+  // Where the shape whose evaluation failed was made ("file.lua:7"), when
   // the failure came later than that (at export, in a query); else "".
   const std::string& site() const noexcept { return site_; }
 

@@ -97,6 +97,14 @@ class Shape {
   std::string kind() const;      // "cube 10×20×30", "circle r=5 fn=64", ...
   std::string describe() const;  // kind plus the record, for people
   const Node& node() const { return *node_; }
+  // The script line that made the shape's node ("file.lua:7"), or "".
+  const std::string& site() const;
+  // The same node under the same record and attributes (not geometric
+  // equality: two separately made cubes differ).
+  friend bool operator==(const Shape& a, const Shape& b) {
+    return a.node_ == b.node_ && a.record_ == b.record_ && a.color_ == b.color_ &&
+           a.name_ == b.name_;
+  }
 
  private:
   Shape(std::shared_ptr<const Node> node, const Transform& record);

@@ -1,0 +1,342 @@
+---@meta versor
+-- LuaLS annotations for the Versor modeling API (../shared/LUA_API.md is the
+-- contract). Point your editor at this file, e.g. in .luarc.json:
+--   { "workspace.library": ["/path/to/versor/lua/versor.d.lua"] }
+-- tests/lua_test.cpp checks that every global, method and library function
+-- the `versor` command binds has an entry here.
+
+---@alias Vec2 number[]  {x, y}
+---@alias Vec3 number[]  {x, y, z} (z may be omitted: 0)
+---@alias ColorSpec string|number[]  CSS name, "#rrggbb[aa]", or {r, g, b[, a]} in 0..1
+---@alias Rotation number|Quat|{x?: number, y?: number, z?: number}|number[]
+
+---@class Resolution
+---@field fn? number segments of a full circle (0: use fa/fs/tol)
+---@field fa? number minimum angle per segment, degrees (default 12)
+---@field fs? number minimum segment length (default 2)
+---@field tol? number maximum chord error (overrides fa/fs)
+
+---@class Bounds
+---@field min Vec3
+---@field max Vec3
+
+---@class Shape
+---@field transform Transform read-only copy of the record
+local Shape = {}
+
+---@class Transform
+---@field translate Vec3
+---@field scale Vec3
+---@field angle number degrees
+---@field axis Vec3 unit axis
+---@field center Vec3
+---@field quaternion number[] {w, x, y, z}
+local Transform = {}
+
+---@class Quat
+---@field w number
+---@field x number
+---@field y number
+---@field z number
+local Quat = {}
+
+---@class Matrix
+local Matrix = {}
+
+-- ---- 2D shapes ---------------------------------------------------------------
+
+---@param args number|{r?: number, d?: number, fn?: number, fa?: number, fs?: number, tol?: number, center?: Vec2, fit?: "inner"|"outer"}
+---@return Shape
+function circle(args) end
+
+---@param args number|number[]|{size?: number|Vec2, center?: boolean}
+---@param center? boolean
+---@return Shape
+function square(args, center) end
+
+---@param args {points: Vec2[], paths?: integer[][]}|Vec2[]
+---@return Shape
+function polygon(args) end
+
+-- ---- 3D shapes ---------------------------------------------------------------
+
+---@param args number|number[]|{size?: number|Vec3, center?: boolean}
+---@param center? boolean
+---@return Shape
+function cube(args, center) end
+
+---@param args number|{r?: number, d?: number, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Shape
+function sphere(args) end
+
+---@param args number|{h?: number, r?: number, r1?: number, r2?: number, d?: number, d1?: number, d2?: number, center?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
+---@param r1? number
+---@param r2? number
+---@param center? boolean
+---@return Shape
+function cylinder(args, r1, r2, center) end
+
+---@param args number|{R: number, r: number, fn?: number, fa?: number, fs?: number, tol?: number}
+---@param r? number
+---@return Shape
+function torus(args, r) end
+
+---@param args {points: Vec3[], faces: integer[][]} 1-based indices, outward counter-clockwise
+---@return Shape
+function polyhedron(args) end
+
+---Reads STL, OFF or OBJ, relative to the script's folder.
+---@param path string
+---@return Shape
+function import(path) end
+
+---@param args Resolution
+function defaults(args) end
+
+-- ---- booleans and operations -------------------------------------------------
+
+---@param ... Shape|Shape[]
+---@return Shape
+function union(...) end
+
+---The first shape minus all the others.
+---@param ... Shape|Shape[]
+---@return Shape
+function difference(...) end
+
+---@param ... Shape|Shape[]
+---@return Shape
+function intersection(...) end
+
+---Convex hull of shapes and points.
+---@param ... Shape|Vec3|(Shape|Vec3)[]
+---@return Shape
+function hull(...) end
+
+---@param ... Shape|Shape[]
+---@return Shape
+function minkowski(...) end
+
+---@param args {[1]: Shape, r?: number, delta?: number, chamfer?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Shape
+function offset(args) end
+
+-- ---- world-frame (OpenSCAD) and matrix-stack forms -----------------------------
+
+---translate(v, s) returns the moved shape; translate(x, y, z) alone multiplies the current stack matrix.
+---@param v Vec3|number
+---@param s? Shape|number
+---@param z? number
+---@return Shape?
+function translate(v, s, z) end
+
+---rotate(angle, axis, s), rotate({x, y, z}, s) or, without a shape, the stack form.
+---@param a Rotation
+---@param axis? Vec3|Shape
+---@param s? Shape
+---@return Shape?
+function rotate(a, axis, s) end
+
+---@param k number|Vec3
+---@param s? Shape|number
+---@param z? number
+---@return Shape?
+function scale(k, s, z) end
+
+---@param normal Vec3
+---@param s? Shape
+---@return Shape?
+function mirror(normal, s) end
+
+---@param m Matrix|number[][]
+---@param s? Shape
+---@return Shape?
+function multmatrix(m, s) end
+
+---color(c, s) or color("red", 0.5, s).
+---@param c ColorSpec
+---@param alpha_or_shape number|Shape
+---@param s? Shape
+---@return Shape
+function color(c, alpha_or_shape, s) end
+
+---Saves the current matrix of the implicit stack (as glPushMatrix).
+function push() end
+
+---Restores the matrix saved by the matching push().
+function pop() end
+
+---The shape under the current matrix of the stack.
+---@param s Shape
+---@return Shape
+function place(s) end
+
+-- ---- parameters and output -----------------------------------------------------
+
+---A parameter the command line may override with -D name=value.
+---@generic T
+---@param name string
+---@param default T number, boolean, string or vector
+---@param help? string
+---@return T
+function param(name, default, help) end
+
+---Writes a shape now, inside the output folder; the format follows the extension.
+---@param s Shape
+---@param path string
+function export(s, path) end
+
+-- ---- shape methods -------------------------------------------------------------
+
+---@param x number|Vec3
+---@param y? number
+---@param z? number
+---@return Shape
+function Shape:translate(x, y, z) end
+
+---Spins the shape about its record center.
+---@param a Rotation
+---@param axis? Vec3
+---@return Shape
+function Shape:rotate(a, axis) end
+
+---@param a Rotation
+---@param axis_or_pivot Vec3
+---@param pivot? Vec3
+---@return Shape
+function Shape:rotate_about(a, axis_or_pivot, pivot) end
+
+---In the shape's own frame, about its center.
+---@param x number|Vec3
+---@param y? number
+---@param z? number
+---@return Shape
+function Shape:scale(x, y, z) end
+
+---@param x number|Vec3
+---@param y? number
+---@param z? number
+---@return Shape
+function Shape:with_center(x, y, z) end
+
+---@param normal Vec3|number
+---@param ny? number
+---@param nz? number
+---@return Shape
+function Shape:mirror(normal, ny, nz) end
+
+---@param m Matrix|number[][]
+---@return Shape
+function Shape:multmatrix(m) end
+
+---With an argument, a coloured copy; without, the colour {r, g, b, a} or nil.
+---@param c? ColorSpec
+---@param alpha? number
+---@return Shape|number[]|nil
+function Shape:color(c, alpha) end
+
+---With an argument, a named copy; without, the name ("" when none).
+---@param name? string
+---@return Shape|string
+function Shape:name(name) end
+
+---@param args number|{height: number, twist?: number, slices?: integer, scale?: number|Vec2, center?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Shape
+function Shape:linear_extrude(args) end
+
+---@param args? number|{angle?: number, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Shape
+function Shape:rotate_extrude(args) end
+
+---@param args {r?: number, delta?: number, chamfer?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Shape
+function Shape:offset(args) end
+
+---@return number
+function Shape:volume() end
+
+---@return number
+function Shape:area() end
+
+---@return Bounds
+function Shape:bounds() end
+
+---@return integer
+function Shape:triangles() end
+
+---@return integer
+function Shape:genus() end
+
+---@return boolean
+function Shape:is_manifold() end
+
+-- ---- records, quaternions, matrices -----------------------------------------------
+
+---@return Matrix
+function Transform:matrix() end
+
+quat = {}
+
+---@param angle number degrees
+---@param axis Vec3
+---@return Quat
+function quat.axis_angle(angle, axis) end
+
+---@return Quat
+function quat.identity() end
+
+---@param a Quat
+---@param b Quat
+---@param t number 0..1
+---@return Quat
+function quat.slerp(a, b, t) end
+
+---@return number angle degrees
+---@return Vec3 axis
+function Quat:axis_angle() end
+
+---@param v Vec3
+---@return Vec3
+function Quat:rotate(v) end
+
+---@return Quat
+function Quat:conjugate() end
+
+matrix = {}
+
+---@param x number|Vec3
+---@param y? number
+---@param z? number
+---@return Matrix
+function matrix.translate(x, y, z) end
+
+---@param a Rotation
+---@param axis? Vec3
+---@return Matrix
+function matrix.rotate(a, axis) end
+
+---@param x number|Vec3
+---@param y? number
+---@param z? number
+---@return Matrix
+function matrix.scale(x, y, z) end
+
+---@return Matrix
+function matrix.identity() end
+
+---@param normal Vec3|number
+---@param ny? number
+---@param nz? number
+---@return Matrix
+function matrix.mirror(normal, ny, nz) end
+
+---@param rows number[][] 3 or 4 rows of 4 numbers
+---@return Matrix
+function matrix.new(rows) end
+
+---@param p Vec3
+---@return Vec3
+function Matrix:apply(p) end
+
+---@return Matrix
+function Matrix:inverse() end
