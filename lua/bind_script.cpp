@@ -1,5 +1,6 @@
 // param() and export(): what ties a script to its command line.
 #include <versor/error.h>
+#include <versor/eval.h>
 #include <versor/paths.h>
 
 #include <string>
@@ -144,10 +145,13 @@ int export_shape(lua_State* L) {
   const Shape& shape = check<Shape>(L, 1);
   const std::string request = luaL_checkstring(L, 2);
   Session& s = session(L);
-  if (!s.options || s.options->output_dir.empty()) {
-    return luaL_error(L,
-                      "export: no output folder; give -o FILE or -o DIR/ so export() knows where "
-                      "to write");
+  if (!s.options || s.options->dry_run) return 0;
+  if (s.options->output_dir.empty()) {
+    if (s.out) {
+      *s.out << "export " << request << ": " << summary(to_mesh(shape))
+             << " (not written: give -o FILE or -o DIR/)\n";
+    }
+    return 0;
   }
   const auto path = resolve_output(request, s.options->output_dir);
   std::error_code ec;

@@ -62,10 +62,20 @@ std::string describe(const Error& e) {
 
 int run(Options& o, std::ostream& out, std::ostream& err) {
   o.script.out = &out;
+  o.script.dry_run = o.list_params;
   if (!o.output.empty()) {
     o.script.output_dir =
         is_directory_target(o.output) ? fs::path(o.output) : fs::path(o.output).parent_path();
     if (o.script.output_dir.empty()) o.script.output_dir = ".";
+    if (is_directory_target(o.output) && !o.list_params) {
+      std::error_code ec;  // made before the script runs, so export() can write there
+      fs::create_directories(o.output, ec);
+      if (ec) {
+        err << "versor: cannot create the output folder " << o.output << ": " << ec.message()
+            << '\n';
+        return 1;
+      }
+    }
   }
   const ScriptResult r = run_script(o.script);
   if (!r.ok) {
@@ -98,12 +108,6 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
       return 1;
     }
     const std::vector<fs::path> paths = targets(o.output, o.script.script, r.shapes);
-    if (is_directory_target(o.output)) {
-      std::error_code ec;
-      fs::create_directories(o.output, ec);
-      if (ec)
-        fail(ErrorCode::Io, "cannot create the output folder " + o.output + ": " + ec.message());
-    }
     WriteOptions w;
     w.ascii_stl = o.script.ascii_stl;
     w.triangle_limit = o.script.limits.triangles;

@@ -35,9 +35,10 @@ struct Define {
 struct ScriptOptions {
   std::filesystem::path script;
   std::vector<Define> defines;
-  // Where export() writes (relative names only, confined to this folder);
-  // empty: export() is an error that says to give -o.
+  // Where export() writes (names confined to this folder); empty: export()
+  // only reports what it would write.
   std::filesystem::path output_dir;
+  bool dry_run = false;  // export() does nothing (listing parameters)
   // Folders import() may read besides the script's own (absolute paths are
   // then allowed inside them).
   std::vector<std::filesystem::path> import_roots;

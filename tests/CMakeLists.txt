@@ -45,6 +45,21 @@ foreach(script IN LISTS shape_scripts)
   endif()
 endforeach()
 
+# One script per section of LUA_API.md (tests/api/*.lua): each asserts its own
+# results and writes what it returns through the export contract.
+set(api_out ${CMAKE_CURRENT_BINARY_DIR}/api)
+foreach(section shapes records matrices booleans)
+  add_test(NAME api.${section}
+           COMMAND versor ${CMAKE_CURRENT_SOURCE_DIR}/api/${section}.lua -o ${api_out}/${section}/
+                   --allow-import ${CMAKE_CURRENT_SOURCE_DIR}/data)
+endforeach()
+add_test(NAME api.params
+         COMMAND versor ${CMAKE_CURRENT_SOURCE_DIR}/api/params.lua -D teeth=40 -D expect_teeth=40
+                 -Dhollow=true -o ${api_out}/params/)
+add_test(NAME api.params_listed COMMAND versor ${CMAKE_CURRENT_SOURCE_DIR}/api/params.lua --params)
+set_tests_properties(api.params_listed PROPERTIES PASS_REGULAR_EXPRESSION
+                     "teeth = 20  -- number of teeth\nexpect_teeth = 20")
+
 # ---- reader fuzz targets --------------------------------------------------------
 # One libFuzzer entry point per reader (fuzz/fuzz_{stl,off,obj}.cpp). By default
 # each is linked with fuzz/standalone_main.cpp and CTest runs it once over the

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "bindings.h"
-#include "runner.h"
+#include "cli.h"
 #include "script.h"
 #include "support.h"
 
@@ -135,8 +135,15 @@ TEST(Script, ExportWritesInsideTheOutputFolderOnly) {
   }
   EXPECT_FALSE(fs::exists(dir / "outside.stl"));
 
-  auto nowhere = run(dir, "e3.lua", "export(cube(1), 'a.stl')");
-  EXPECT_TRUE(contains(nowhere.error, "e3.lua:1: export: no output folder")) << nowhere.error;
+  std::ostringstream said;
+  lua::ScriptOptions preview;
+  preview.out = &said;
+  auto nowhere = run(dir, "e3.lua", "export(cube(1), 'a.stl')", preview);
+  EXPECT_TRUE(nowhere.ok) << nowhere.error;
+  EXPECT_EQ(said.str(),
+            "export a.stl: 12 triangles, volume 1, bounds (0, 0, 0) to (1, 1, 1) (not "
+            "written: give -o FILE or -o DIR/)\n");
+  EXPECT_TRUE(nowhere.exported.empty());
 
   o.limits.triangles = 20;
   auto many = run(dir, "e4.lua", "export(cube(1), 'c.stl') export(cube(1), 'd.stl')", o);
@@ -352,6 +359,67 @@ TEST(Annotations, EveryBoundNameHasAnEntryInVersorDLua) {
   EXPECT_TRUE(annotated("Transform:matrix"));
   lua_close(L);
   EXPECT_GT(checked, 60);  // the check really walked the bindings
+}
+
+}  // namespace
+}  // namespace versor
+
+namespace versor {
+namespace {
+
+test::Outcome cli(std::vector<std::string> args) {
+  return test::versor_cmd(std::move(args));
+}
+
+TEST(CommandLine, ParamsDefinesAndWhereSeveralShapesGo) {
+  test::TempDir dir;
+  const std::string script = (dir / "parts.lua").string();
+  test::write_file(script, R"(local n = param("n", 2, "how many")
+local out = {}
+for i = 1, n do out["p" .. i] = cube(i) end
+return out)");
+  auto listed = cli({script, "--params"});
+  EXPECT_EQ(listed.status, 0) << listed.err;
+  EXPECT_EQ(listed.out, "n = 2  -- how many\n");
+
+  auto files = cli({script, "-D", "n=3", "-o", (dir / "x.stl").string()});
+  ASSERT_EQ(files.status, 0) << files.err;
+  for (const char* f : {"x-p1.stl", "x-p2.stl", "x-p3.stl"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "x.stl"));
+
+  auto folder = cli({script, "-o", (dir / "parts").string() + "/"});
+  ASSERT_EQ(folder.status, 0) << folder.err;
+  EXPECT_TRUE(fs::exists(dir / "parts" / "p1.stl"));
+  EXPECT_TRUE(fs::exists(dir / "parts" / "p2.stl"));
+
+  EXPECT_EQ(cli({script, "-D", "n"}).status, 2);           // not name=value
+  EXPECT_EQ(cli({script, "-D", "=3"}).status, 2);          // no name
+  EXPECT_EQ(cli({script, "--max-depth", "1"}).status, 2);  // out of range
+  test::write_file(dir / "spin.lua", "for i = 1, 1e6 do end");
+  auto limited = cli({(dir / "spin.lua").string(), "--max-instructions", "10000"});
+  EXPECT_EQ(limited.status, 1);
+  EXPECT_TRUE(contains(limited.err,
+                       "instruction limit of 10000 reached (raise it with "
+                       "--max-instructions)"))
+      << limited.err;
+  auto help = cli({"--help"});
+  EXPECT_EQ(help.status, 0);
+  for (const char* flag : {"-D", "--params", "--max-instructions", "--max-memory", "--max-seconds",
+                           "--max-triangles", "--max-depth", "--allow-import", "--ascii"})
+    EXPECT_TRUE(contains(help.out, flag)) << flag;
+}
+
+TEST(CommandLine, AFailedWriteKeepsTheEarlierFile) {
+  test::TempDir dir;
+  const std::string out = (dir / "keep.stl").string();
+  test::write_file(dir / "good.lua", "return cube(1)");
+  ASSERT_EQ(cli({(dir / "good.lua").string(), "-o", out}).status, 0);
+  const std::string before = test::read_file(out);
+  test::write_file(dir / "big.lua", "return sphere{r = 1, fn = 64}");
+  auto r = cli({(dir / "big.lua").string(), "-o", out, "--max-triangles", "100"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "triangle limit of 100 reached")) << r.err;
+  EXPECT_EQ(test::read_file(out), before);
 }
 
 }  // namespace

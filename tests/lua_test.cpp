@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runner.h"
+#include "cli.h"
 #include "support.h"
 
 namespace versor {
@@ -17,19 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string out, err;
-};
-
-Outcome versor_cmd(std::vector<std::string> args) {
-  args.insert(args.begin(), "versor");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int status = lua::main(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {status, out.str(), err.str()};
-}
+using test::Outcome;
+using test::versor_cmd;
 
 // Writes `source` as NAME in the test's folder and runs it with `args`.
 class Script {

@@ -48,8 +48,9 @@ fs::path resolve_output(const std::string& request, const fs::path& dir) {
   if (request.find('\0') != std::string::npos)
     fail(ErrorCode::Io, "export: the file name has a NUL byte");
   std::error_code ec;
-  const fs::path root = fs::weakly_canonical(fs::absolute(dir), ec);
+  fs::path root = fs::weakly_canonical(fs::absolute(dir), ec);
   if (ec) fail(ErrorCode::Io, "export: the output folder " + dir.string() + ": " + ec.message());
+  if (!root.has_filename()) root = root.parent_path();  // "out/" names the folder "out"
   const fs::path asked(request);
   const fs::path full = fs::weakly_canonical(asked.is_absolute() ? asked : root / asked, ec);
   if (ec || !inside(full, root) || full == root) {

@@ -1,3 +1,4 @@
+#include <versor/context.h>
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/shape.h>
@@ -60,7 +61,10 @@ Solid BooleanNode::solid() const {
   std::call_once(once_, [this] {
     std::vector<Solid> parts;
     parts.reserve(operands_.size());
-    for (const Shape& s : operands_) parts.push_back(to_solid(s));
+    for (const Shape& s : operands_) {
+      poll();
+      parts.push_back(to_solid(s));
+    }
     switch (op_) {
       case BoolOp::Union:
         result_ = unite_all(std::move(parts));
