@@ -248,11 +248,12 @@ Session& session(lua_State* L) {
 }
 
 int rotation_args(lua_State* L, int idx, Quat& q) {
-  if (const Quat* given = test<Quat>(L, idx)) {
-    q = *given;
+  const int type = lua_type(L, idx);
+  if (type == LUA_TUSERDATA) {
+    q = check<Quat>(L, idx);
     return 1;
   }
-  if (lua_istable(L, idx)) {  // {x =, y =, z =} or {x, y, z}: about x, then y, then z
+  if (type == LUA_TTABLE) {  // {x =, y =, z =} or {x, y, z}: about x, then y, then z
     const ArgTable t(L, idx, {"x", "y", "z"}, 3);
     q = Quat::from_euler_xyz(
         {t.number("x", 1).value_or(0), t.number("y", 2).value_or(0), t.number("z", 3).value_or(0)});
