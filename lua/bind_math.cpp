@@ -202,8 +202,14 @@ int transform_index(lua_State* L) {
   return 1;
 }
 
-int read_only(lua_State* L) {
-  return luaL_error(L, "%s is read-only", luaL_typename(L, 1));
+int read_only(lua_State* L) {  // "a Transform is read-only", from the metatable's name
+  const char* type = luaL_typename(L, 1);
+  if (luaL_getmetafield(L, 1, "__name") == LUA_TSTRING) {
+    type = lua_tostring(L, -1);
+    if (std::strncmp(type, "versor.", 7) == 0) type += 7;
+  }
+  return luaL_error(L, "a %s is read-only ('%s' cannot be set; operations return new values)", type,
+                    luaL_tolstring(L, 2, nullptr));
 }
 
 // ---- the implicit matrix stack ----------------------------------------------
@@ -242,11 +248,12 @@ Session& session(lua_State* L) {
 }
 
 int rotation_args(lua_State* L, int idx, Quat& q) {
-  if (const Quat* given = test<Quat>(L, idx)) {
-    q = *given;
+  const int type = lua_type(L, idx);
+  if (type == LUA_TUSERDATA) {
+    q = check<Quat>(L, idx);
     return 1;
   }
-  if (lua_istable(L, idx)) {  // {x =, y =, z =} or {x, y, z}: about x, then y, then z
+  if (type == LUA_TTABLE) {  // {x =, y =, z =} or {x, y, z}: about x, then y, then z
     const ArgTable t(L, idx, {"x", "y", "z"}, 3);
     q = Quat::from_euler_xyz(
         {t.number("x", 1).value_or(0), t.number("y", 2).value_or(0), t.number("z", 3).value_or(0)});

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runner.h"
+#include "cli.h"
 #include "support.h"
 
 namespace versor {

@@ -1,9 +1,12 @@
+#include <versor/context.h>
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/shape.h>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <new>
 
 #include <versor/clip.h>
 
@@ -58,7 +61,10 @@ Solid BooleanNode::solid() const {
   std::call_once(once_, [this] {
     std::vector<Solid> parts;
     parts.reserve(operands_.size());
-    for (const Shape& s : operands_) parts.push_back(to_solid(s));
+    for (const Shape& s : operands_) {
+      poll();
+      parts.push_back(to_solid(s));
+    }
     switch (op_) {
       case BoolOp::Union:
         result_ = unite_all(std::move(parts));
@@ -331,6 +337,10 @@ Shape Shape::placed(const Affine& a) const {
   return s;
 }
 
+const std::string& Shape::site() const {
+  return node_->site();
+}
+
 Dim Shape::dim() const {
   return node_->dim();
 }
@@ -362,6 +372,11 @@ auto at_site(const Node& n, F&& f) -> decltype(f()) {
   } catch (const Error& e) {
     if (!e.site().empty() || n.site().empty()) throw;
     throw Error(e.code(), e.what(), n.site());
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A library's own exception (CGAL's preconditions, ...): still one Error.
+    throw Error(ErrorCode::Geometry, n.kind() + " failed: " + e.what(), n.site());
   }
 }
 
