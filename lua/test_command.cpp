@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include <versor/context.h>
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/io.h>
@@ -33,6 +35,7 @@ struct Settings {
   std::string junit;
   unsigned jobs = 0;  // 0: the available cores
   std::string root = ".";
+  double seconds = Limits{}.seconds;  // per script, running and evaluating
 };
 
 enum class Verdict { Pass, Fail, Error };
@@ -118,11 +121,12 @@ Outcome verdict(Verdict v, std::string summary) {
 }
 
 // Runs one script and compares (or, with --update, rewrites) its reference.
-Outcome check(const Job& job, bool update) {
+Outcome check(const Job& job, bool update, double seconds) {
   std::ostringstream printed;
   ScriptOptions options;
   options.script = job.script;
   options.out = &printed;
+  options.limits.seconds = seconds;
   const ScriptResult r = run_script(options);
   const std::string shown = job.script.generic_string();
   if (!r.ok) {
@@ -135,6 +139,15 @@ Outcome check(const Job& job, bool update) {
                  ": the script returned nothing; a regression script must end with `return shape`");
   }
 
+  // The returned shapes are evaluated here, after the run: under the same
+  // time limit, so a runaway boolean stops too.
+  EvalContext limit;
+  limit.deadline = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(seconds));
+  limit.limit_message = "time limit of " + format_number(seconds) +
+                        " s reached evaluating the result (raise it with --max-seconds)";
+  const ContextScope scope(limit);
   const Mesh actual = result_mesh(r.shapes);
   const Tolerance tolerance = r.testing.tolerance.value_or(Tolerance{});
   const std::string ref = job.reference.generic_string();
@@ -177,11 +190,11 @@ Outcome check(const Job& job, bool update) {
   return o;
 }
 
-Outcome check_guarded(const Job& job, bool update) {
+Outcome check_guarded(const Job& job, bool update, double seconds) {
   const auto start = std::chrono::steady_clock::now();
   Outcome o;
   try {
-    o = check(job, update);
+    o = check(job, update, seconds);
   } catch (const std::exception& e) {
     o = error(job.script.generic_string() + ": " + e.what());
   }
@@ -344,6 +357,9 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
   app.add_option("--root", s.root,
                  "the project folder, holding models/ (default: the current folder)")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--max-seconds", s.seconds,
+                 "time limit of each script, running it and evaluating what it returns")
+      ->check(CLI::PositiveNumber);
   try {
     app.parse(argc - 1, argv + 1);
   } catch (const CLI::ParseError& e) {
@@ -373,6 +389,18 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
     }
   }
 
+  // Two scripts on one reference would overwrite each other's.
+  std::map<fs::path, std::size_t> owner;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const auto [it, fresh] = owner.emplace(fs::absolute(jobs[i].reference).lexically_normal(), i);
+    if (!fresh) {
+      err << "versor test: " << jobs[it->second].script.generic_string() << " and "
+          << jobs[i].script.generic_string() << " would share the reference "
+          << jobs[i].reference.generic_string() << '\n';
+      return 2;
+    }
+  }
+
   // Workers take scripts in order; the results are printed in order as soon
   // as each one and all before it are done, so the output is deterministic.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -386,7 +414,7 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
   for (std::size_t w = 0; w < workers; ++w) {
     pool.emplace_back([&] {
       for (std::size_t i; (i = next++) < jobs.size();) {
-        Outcome o = check_guarded(jobs[i], s.update);
+        Outcome o = check_guarded(jobs[i], s.update, s.seconds);
         const std::lock_guard lock(mutex);
         outcomes[i] = std::move(o);
         done[i] = true;

@@ -173,6 +173,39 @@ TEST(TestCommand, ExpectationsAreCountedAndAFailingOneNamesTheLine) {
   EXPECT_FALSE(fs::exists(p.reference("bad.off")));  // no reference from a failing script
 }
 
+// Each expectation's message, from the plain runner (expect() works in any
+// script): the line, the measured value, what was expected.
+TEST(TestCommand, EachFailingExpectationSaysWhatWasMeasured) {
+  Project p;
+  const std::pair<std::string, std::string> cases[] = {
+      {"expect(cube(10)):volume(1000, 1e-6):volume(999.5, 0.25)",
+       "expect: volume 1000, expected 999.5 ± 0.25"},
+      {"expect(cube(2)):area(25)", "expect: area 24, expected 25 ± 2.5e-08"},
+      {"expect(cube(2)):bounds({0, 0, 0}, {2, 2, 3}, 0.5)",
+       "expect: bounds (0, 0, 0) to (2, 2, 2), expected (0, 0, 0) to (2, 2, 3) ± 0.5"},
+      {"expect(torus{R = 5, r = 1, fn = 12}):genus(0)", "expect: genus 1, expected 0"},
+      {"expect(cube(1)):triangles(20, 30)", "expect: triangles 12, expected 20 to 30"},
+      {"expect(cube(1)):triangles(10)", "expect: triangles 12, expected 10"},
+      {"expect(circle(3)):volume(1)",
+       "expect: volume of a 2D shape (extrude it, or check its area or bounds)"},
+      {"expect(square{2, 3}):area(6):bounds({0, 0}, {2, 3}):area(7, 0.5)",
+       "expect: area 6, expected 7 ± 0.5"},
+      {"expect(cube(1)):volume(1, -1)",
+       "bad argument #2 to 'volume' (the tolerance must be a number >= 0)"},
+      {"expect(42)", "bad argument #1 to 'expect' (versor.Shape expected, got number)"},
+  };
+  for (const auto& [code, message] : cases) {
+    p.script("e.lua", "local s = cube(1)\n" + code + "\nreturn s\n");
+    const Outcome r = test::versor_cmd({"scripts/regression/e.lua"});
+    EXPECT_EQ(r.status, 1) << code;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "scripts/regression/e.lua:2: " + message) << code;
+  }
+  p.script("ok.lua",
+           "local s = torus{R = 5, r = 1, fn = 12}\n"
+           "expect(s):manifold():genus(1):triangles(200, 300)\nreturn s\n");
+  EXPECT_EQ(test::versor_cmd({"scripts/regression/ok.lua"}).status, 0);
+}
+
 TEST(TestCommand, ScriptToleranceIsApplied) {
   Project p;
   p.script("loose.lua", "return cube(10)\n");
@@ -236,6 +269,15 @@ TEST(TestCommand, BadCommandLineUse) {
   EXPECT_EQ(p.test({}).status, 2);  // no scripts
   EXPECT_EQ(p.test({"/no/such/folder"}).status, 2);
   EXPECT_EQ(p.test({"-j", "0"}).status, 2);
+  // scripts/regression/a.lua and regression/a.lua both map to models/regression/a.off.
+  p.script("a.lua", "return cube(1)\n");
+  fs::create_directories("regression");
+  test::write_file("regression/a.lua", "return cube(2)\n");
+  const Outcome shared = p.test({"scripts/regression", "regression"});
+  EXPECT_EQ(shared.status, 2);
+  EXPECT_EQ(shared.err,
+            "versor test: regression/a.lua and scripts/regression/a.lua would share the "
+            "reference models/regression/a.off\n");
 }
 
 }  // namespace
