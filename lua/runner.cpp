@@ -134,6 +134,8 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   double memory_mib = static_cast<double>(lim.memory >> 20);
   CLI::App app{"Versor: runs a Lua modeling script and writes the solids it returns."};
   app.name("versor");
+  app.footer(
+      "versor test [DIR|FILE ...] runs the script regression suite: see versor test --help.");
   app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
   std::string script;
   app.add_option("script", script, "the Lua script to run")->required()->check(CLI::ExistingFile);
