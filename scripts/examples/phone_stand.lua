@@ -1,7 +1,9 @@
 -- A desk stand for a phone or a small tablet: a side profile (a leaning back
 -- rest, a base and a front lip that holds the phone) drawn as one polygon,
 -- rounded with offsets, and extruded to the stand's width. A slot in the lip
--- lets a charging cable through.
+-- lets a charging cable through. It prints lying on its side (the profile on
+-- the bed), so every layer is a whole profile and the back rest cannot split
+-- off along a layer line.
 --
 --   versor scripts/examples/phone_stand.lua -o stand.stl -D angle=60
 
