@@ -1,3 +1,5 @@
+// `versor test` (test_command.h): collecting scripts, a thread pool that runs
+// them through run_script, the comparison with each reference, the report.
 #include "test_command.h"
 
 #include <CLI/CLI.hpp>
@@ -5,7 +7,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -104,18 +108,11 @@ std::string describe_update(const MeshMeasures& before, const MeshMeasures& afte
          ")";
 }
 
-Outcome error(std::string summary, std::string details = {}) {
-  Outcome o;
-  o.verdict = Verdict::Error;
-  o.details = details.empty() ? summary : std::move(details);
-  o.summary = std::move(summary);
-  return o;
-}
-
-Outcome verdict(Verdict v, std::string summary) {
+// `details` defaults to the summary.
+Outcome verdict(Verdict v, std::string summary, std::string details = {}) {
   Outcome o;
   o.verdict = v;
-  o.details = summary;
+  o.details = details.empty() ? summary : std::move(details);
   o.summary = std::move(summary);
   return o;
 }
@@ -132,11 +129,13 @@ Outcome check(const Job& job, bool update, double seconds) {
   if (!r.ok) {
     // Messages name the script already ("file.lua:LINE: ..."); say it once.
     const std::string head = first_line(r.error);
-    return error(head.rfind(shown, 0) == 0 ? head : shown + ": " + head, r.error);
+    return verdict(Verdict::Error, head.rfind(shown, 0) == 0 ? head : shown + ": " + head, r.error);
   }
   if (r.shapes.empty()) {
-    return error(shown +
-                 ": the script returned nothing; a regression script must end with `return shape`");
+    return verdict(Verdict::Error,
+                   shown +
+                       ": the script returned nothing; a regression script must end with "
+                       "`return shape`");
   }
 
   // The returned shapes are evaluated here, after the run: under the same
@@ -196,7 +195,7 @@ Outcome check_guarded(const Job& job, bool update, double seconds) {
   try {
     o = check(job, update, seconds);
   } catch (const std::exception& e) {
-    o = error(job.script.generic_string() + ": " + e.what());
+    o = verdict(Verdict::Error, job.script.generic_string() + ": " + e.what());
   }
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
