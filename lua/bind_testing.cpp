@@ -5,7 +5,6 @@
 #include <versor/polygon.h>
 #include <versor/regress.h>
 
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -28,20 +27,8 @@ struct Bound<Expectation> {
 
 namespace {
 
-// Shortest text that reads back to the same double: 999.5, 1000.0000001.
-std::string exact(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string exact(Vec3 v) {
-  return "(" + exact(v.x) + ", " + exact(v.y) + ", " + exact(v.z) + ")";
-}
-
-// Without a tolerance: one part in 10^9 of the expected value (at least 1e-9).
 double tolerance_arg(lua_State* L, int idx, double expected) {
-  const double tol = luaL_optnumber(L, idx, 1e-9 * std::fmax(1, std::fabs(expected)));
+  const double tol = luaL_optnumber(L, idx, default_tolerance(expected));
   if (!(tol >= 0)) luaL_argerror(L, idx, "the tolerance must be a number >= 0");
   return tol;
 }
@@ -59,8 +46,10 @@ const MeshMeasures& solid(lua_State* L, const char* what) {
   return *e.solid;
 }
 
-// A check held: count it, and return the expectation for the next one.
-int held(lua_State* L) {
+// The kernel's verdict: "" (the check held: count it, and return the
+// expectation for the next one) or the failure, raised at the script's line.
+int verdict(lua_State* L, const std::string& failure) {
+  if (!failure.empty()) return luaL_error(L, "expect: %s", failure.c_str());
   if (ScriptResult* r = session(L).result) ++r->testing.expectations;
   lua_settop(L, 1);
   return 1;
@@ -68,28 +57,19 @@ int held(lua_State* L) {
 
 int expect_volume(lua_State* L) {  // :volume(v[, tol])
   const double want = luaL_checknumber(L, 2), tol = tolerance_arg(L, 3, want);
-  const double got = solid(L, "volume").volume;
-  if (!(std::fabs(got - want) <= tol)) {
-    return luaL_error(L, "expect: volume %s, expected %s ± %s", exact(got).c_str(),
-                      exact(want).c_str(), format_number(tol).c_str());
-  }
-  return held(L);
+  return verdict(L, expect_near("volume", solid(L, "volume").volume, want, tol));
 }
 
 int expect_area(lua_State* L) {  // :area(a[, tol]); 2D shapes too
   const double want = luaL_checknumber(L, 2), tol = tolerance_arg(L, 3, want);
   const Shape& s = self(L).shape;
   const double got = s.dim() == Dim::Two ? area(to_polygon(s)) : solid(L, "area").area;
-  if (!(std::fabs(got - want) <= tol)) {
-    return luaL_error(L, "expect: area %s, expected %s ± %s", exact(got).c_str(),
-                      exact(want).c_str(), format_number(tol).c_str());
-  }
-  return held(L);
+  return verdict(L, expect_near("area", got, want, tol));
 }
 
 int expect_bounds(lua_State* L) {  // :bounds({x, y, z}, {x, y, z}[, tol]); 2D: z = 0
   const Vec3 lo = check_vec3(L, 2), hi = check_vec3(L, 3);
-  const double tol = tolerance_arg(L, 4, std::fmax(std::fmax(norm(lo), norm(hi)), 1));
+  const double tol = tolerance_arg(L, 4, std::fmax(norm(lo), norm(hi)));
   const Shape& s = self(L).shape;
   Box got;
   if (s.dim() == Dim::Two) {
@@ -98,50 +78,26 @@ int expect_bounds(lua_State* L) {  // :bounds({x, y, z}, {x, y, z}[, tol]); 2D: 
   } else {
     got = solid(L, "bounds").bounds;
   }
-  bool ok = !got.empty;
-  for (int i = 0; i < 3 && ok; ++i)
-    ok = std::fabs(got.min[i] - lo[i]) <= tol && std::fabs(got.max[i] - hi[i]) <= tol;
-  if (!ok) {
-    const std::string text = got.empty ? "empty" : exact(got.min) + " to " + exact(got.max);
-    return luaL_error(L, "expect: bounds %s, expected %s to %s ± %s", text.c_str(),
-                      exact(lo).c_str(), exact(hi).c_str(), format_number(tol).c_str());
-  }
-  return held(L);
+  return verdict(L, versor::expect_bounds(got, lo, hi, tol));
 }
 
 int expect_manifold(lua_State* L) {  // :manifold()
-  if (!solid(L, "manifold").manifold) {
-    const std::string why = check_manifold(to_mesh(self(L).shape)).describe();
-    return luaL_error(L, "expect: manifold, but the mesh is not a closed 2-manifold: %s",
-                      why.c_str());
-  }
-  return held(L);
+  if (solid(L, "manifold").manifold) return verdict(L, {});
+  return verdict(L, versor::expect_manifold(to_mesh(self(L).shape)));
 }
 
 int expect_genus(lua_State* L) {  // :genus(g)
-  const lua_Integer want = luaL_checkinteger(L, 2);
-  const MeshMeasures& m = solid(L, "genus");
-  if (!m.genus) {
-    return luaL_error(L, "expect: genus %d, but the mesh is not a closed 2-manifold",
-                      static_cast<int>(want));
-  }
-  if (*m.genus != want) {
-    return luaL_error(L, "expect: genus %d, expected %d", *m.genus, static_cast<int>(want));
-  }
-  return held(L);
+  const auto want = static_cast<int>(luaL_checkinteger(L, 2));
+  return verdict(L, versor::expect_genus(solid(L, "genus"), want));
 }
 
 int expect_triangles(lua_State* L) {  // :triangles(n) or :triangles(lo, hi)
   const lua_Integer lo = luaL_checkinteger(L, 2), hi = luaL_optinteger(L, 3, lo);
+  if (lo < 0) luaL_argerror(L, 2, "a triangle count is >= 0");
   if (hi < lo) luaL_argerror(L, 3, "the upper bound is below the lower one");
-  const auto got = static_cast<lua_Integer>(solid(L, "triangles").triangles);
-  if (got < lo || got > hi) {
-    if (lo == hi) {
-      return luaL_error(L, "expect: triangles %I, expected %I", got, lo);
-    }
-    return luaL_error(L, "expect: triangles %I, expected %I to %I", got, lo, hi);
-  }
-  return held(L);
+  return verdict(
+      L, versor::expect_triangles(solid(L, "triangles").triangles, static_cast<std::size_t>(lo),
+                                  static_cast<std::size_t>(hi)));
 }
 
 int expect(lua_State* L) {  // expect(shape)

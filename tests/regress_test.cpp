@@ -189,5 +189,31 @@ TEST(Regress, ToleranceMustBeFiniteAndNotNegative) {
   EXPECT_THROW(validate(t), Error);
 }
 
+// The measured value is printed exactly, so a near miss is visible.
+TEST(Regress, ExpectationMessages) {
+  EXPECT_EQ(expect_near("volume", 1000, 1000, 0), "");
+  EXPECT_EQ(expect_near("volume", 1000.00001, 1000, default_tolerance(1000)),
+            "volume 1000.00001, expected 1000 ± 1e-06");
+  EXPECT_EQ(default_tolerance(0.5), 1e-9);
+  const Mesh cube = cube_mesh({1, 2, 3}, false);
+  EXPECT_EQ(expect_bounds(bounds(cube), {0, 0, 0}, {1, 2, 3}, 0), "");
+  EXPECT_EQ(expect_bounds(bounds(cube), {0, 0, 0}, {1, 2, 3.5}, 0.1),
+            "bounds (0, 0, 0) to (1, 2, 3), expected (0, 0, 0) to (1, 2, 3.5) ± 0.1");
+  EXPECT_EQ(expect_bounds(Box{}, {0, 0, 0}, {0, 0, 0}, 1),
+            "bounds empty, expected (0, 0, 0) to (0, 0, 0) ± 1");
+  Mesh open = cube;
+  open.triangles.pop_back();
+  EXPECT_EQ(expect_manifold(cube), "");
+  EXPECT_EQ(expect_manifold(open).rfind("manifold, but the mesh is not a closed 2-manifold: 3 "
+                                        "boundary edges (the mesh is open)",
+                                        0),
+            0u);
+  EXPECT_EQ(expect_genus(measure(cube), 1), "genus 0, expected 1");
+  EXPECT_EQ(expect_genus(measure(open), 0), "genus 0, but the mesh is not a closed 2-manifold");
+  EXPECT_EQ(expect_triangles(12, 12, 12), "");
+  EXPECT_EQ(expect_triangles(12, 13, 13), "triangles 12, expected 13");
+  EXPECT_EQ(expect_triangles(12, 1, 10), "triangles 12, expected 1 to 10");
+}
+
 }  // namespace
 }  // namespace versor

@@ -3,6 +3,7 @@
 #include <versor/regress.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -154,6 +155,60 @@ Comparison compare(const Mesh& reference, const Mesh& actual, const Tolerance& t
                           " (tolerance " + format_number(tolerance.hausdorff) + ")";
   out.checks.push_back(distance_check);
   return out;
+}
+
+namespace {
+
+// Shortest text that reads back to the same double: 999.5, 1000.0000001.
+std::string exact(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string exact(Vec3 v) {
+  return "(" + exact(v.x) + ", " + exact(v.y) + ", " + exact(v.z) + ")";
+}
+
+}  // namespace
+
+double default_tolerance(double expected) {
+  return 1e-9 * std::fmax(1, std::fabs(expected));
+}
+
+std::string expect_near(const std::string& measure, double got, double want, double tol) {
+  if (std::fabs(got - want) <= tol) return {};
+  return measure + " " + exact(got) + ", expected " + exact(want) + " ± " + format_number(tol);
+}
+
+std::string expect_bounds(const Box& got, Vec3 want_min, Vec3 want_max, double tol) {
+  bool ok = !got.empty;
+  for (int i = 0; i < 3 && ok; ++i) {
+    ok = std::fabs(got.min[i] - want_min[i]) <= tol && std::fabs(got.max[i] - want_max[i]) <= tol;
+  }
+  if (ok) return {};
+  return "bounds " + (got.empty ? std::string("empty") : exact(got.min) + " to " + exact(got.max)) +
+         ", expected " + exact(want_min) + " to " + exact(want_max) + " ± " + format_number(tol);
+}
+
+std::string expect_manifold(const Mesh& m) {
+  const ManifoldReport r = check_manifold(m);
+  if (r.ok()) return {};
+  return "manifold, but the mesh is not a closed 2-manifold: " + r.describe();
+}
+
+std::string expect_genus(const MeshMeasures& m, int want) {
+  if (!m.genus) {
+    return "genus " + std::to_string(want) + ", but the mesh is not a closed 2-manifold";
+  }
+  if (*m.genus == want) return {};
+  return "genus " + std::to_string(*m.genus) + ", expected " + std::to_string(want);
+}
+
+std::string expect_triangles(std::size_t got, std::size_t lo, std::size_t hi) {
+  if (got >= lo && got <= hi) return {};
+  return "triangles " + std::to_string(got) + ", expected " + std::to_string(lo) +
+         (lo == hi ? "" : " to " + std::to_string(hi));
 }
 
 }  // namespace versor

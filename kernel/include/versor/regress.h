@@ -79,4 +79,20 @@ struct Distance {
 };
 Distance hausdorff_distance(const Mesh& a, const Mesh& b);
 
+// ---- expectations: checks a script states (expect() in Lua) -------------------
+//
+// Each returns "" when the check holds, else what failed, with the measured
+// value in its shortest exact form: "volume 999.5, expected 1000 ± 1e-06".
+
+// The tolerance of a check that gives none: one part in 10^9 of the expected
+// magnitude, and at least 1e-9.
+double default_tolerance(double expected);
+// |got - want| <= tol; `measure` names it ("volume").
+std::string expect_near(const std::string& measure, double got, double want, double tol);
+// Every coordinate of the box within tol of want's; an empty box never is.
+std::string expect_bounds(const Box& got, Vec3 want_min, Vec3 want_max, double tol);
+std::string expect_manifold(const Mesh& m);
+std::string expect_genus(const MeshMeasures& m, int want);
+std::string expect_triangles(std::size_t got, std::size_t lo, std::size_t hi);
+
 }  // namespace versor
