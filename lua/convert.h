@@ -71,6 +71,13 @@ struct Bound<Affine> {
   static constexpr const char* name = "versor.Matrix";
 };
 
+// The registry key of each bound type's metatable (its address), so that the
+// hot paths compare metatables without building a string key each time.
+template <class T>
+struct MetaKey {
+  static inline const char tag = 0;
+};
+
 // A userdata holds an optional value: __close and __gc empty it, and a use
 // after __close is an error rather than a crash.
 template <class T>
@@ -82,28 +89,41 @@ template <class T>
 void push(lua_State* L, T value) {
   void* mem = lua_newuserdatauv(L, sizeof(Slot<T>), 0);
   new (mem) Slot<T>(std::move(value));
-  luaL_setmetatable(L, Bound<T>::name);
+  lua_rawgetp(L, LUA_REGISTRYINDEX, &MetaKey<T>::tag);
+  lua_setmetatable(L, -2);
+}
+
+// The slot at idx when it is a userdata of type T, else nullptr (as
+// luaL_testudata, without the string lookup).
+template <class T>
+Slot<T>* slot_of(lua_State* L, int idx) {
+  void* p = lua_touserdata(L, idx);
+  if (!p || !lua_getmetatable(L, idx)) return nullptr;
+  lua_rawgetp(L, LUA_REGISTRYINDEX, &MetaKey<T>::tag);
+  const bool same = lua_rawequal(L, -1, -2);
+  lua_pop(L, 2);
+  return same ? static_cast<Slot<T>*>(p) : nullptr;
 }
 
 // The one checked accessor for every typed argument.
 template <class T>
 const T& check(lua_State* L, int idx) {
-  auto* slot = static_cast<Slot<T>*>(luaL_checkudata(L, idx, Bound<T>::name));
+  Slot<T>* slot = slot_of<T>(L, idx);
+  if (!slot) luaL_typeerror(L, idx, Bound<T>::name);
   if (!slot->has_value()) luaL_argerror(L, idx, "value was closed");
   return **slot;
 }
 
 template <class T>
 const T* test(lua_State* L, int idx) {
-  auto* slot = static_cast<Slot<T>*>(luaL_testudata(L, idx, Bound<T>::name));
+  Slot<T>* slot = slot_of<T>(L, idx);
   return slot && slot->has_value() ? &**slot : nullptr;
 }
 
 // __gc and __close: run the destructor once.
 template <class T>
 int release(lua_State* L) {
-  auto* slot = static_cast<Slot<T>*>(luaL_checkudata(L, 1, Bound<T>::name));
-  slot->reset();
+  if (Slot<T>* slot = slot_of<T>(L, 1)) slot->reset();
   return 0;
 }
 
@@ -113,8 +133,14 @@ int release(lua_State* L) {
 template <class T>
 void new_metatable(lua_State* L, const luaL_Reg* meta, const luaL_Reg* methods = nullptr,
                    lua_CFunction index = nullptr) {
-  luaL_newmetatable(L, Bound<T>::name);
+  luaL_newmetatable(L, Bound<T>::name);  // keeps __name for Lua's messages
+  lua_pushvalue(L, -1);
+  lua_rawsetp(L, LUA_REGISTRYINDEX, &MetaKey<T>::tag);
   luaL_setfuncs(L, meta, 0);
+  // Scripts see "locked" from getmetatable(), never the metamethods to call
+  // on other values.
+  lua_pushliteral(L, "locked");
+  lua_setfield(L, -2, "__metatable");
   lua_pushcfunction(L, release<T>);
   lua_setfield(L, -2, "__gc");
   lua_pushcfunction(L, release<T>);

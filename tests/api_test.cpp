@@ -280,6 +280,7 @@ TEST(Errors, WrongTypesAndUnknownNamesUseLuaWords) {
       {"cube(1):mirror{0, 0, 0}", "a mirror needs a nonzero, finite normal"},
       {"cube(1):multmatrix{{1,0,0,0},{0,1,0,0},{0,0,0,0}}", "singular"},
       {"pop()", "pop() without a matching push()"},
+      {"getmetatable(cube(1)).__gc(quat.identity())", "attempt to call a nil value (field '__gc')"},
   };
   for (const auto& [src, message] : cases) {
     auto r = run(dir, "w.lua", src);
