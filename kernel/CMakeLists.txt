@@ -23,13 +23,20 @@ add_library(versor_kernel
   io/off.cpp
   io/obj.cpp
   io/read_file.cpp
+  meshops/smooth.cpp
+  meshops/repair.cpp
   # heavy: CGAL
   geometry/triangulate_cgal.cpp
   model/validate_cgal.cpp
   csg/solid_cgal.cpp
   csg/hull_cgal.cpp
+  # heavy: OpenMesh
+  meshops/convert_openmesh.cpp
+  meshops/subdivide_openmesh.cpp
+  meshops/decimate_openmesh.cpp
 )
 target_include_directories(versor_kernel PUBLIC include PRIVATE .)
 target_compile_features(versor_kernel PUBLIC cxx_std_20)
-target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING)
+target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING
+                                            OpenMeshCore OpenMeshTools)
 set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)

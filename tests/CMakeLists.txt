@@ -12,6 +12,7 @@ add_executable(versor_tests
   clip_test.cpp
   io_test.cpp
   formats_test.cpp
+  meshops_test.cpp
   lua_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
@@ -75,7 +76,8 @@ if(VERSOR_LIBFUZZER)
   target_compile_features(versor_kernel_fuzz PUBLIC cxx_std_20)
   target_compile_options(versor_kernel_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                                     -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING)
+  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING OpenMeshCore
+                                                   OpenMeshTools)
   # libFuzzer runs the files it is given once (a folder would start fuzzing).
   set(fuzz_inputs)
   foreach(dir IN LISTS VERSOR_FUZZ_DATA)

@@ -1,0 +1,184 @@
+// Loop, √3 and Catmull–Clark subdivision with OpenMesh's uniform subdividers.
+#include <versor/error.h>
+#include <versor/geometry.h>
+#include <versor/meshops.h>
+
+// The mesh types first: OpenMesh's tools need them declared.
+#include "meshops/openmesh_mesh.h"
+
+#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "geometry/budget.h"
+
+namespace versor {
+namespace {
+
+using meshops_detail::PolyMesh;
+using meshops_detail::TriMesh;
+
+// The polygon form of a closed mesh: each connected region of coplanar
+// triangles whose boundary is one simple loop becomes one polygon (its
+// inner vertices dropped: they lie in the plane); other triangles stay.
+std::vector<std::vector<std::uint32_t>> polygon_form(const Mesh& m) {
+  const std::size_t n = m.triangles.size();
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> edge_face;
+  for (std::size_t f = 0; f < n; ++f) {
+    const Triangle& t = m.triangles[f];
+    for (int k = 0; k < 3; ++k) edge_face[{t[k], t[(k + 1) % 3]}] = f;
+  }
+  std::vector<Vec3> normal(n);
+  double scale = 0;
+  for (const Vec3& v : m.vertices)
+    scale = std::max({scale, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  for (std::size_t f = 0; f < n; ++f) {
+    const Triangle& t = m.triangles[f];
+    const Vec3 a = m.vertices[t[0]];
+    const Vec3 c = cross(m.vertices[t[1]] - a, m.vertices[t[2]] - a);
+    const double len = norm(c);
+    normal[f] = len > 0 ? c / len : Vec3{};
+  }
+  auto coplanar = [&](std::size_t f, std::size_t g) {
+    if (normal[f] == Vec3{} || dot(normal[f], normal[g]) < 1 - 1e-12) return false;
+    const double d = dot(normal[f], m.vertices[m.triangles[f][0]]);
+    for (std::uint32_t v : m.triangles[g]) {
+      if (std::fabs(dot(normal[f], m.vertices[v]) - d) > 1e-12 * scale) return false;
+    }
+    return true;
+  };
+  std::vector<std::size_t> region(n, n);
+  std::vector<std::vector<std::uint32_t>> faces;
+  std::vector<std::size_t> stack, members;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (region[seed] != n) continue;
+    members.clear();
+    stack.assign(1, seed);
+    region[seed] = seed;
+    while (!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      members.push_back(f);
+      const Triangle& t = m.triangles[f];
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t g = edge_face.at({t[(k + 1) % 3], t[k]});
+        if (region[g] == n && coplanar(seed, g)) {
+          region[g] = seed;
+          stack.push_back(g);
+        }
+      }
+    }
+    // The region's boundary as next-vertex links; one simple loop or none.
+    std::map<std::uint32_t, std::uint32_t> next;
+    bool simple = true;
+    for (std::size_t f : members) {
+      const Triangle& t = m.triangles[f];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        if (region[edge_face.at({b, a})] == seed) continue;
+        simple = simple && next.emplace(a, b).second;
+      }
+    }
+    std::vector<std::uint32_t> loop;
+    if (simple && members.size() > 1 && !next.empty()) {
+      std::uint32_t v = next.begin()->first;
+      do {
+        loop.push_back(v);
+        v = next.at(v);
+      } while (v != loop.front() && loop.size() <= next.size());
+      simple = loop.size() == next.size() && v == loop.front();
+    }
+    if (simple && members.size() > 1) {
+      faces.push_back(std::move(loop));
+    } else {
+      for (std::size_t f : members) {
+        const Triangle& t = m.triangles[f];
+        faces.push_back({t[0], t[1], t[2]});
+      }
+    }
+  }
+  return faces;
+}
+
+// The polygon form as a PolyMesh (only the vertices it uses), or an empty
+// optional-like false when OpenMesh refuses a face.
+bool to_polymesh(const Mesh& m, const std::vector<std::vector<std::uint32_t>>& faces,
+                 PolyMesh& out) {
+  out.clear();
+  std::vector<int> index(m.vertices.size(), -1);
+  std::vector<PolyMesh::VertexHandle> handles;
+  for (const auto& face : faces) {
+    handles.clear();
+    for (std::uint32_t v : face) {
+      if (index[v] < 0) {
+        const Vec3 p = m.vertices[v];
+        index[v] = out.add_vertex({p.x, p.y, p.z}).idx();
+      }
+      handles.emplace_back(index[v]);
+    }
+    if (!out.add_face(handles).is_valid()) return false;
+  }
+  return true;
+}
+
+Mesh catmull_clark(const Mesh& m, int iterations) {
+  PolyMesh p;
+  if (!to_polymesh(m, polygon_form(m), p)) {
+    std::vector<std::vector<std::uint32_t>> triangles;
+    for (const Triangle& t : m.triangles) triangles.push_back({t[0], t[1], t[2]});
+    if (!to_polymesh(m, triangles, p)) {
+      fail(ErrorCode::Geometry, "Catmull–Clark subdivision needs a 2-manifold");
+    }
+  }
+  OpenMesh::Subdivider::Uniform::CatmullClarkT<PolyMesh, double> cc;
+  cc.attach(p);
+  cc(static_cast<std::size_t>(iterations));
+  cc.detach();
+  return meshops_detail::from_openmesh(p);
+}
+
+template <template <class, class> class Scheme>
+Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what) {
+  TriMesh t = meshops_detail::to_trimesh(m, what);
+  Scheme<TriMesh, double> scheme;
+  scheme.attach(t);
+  scheme(static_cast<std::size_t>(iterations));
+  scheme.detach();
+  return meshops_detail::from_openmesh(t);
+}
+
+}  // namespace
+
+Mesh subdivide(const Mesh& m, const Subdivide& options) {
+  if (options.iterations < 0 || options.iterations > 8) {
+    fail(ErrorCode::InvalidArgument,
+         "subdivide: iterations must be 0..8, got " + std::to_string(options.iterations));
+  }
+  meshops_detail::require_closed_manifold(m, "subdivide");
+  if (options.iterations == 0) return m;
+  // Loop ×4 and √3 ×3 triangles a step; Catmull–Clark at most ×6 (a
+  // triangle into 3 quads) on the first step and ×4 after.
+  const double n = static_cast<double>(m.triangles.size()), k = options.iterations;
+  const double expected = options.method == Subdivision::Loop    ? n * std::pow(4, k)
+                          : options.method == Subdivision::Sqrt3 ? n * std::pow(3, k)
+                                                                 : 6 * n * std::pow(4, k - 1);
+  check_triangle_budget(expected, "this subdivision");
+  switch (options.method) {
+    case Subdivision::Loop:
+      return subdivide_triangles<OpenMesh::Subdivider::Uniform::LoopT>(m, options.iterations,
+                                                                       "Loop subdivision");
+    case Subdivision::Sqrt3:
+      return subdivide_triangles<OpenMesh::Subdivider::Uniform::Sqrt3T>(m, options.iterations,
+                                                                        "√3 subdivision");
+    case Subdivision::CatmullClark:
+      break;
+  }
+  return catmull_clark(m, options.iterations);
+}
+
+}  // namespace versor
