@@ -34,6 +34,9 @@ find_package(CGAL REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # CONFIG: CGAL ships a FindOpenMesh that misses Debian's layout
 find_package(CLI11 REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# 3MF: lib3mf reads (and validates) packages; libzip writes them.
+pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)

@@ -1,7 +1,8 @@
 # versor_kernel: the C++ modeling kernel. It knows nothing of Lua or of the
 # command line. Public headers: include/versor/. CGAL and OpenMesh stay in the
 # .cpp files listed under "heavy" so their headers are compiled as few times
-# as possible and never reach a user of the kernel.
+# as possible and never reach a user of the kernel; lib3mf and libzip stay in
+# io/threemf.cpp.
 add_library(versor_kernel
   math/vec.cpp
   math/quaternion.cpp
@@ -23,6 +24,7 @@ add_library(versor_kernel
   io/off.cpp
   io/obj.cpp
   io/read_file.cpp
+  io/threemf.cpp
   meshops/smooth.cpp
   meshops/repair.cpp
   # heavy: CGAL
@@ -38,5 +40,6 @@ add_library(versor_kernel
 target_include_directories(versor_kernel PUBLIC include PRIVATE .)
 target_compile_features(versor_kernel PUBLIC cxx_std_20)
 target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING
-                                            OpenMeshCore OpenMeshTools)
+                                            OpenMeshCore OpenMeshTools PkgConfig::LIB3MF
+                                            PkgConfig::LIBZIP)
 set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -13,6 +13,7 @@ add_executable(versor_tests
   io_test.cpp
   formats_test.cpp
   meshops_test.cpp
+  parts_test.cpp
   lua_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
@@ -77,7 +78,7 @@ if(VERSOR_LIBFUZZER)
   target_compile_options(versor_kernel_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                                     -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING OpenMeshCore
-                                                   OpenMeshTools)
+                                                   OpenMeshTools PkgConfig::LIB3MF PkgConfig::LIBZIP)
   # libFuzzer runs the files it is given once (a folder would start fuzzing).
   set(fuzz_inputs)
   foreach(dir IN LISTS VERSOR_FUZZ_DATA)

@@ -194,6 +194,16 @@ inline void append_integer(std::string& out, std::uint64_t v) {
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
   out.append(buffer, r.ptr);
 }
+// Appends a face line's text: `lead` ("3" for OFF, "f" for OBJ), then each
+// corner's index plus `base`, space-separated.
+inline void append_face(std::string& out, const char* lead, const Triangle& t,
+                        std::uint64_t base) {
+  out += lead;
+  for (std::uint32_t i : t) {
+    out += ' ';
+    append_integer(out, base + i);
+  }
+}
 // Appends "x y z", each as append_exact.
 inline void append_point(std::string& out, Vec3 v) {
   append_exact(out, v.x);

@@ -2,8 +2,10 @@
 #include <versor/error.h>
 #include <versor/io.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,14 +22,85 @@ void write_obj(std::ostream& out, const Mesh& m) {
     o.end_line();
   }
   for (const Triangle& t : m.triangles) {
-    o.text += 'f';
-    for (std::uint32_t i : t) {
-      o.text += ' ';
-      io_detail::append_integer(o.text, std::uint64_t{i} + 1);
-    }
+    io_detail::append_face(o.text, "f", t, 1);
     o.end_line();
   }
   o.flush();
+}
+
+namespace {
+
+// The part's object and material name: its own, or part<N>; white space and
+// '#' (which OBJ and MTL would split or cut at) become '_'.
+std::string part_label(const Part& p, std::size_t i) {
+  std::string s = p.name.empty() ? "part" + std::to_string(i + 1) : p.name;
+  for (char& c : s) {
+    if (io_detail::is_space(c) || c == '\n' || c == '#') c = '_';
+  }
+  return s;
+}
+
+}  // namespace
+
+void write_obj(std::ostream& obj, std::ostream& mtl, const std::string& mtl_name,
+               const std::vector<Part>& parts) {
+  const bool coloured =
+      std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.color.has_value(); });
+  io_detail::TextOut o(obj);
+  if (coloured) {
+    o.text += "mtllib " + mtl_name;
+    o.end_line();
+  }
+  std::uint64_t base = 1;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const Part& p = parts[i];
+    const std::string label = part_label(p, i);
+    o.text += "o " + label;
+    o.end_line();
+    for (const Vec3& v : p.mesh.vertices) {
+      o.text += "v ";
+      io_detail::append_point(o.text, v);
+      o.end_line();
+    }
+    if (p.color) {
+      o.text += "usemtl " + label;
+      o.end_line();
+    }
+    for (const Triangle& t : p.mesh.triangles) {
+      io_detail::append_face(o.text, "f", t, base);
+      o.end_line();
+    }
+    base += p.mesh.vertices.size();
+  }
+  o.flush();
+  io_detail::TextOut m(mtl);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (!parts[i].color) continue;
+    const Color c = *parts[i].color;
+    m.text += "newmtl " + part_label(parts[i], i);
+    m.end_line();
+    m.text += "Kd ";
+    io_detail::append_point(m.text, {c.r, c.g, c.b});
+    m.end_line();
+    m.text += "d ";
+    io_detail::append_exact(m.text, c.a);
+    m.end_line();
+  }
+  m.flush();
+}
+
+void write_obj(const std::filesystem::path& path, const std::vector<Part>& parts) {
+  std::filesystem::path mtl_path = path;
+  mtl_path.replace_extension(".mtl");
+  std::ostringstream mtl;
+  write_file_atomically(
+      path, [&](std::ostream& out) { write_obj(out, mtl, mtl_path.filename().string(), parts); });
+  const std::string text = mtl.str();
+  if (!text.empty()) {
+    write_file_atomically(mtl_path, [&](std::ostream& out) {
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    });
+  }
 }
 
 namespace {

@@ -2,6 +2,7 @@
 #include <versor/error.h>
 #include <versor/io.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -26,12 +27,48 @@ void write_off(std::ostream& out, const Mesh& m) {
     o.end_line();
   }
   for (const Triangle& t : m.triangles) {
-    o.text += '3';
-    for (std::uint32_t i : t) {
-      o.text += ' ';
-      io_detail::append_integer(o.text, i);
-    }
+    io_detail::append_face(o.text, "3", t, 0);
     o.end_line();
+  }
+  o.flush();
+}
+
+void write_off(std::ostream& out, const std::vector<Part>& parts) {
+  const bool coloured =
+      std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.color.has_value(); });
+  std::size_t nv = 0, nt = 0;
+  for (const Part& p : parts) {
+    nv += p.mesh.vertices.size();
+    nt += p.mesh.triangles.size();
+  }
+  io_detail::TextOut o(out);
+  o.text += coloured ? "COFF" : "OFF";
+  o.end_line();
+  io_detail::append_integer(o.text, nv);
+  o.text += ' ';
+  io_detail::append_integer(o.text, nt);
+  o.text += " 0";
+  o.end_line();
+  for (const Part& p : parts) {
+    const Color c = p.color.value_or(Color{1, 1, 1, 1});
+    for (const Vec3& v : p.mesh.vertices) {
+      io_detail::append_point(o.text, v);
+      if (coloured) {
+        for (double k : {c.r, c.g, c.b, c.a}) {
+          o.text += ' ';
+          io_detail::append_exact(o.text, k);
+        }
+      }
+      o.end_line();
+    }
+  }
+  std::uint64_t base = 0;
+  for (const Part& p : parts) {
+    for (const Triangle& t : p.mesh.triangles) {
+      io_detail::append_face(o.text, "3", t, base);
+      o.end_line();
+    }
+    base += p.mesh.vertices.size();
   }
   o.flush();
 }

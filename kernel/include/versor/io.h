@@ -8,6 +8,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <versor/mesh.h>
 
@@ -91,13 +92,76 @@ Mesh read_off(std::istream& in, const std::string& name, const ReadLimits& limit
 Mesh read_obj(std::istream& in, const std::string& name, const ReadLimits& limits = {});
 
 enum class MeshFormat { Stl, Off, Obj };
-// By extension, case-insensitive: .stl .off .obj; std::nullopt otherwise.
+// By extension, case-insensitive: .stl .off .obj; std::nullopt otherwise
+// (3MF files hold parts, not one mesh: read_3mf).
 std::optional<MeshFormat> format_from_extension(const std::filesystem::path& path);
 // Opens `path` and dispatches on its extension. Error(Io) when it cannot be
 // opened, Error(Format) for an unknown extension or bad content.
 // A regular file larger than limits.max_bytes is refused from its size,
 // before it is read (Error(Limit)). Messages start with path.string().
 Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits = {});
+
+// ---- parts: named, coloured meshes (multi-part files) ---------------------------
+
+// A colour, each channel in 0..1 (a = 1: opaque). Files hold 8 bits a
+// channel (3MF displaycolor "#RRGGBBAA") or decimal fractions (OFF, MTL).
+struct Color {
+  double r = 0, g = 0, b = 0, a = 1;
+  friend bool operator==(const Color&, const Color&) = default;
+};
+
+// One object of a file: its name ("" for none), its colour if it has one,
+// and its mesh.
+struct Part {
+  std::string name;
+  std::optional<Color> color;
+  Mesh mesh;
+};
+
+// 3MF (3D Manufacturing Format, core specification 1.2): an OPC package
+// (zip, written by libzip) holding [Content_Types].xml, _rels/.rels and
+// 3D/3dmodel.model, with unit="millimeter", one <object type="model"> per
+// part (its name; its colour as an entry of one <basematerials> group, the
+// object's pid/pindex) and one build <item> each, in order. Vertices are
+// written with 17 significant digits, the exact double, so no precision is
+// lost in the file; readers that hold floats (slicers, read_3mf) round them
+// to the nearest float. Deterministic: the same parts give the same bytes
+// (entries are dated 1980-01-01 00:00, the zip epoch). Channels are stored
+// with 8 bits (round(255·c), clamped to 0..255). The meshes are written as
+// given: the export contract (check_printable) is the caller's.
+// Throws Error(InvalidArgument) for no parts or a part without triangles.
+void write_3mf(std::ostream& out, const std::vector<Part>& parts);
+// write_3mf into `path` through write_file_atomically.
+void write_3mf(const std::filesystem::path& path, const std::vector<Part>& parts);
+
+// 3MF through lib3mf 1.8 in strict mode (its validation: a file it warns
+// about is refused). Every build item becomes one part: its object's mesh,
+// or its components' meshes merged, under the item's and the components'
+// transforms, in millimetres (the model's unit converted), named after the
+// object, coloured by the object's base material or colour if it has one.
+// lib3mf holds coordinates as floats: a file with double coordinates
+// reads back rounded to float. Error(Format) names the file and lib3mf's
+// message; ReadLimits bound the file's size and the total triangles.
+std::vector<Part> read_3mf(std::istream& in, const std::string& name,
+                           const ReadLimits& limits = {});
+std::vector<Part> read_3mf(const std::filesystem::path& path, const ReadLimits& limits = {});
+
+// OFF of several parts, their vertices and triangles one after another
+// (parts share no vertex). When any part has a colour the file is COFF:
+// each vertex line carries its part's colour "r g b a" as fractions
+// (%.17g), parts without one white (1 1 1 1). Otherwise plain OFF, as
+// write_off(Mesh).
+void write_off(std::ostream& out, const std::vector<Part>& parts);
+// OBJ of several parts: "mtllib <mtl_name>" (when any part has a colour),
+// then per part "o <name>" (or "o part<N>", N from 1), "usemtl <material>"
+// for a coloured part, and its faces; vertex indices run over the whole
+// file. The MTL text goes to `mtl`: per coloured part "newmtl <material>",
+// "Kd r g b" and "d a" (%.17g); the material is the part's name, or
+// part<N>, with white space and '#' replaced by '_'.
+void write_obj(std::ostream& obj, std::ostream& mtl, const std::string& mtl_name,
+               const std::vector<Part>& parts);
+// The OBJ at `path` and its MTL beside it (same stem, ".mtl"), both atomic.
+void write_obj(const std::filesystem::path& path, const std::vector<Part>& parts);
 
 // Runs `write` on a temporary file beside `path`, flushes it and renames it
 // over `path`. If anything fails the temporary file is removed and `path` is
