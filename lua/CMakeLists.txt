@@ -3,6 +3,7 @@ add_library(versor_lua
   convert.cpp
   bind_math.cpp
   bind_shape.cpp
+  bind_meshops.cpp
   runner.cpp
 )
 target_include_directories(versor_lua PUBLIC .)

@@ -14,6 +14,7 @@ add_executable(versor_tests
   formats_test.cpp
   meshops_test.cpp
   parts_test.cpp
+  meshops_lua_test.cpp
   lua_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)

@@ -1,0 +1,135 @@
+// Shape methods for the mesh operations: options tables to the kernel's
+// option structs, the result back as a shape. No geometry here.
+#include "meshops.h"
+
+#include <versor/eval.h>
+#include <versor/meshops.h>
+
+#include <cmath>
+#include <string>
+
+#include "convert.h"
+
+namespace versor::lua {
+namespace {
+
+// A whole number in [lo, hi] from t[key], or `fallback` when absent.
+int whole(lua_State* L, const ArgTable& t, const char* key, int fallback, int lo, int hi) {
+  const auto v = t.number(key);
+  if (!v) return fallback;
+  if (*v != std::floor(*v) || *v < lo || *v > hi) {
+    luaL_argerror(L, t.index(),
+                  lua_pushfstring(L, "%s must be a whole number from %d to %d", key, lo, hi));
+  }
+  return static_cast<int>(*v);
+}
+
+// The options table at index 2, absent or nil meaning {}: pushes an empty
+// table there so ArgTable always has one.
+int options_index(lua_State* L) {
+  if (lua_isnoneornil(L, 2)) {
+    lua_settop(L, 1);
+    lua_newtable(L);
+  }
+  return 2;
+}
+
+int ret(lua_State* L, Mesh m, const std::string& what, const Shape& from) {
+  push(L, Shape::from_mesh(std::move(m), what + " of " + from.kind()));
+  return 1;
+}
+
+int shape_subdivide(lua_State* L) {  // s:subdivide{method = "loop", iterations = 1}
+  const Shape& s = check<Shape>(L, 1);
+  const ArgTable t(L, options_index(L), {"method", "iterations"});
+  Subdivide o;
+  const std::string method = t.string("method").value_or("loop");
+  if (method == "loop") {
+    o.method = Subdivision::Loop;
+  } else if (method == "sqrt3") {
+    o.method = Subdivision::Sqrt3;
+  } else if (method == "catmull_clark") {
+    o.method = Subdivision::CatmullClark;
+  } else {
+    luaL_argerror(
+        L, 2,
+        lua_pushfstring(L, "method must be \"loop\", \"sqrt3\" or \"catmull_clark\", got \"%s\"",
+                        method.c_str()));
+  }
+  o.iterations = whole(L, t, "iterations", o.iterations, 0, 8);
+  return ret(L, subdivide(to_mesh(s), o), method + " subdivision", s);
+}
+
+int shape_decimate(lua_State* L) {  // s:decimate{faces = n | ratio = r, max_error = e}
+  const Shape& s = check<Shape>(L, 1);
+  const ArgTable t(L, options_index(L), {"faces", "ratio", "max_error", "max_normal_deviation"});
+  Decimate o;
+  o.faces = static_cast<std::size_t>(whole(L, t, "faces", 0, 0, 2'000'000'000));
+  o.ratio = t.number("ratio").value_or(o.ratio);
+  o.max_error = t.number("max_error").value_or(o.max_error);
+  o.max_normal_deviation = t.number("max_normal_deviation").value_or(o.max_normal_deviation);
+  return ret(L, decimate(to_mesh(s), o), "decimation", s);
+}
+
+int shape_smooth(lua_State* L) {  // s:smooth{iterations = 1, lambda =, mu =, keep_volume = true}
+  const Shape& s = check<Shape>(L, 1);
+  const ArgTable t(L, options_index(L), {"iterations", "lambda", "mu", "keep_volume"});
+  Smooth o;
+  o.iterations = whole(L, t, "iterations", o.iterations, 0, 1000);
+  o.lambda = t.number("lambda").value_or(o.lambda);
+  o.mu = t.number("mu").value_or(o.mu);
+  o.keep_volume = t.boolean("keep_volume").value_or(o.keep_volume);
+  return ret(L, smooth(to_mesh(s), o), "smoothing", s);
+}
+
+void set_count(lua_State* L, const char* key, std::size_t n) {
+  lua_pushinteger(L, static_cast<lua_Integer>(n));
+  lua_setfield(L, -2, key);
+}
+
+// local fixed, report = s:repair{weld_tolerance = 1e-6, max_hole_edges = 64}
+int shape_repair(lua_State* L) {
+  const Shape& s = check<Shape>(L, 1);
+  const ArgTable t(L, options_index(L), {"weld_tolerance", "max_hole_edges"});
+  Repair o;
+  o.weld_tolerance = t.number("weld_tolerance").value_or(o.weld_tolerance);
+  o.max_hole_edges = static_cast<std::size_t>(
+      whole(L, t, "max_hole_edges", static_cast<int>(o.max_hole_edges), 3, 1'000'000));
+  Repaired r = repair(to_mesh(s), o);
+  ret(L, std::move(r.mesh), "repair", s);
+  const RepairReport& rep = r.report;
+  lua_createtable(L, 0, 9);
+  set_count(L, "welded_vertices", rep.welded_vertices);
+  set_count(L, "degenerate_faces", rep.degenerate_faces);
+  set_count(L, "duplicate_faces", rep.duplicate_faces);
+  set_count(L, "flipped_faces", rep.flipped_faces);
+  set_count(L, "holes_filled", rep.holes_filled);
+  set_count(L, "fill_triangles", rep.fill_triangles);
+  set_count(L, "removed_vertices", rep.removed_vertices);
+  lua_pushboolean(L, rep.changed());
+  lua_setfield(L, -2, "changed");
+  const std::string text = rep.describe();
+  lua_pushlstring(L, text.data(), text.size());
+  lua_setfield(L, -2, "description");
+  return 2;
+}
+
+}  // namespace
+
+const luaL_Reg meshops_methods[] = {{"subdivide", guarded<shape_subdivide>},
+                                    {"decimate", guarded<shape_decimate>},
+                                    {"smooth", guarded<shape_smooth>},
+                                    {"repair", guarded<shape_repair>},
+                                    {nullptr, nullptr}};
+
+void open_meshops(lua_State* L) {
+  luaL_getmetatable(L, Bound<Shape>::name);
+  if (lua_getfield(L, -1, "__index") != LUA_TFUNCTION || !lua_getupvalue(L, -1, 1) ||
+      !lua_istable(L, -1)) {
+    luaL_error(L, "open_meshops: call open_shapes first");
+  }
+  luaL_setfuncs(L, meshops_methods, 0);
+  lua_pop(L, 3);  // methods, __index, metatable
+}
+
+}  // namespace versor::lua
