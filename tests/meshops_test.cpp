@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "support.h"
@@ -318,6 +319,24 @@ TEST(Decimate, KeepsFlatFacesFlat) {
   for (const Vec3& v : d.vertices) {
     EXPECT_TRUE(std::fabs(v.z) < 1e-9 || std::fabs(v.z - 10) < 1e-9) << to_string(v);
   }
+}
+
+TEST(Decimate, ConversionToOpenMeshIsExact) {
+  // A collapse keeps one of its two vertices where it is, so after a few
+  // collapses every vertex must still be bit-identical to an input vertex
+  // (the conversions to and from OpenMesh change no coordinate), and the
+  // result is still outward (they keep the corner order).
+  const Mesh m = transformed(sphere_mesh(3, 40), Mat4::translation({0.1, 1.0 / 3, -2}));
+  const Mesh d = decimate(m, {.faces = m.triangles.size() - 40});
+  EXPECT_EQ(d.triangles.size(), m.triangles.size() - 40);
+  std::vector<Vec3> input = m.vertices;
+  auto less = [](Vec3 a, Vec3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+  std::sort(input.begin(), input.end(), less);
+  for (const Vec3& v : d.vertices) {
+    EXPECT_TRUE(std::binary_search(input.begin(), input.end(), v, less)) << to_string(v);
+  }
+  expect_closed_solid(d);
+  EXPECT_NEAR(volume(d), volume(m), 0.01 * volume(m));
 }
 
 TEST(Decimate, RejectsBadOptions) {
