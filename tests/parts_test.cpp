@@ -117,6 +117,43 @@ TEST(ThreeMf, RefusesBadInputClearly) {
   EXPECT_THROW(read_3mf(dir / "missing.3mf"), Error);
 }
 
+const std::filesystem::path k3mf = std::filesystem::path(VERSOR_TEST_DATA) / "3mf";
+
+TEST(ThreeMf, ReadsUnitsComponentsTransformsAndColourGroups) {
+  // data/3mf/make_3mf_corpus.py: a unit tetrahedron in inches, turned 90°
+  // about z and moved by (10, 20, 30) as a component, moved by (0, 0, 1)
+  // as a build item; its colour from an m:colorgroup.
+  const auto parts = read_3mf(k3mf / "components_inch.3mf");
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].name, "assembly");
+  const Mesh& m = parts[0].mesh;
+  ASSERT_EQ(m.vertices.size(), 4u);
+  const double in = 25.4;
+  // (x, y, z) -> (-y, x, z) + (10, 20, 31), in inches.
+  EXPECT_TRUE(test::near(m.vertices[0], in * Vec3{10, 20, 31}, 1e-9));
+  EXPECT_TRUE(test::near(m.vertices[1], in * Vec3{10, 21, 31}, 1e-9));
+  EXPECT_TRUE(test::near(m.vertices[2], in * Vec3{9, 20, 31}, 1e-9));
+  EXPECT_TRUE(test::near(m.vertices[3], in * Vec3{10, 20, 32}, 1e-9));
+  EXPECT_NEAR(volume(m), in * in * in / 6, 1e-12 * in * in * in);
+  // The colour sits on the component's object, not on the assembly.
+  EXPECT_FALSE(parts[0].color.has_value());
+}
+
+TEST(ThreeMf, BrokenPackagesAreFormatErrors) {
+  for (const char* name : {"nan_vertex.3mf", "bad_index.3mf", "no_triangles.3mf",
+                           "missing_object.3mf", "truncated.3mf"}) {
+    SCOPED_TRACE(name);
+    try {
+      read_3mf(k3mf / name);
+      ADD_FAILURE() << "read a broken package";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Format) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PartsOff, ColouredPartsWriteCoff) {
   const auto parts = two_parts();
   std::ostringstream out;

@@ -282,9 +282,12 @@ class Reader {
       part.name = object_name(object);
       part.color = object_color(object);
       add_object(object, place, part.mesh, 0);
-      parts.push_back(std::move(part));
+      // An item with nothing to print (an empty mesh) is no part.
+      if (!part.mesh.triangles.empty()) parts.push_back(std::move(part));
     }
-    if (parts.empty()) fail(ErrorCode::Format, name_ + ": the 3MF file builds no object");
+    if (parts.empty()) {
+      fail(ErrorCode::Format, name_ + ": the 3MF file builds no object with triangles");
+    }
     return parts;
   }
 
@@ -399,6 +402,10 @@ class Reader {
         for (int i = 0; i < 3; ++i) {
           q[i] =
               scale_ * (place[i][0] * p[0] + place[i][1] * p[1] + place[i][2] * p[2] + place[i][3]);
+        }
+        if (!is_finite(q)) {
+          fail(ErrorCode::Format, name_ + ": a vertex of object '" + object_name(object) +
+                                      "' is not finite: " + to_string(q));
         }
         out.vertices.push_back(q);
       }

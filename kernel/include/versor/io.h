@@ -139,6 +139,8 @@ void write_3mf(const std::filesystem::path& path, const std::vector<Part>& parts
 // or its components' meshes merged, under the item's and the components'
 // transforms, in millimetres (the model's unit converted), named after the
 // object, coloured by the object's base material or colour if it has one.
+// Items without triangles are left out; a file with none at all, or with a
+// coordinate that is not finite, is refused.
 // lib3mf holds coordinates as floats: a file with double coordinates
 // reads back rounded to float. Error(Format) names the file and lib3mf's
 // message; ReadLimits bound the file's size and the total triangles.
