@@ -2,6 +2,7 @@
 // same corner order (so the same orientation).
 #include <versor/error.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "meshops/openmesh_mesh.h"
@@ -28,6 +29,34 @@ std::vector<Vec3> vertices_of(const M& mesh, std::vector<std::uint32_t>& index) 
 }
 
 }  // namespace
+
+bool TriMesh::is_collapse_ok(HalfedgeHandle v0v1) {
+  if (status(edge_handle(v0v1)).deleted()) return false;
+  const HalfedgeHandle v1v0 = opposite_halfedge_handle(v0v1);
+  const VertexHandle v0 = to_vertex_handle(v1v0), v1 = to_vertex_handle(v0v1);
+  if (status(v0).deleted() || status(v1).deleted()) return false;
+  // The vertex opposite the edge in the triangle on each side (none on a
+  // boundary side); such a triangle must keep an interior edge.
+  auto opposite = [&](HalfedgeHandle h, VertexHandle& apex) {
+    if (is_boundary(h)) return true;
+    const HalfedgeHandle a = next_halfedge_handle(h), b = next_halfedge_handle(a);
+    apex = to_vertex_handle(a);
+    return !(is_boundary(opposite_halfedge_handle(a)) && is_boundary(opposite_halfedge_handle(b)));
+  };
+  VertexHandle vl, vr;
+  if (!opposite(v0v1, vl) || !opposite(v1v0, vr)) return false;
+  if (vl == vr) return false;
+  if (mark_.size() < n_vertices()) mark_.resize(n_vertices(), 0);
+  if (++stamp_ == 0) {  // wrapped: start the marks afresh
+    std::fill(mark_.begin(), mark_.end(), 0);
+    stamp_ = 1;
+  }
+  for (VertexHandle w : vv_range(v1)) mark_[w.idx()] = stamp_;
+  for (VertexHandle w : vv_range(v0)) {
+    if (mark_[w.idx()] == stamp_ && w != vl && w != vr) return false;
+  }
+  return !(is_boundary(v0) && is_boundary(v1) && !is_boundary(v0v1) && !is_boundary(v1v0));
+}
 
 void require_closed_manifold(const Mesh& m, const std::string& what) {
   if (m.triangles.empty()) fail(ErrorCode::Geometry, what + " needs a mesh, this one is empty");

@@ -6,7 +6,9 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <versor/mesh.h>
 
@@ -24,7 +26,26 @@ struct Traits : OpenMesh::DefaultTraits {
   HalfedgeAttributes(OpenMesh::Attributes::PrevHalfedge);
   FaceAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::Normal);
 };
-using TriMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+// OpenMesh's triangle mesh with its own collapse check. The Decimater calls
+// mesh.is_collapse_ok() on its mesh type, so this one is found first:
+// OpenMesh 9's TriConnectivity::is_collapse_ok allocates and compares
+// property names on every call, which made decimation spend most of its
+// time there (measured with perf on a 1M-triangle sphere). This checks the
+// same conditions with a stamped mark per vertex.
+class TriMesh : public OpenMesh::TriMesh_ArrayKernelT<Traits> {
+ public:
+  // May the edge v0 -> v1 collapse into v1 without breaking the manifold?
+  // Not when either end or the edge is deleted, when a triangle beside the
+  // edge would be left with two boundary edges, when the two vertices
+  // opposite the edge coincide, when the one-rings of v0 and v1 share a
+  // vertex other than those opposite the edge (the link condition), or
+  // when both ends are on a boundary the edge is not part of.
+  bool is_collapse_ok(HalfedgeHandle v0v1);
+
+ private:
+  std::vector<std::uint32_t> mark_;  // mark_[v] == stamp_: in v1's one-ring
+  std::uint32_t stamp_ = 0;
+};
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
 
 // Vertex i becomes OpenMesh vertex i and triangle j face j, corners in the
