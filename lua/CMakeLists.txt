@@ -4,6 +4,9 @@ add_library(versor_lua
   bind_math.cpp
   bind_shape.cpp
   bind_meshops.cpp
+  bind_script.cpp
+  output.cpp
+  script.cpp
   runner.cpp
 )
 target_include_directories(versor_lua PUBLIC .)

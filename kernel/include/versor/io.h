@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <versor/color.h>
 #include <versor/mesh.h>
 
 namespace versor {
@@ -103,12 +104,8 @@ Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits 
 
 // ---- parts: named, coloured meshes (multi-part files) ---------------------------
 
-// A colour, each channel in 0..1 (a = 1: opaque). Files hold 8 bits a
-// channel (3MF displaycolor "#RRGGBBAA") or decimal fractions (OFF, MTL).
-struct Color {
-  double r = 0, g = 0, b = 0, a = 1;
-  friend bool operator==(const Color&, const Color&) = default;
-};
+// Colours (versor/color.h) are stored with 8 bits a channel in 3MF
+// (displaycolor "#RRGGBBAA") and as decimal fractions in OFF and MTL.
 
 // One object of a file: its name ("" for none), its colour if it has one,
 // and its mesh.

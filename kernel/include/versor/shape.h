@@ -7,11 +7,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <versor/affine.h>
 #include <versor/clip.h>
+#include <versor/color.h>
 #include <versor/csg.h>
 #include <versor/geometry.h>
 #include <versor/transform.h>
@@ -77,6 +79,17 @@ class Shape {
   Shape then(const Step& step) const;
   // The shape under an explicit matrix or the matrix stack: its steps in order.
   Shape placed(const Affine& a) const;
+  // Reflection in the plane through the origin with this normal (nonzero).
+  Shape mirrored(Vec3 normal) const;
+  // Any affine map with a nonzero determinant (a flat image has no volume).
+  Shape multmatrix(const Mat4& m) const;
+
+  // @name Attributes: kept by transforms, dropped by booleans and other
+  // operations that make a new solid from several shapes.
+  Shape with_color(const Color& c) const;
+  Shape with_name(std::string name) const;
+  const std::optional<Color>& color() const { return color_; }
+  const std::string& name() const { return name_; }
 
   // @name Inspection
   Dim dim() const;
@@ -84,6 +97,14 @@ class Shape {
   std::string kind() const;      // "cube 10×20×30", "circle r=5 fn=64", ...
   std::string describe() const;  // kind plus the record, for people
   const Node& node() const { return *node_; }
+  // The script line that made the shape's node ("file.lua:7"), or "".
+  const std::string& site() const;
+  // The same node under the same record and attributes (not geometric
+  // equality: two separately made cubes differ).
+  friend bool operator==(const Shape& a, const Shape& b) {
+    return a.node_ == b.node_ && a.record_ == b.record_ && a.color_ == b.color_ &&
+           a.name_ == b.name_;
+  }
 
  private:
   Shape(std::shared_ptr<const Node> node, const Transform& record);
@@ -91,6 +112,8 @@ class Shape {
 
   std::shared_ptr<const Node> node_;
   Transform record_;
+  std::optional<Color> color_;
+  std::string name_;
 };
 
 }  // namespace versor
