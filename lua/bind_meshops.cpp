@@ -3,11 +3,15 @@
 #include "meshops.h"
 
 #include <versor/eval.h>
+#include <versor/io.h>
 #include <versor/meshops.h>
+#include <versor/paths.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
+#include "bindings.h"
 #include "convert.h"
 
 namespace versor::lua {
@@ -87,16 +91,18 @@ void set_count(lua_State* L, const char* key, std::size_t n) {
   lua_setfield(L, -2, key);
 }
 
-// local fixed, report = s:repair{weld_tolerance = 1e-6, max_hole_edges = 64}
-int shape_repair(lua_State* L) {
-  const Shape& s = check<Shape>(L, 1);
-  const ArgTable t(L, options_index(L), {"weld_tolerance", "max_hole_edges"});
+Repair repair_options(lua_State* L, int idx) {
+  const ArgTable t(L, idx, {"weld_tolerance", "max_hole_edges"});
   Repair o;
   o.weld_tolerance = t.number("weld_tolerance").value_or(o.weld_tolerance);
   o.max_hole_edges = static_cast<std::size_t>(
       whole(L, t, "max_hole_edges", static_cast<int>(o.max_hole_edges), 3, 1'000'000));
-  Repaired r = repair(to_mesh(s), o);
-  ret(L, std::move(r.mesh), "repair", s);
+  return o;
+}
+
+// Pushes the repaired shape and the report table; returns 2.
+int push_repaired(lua_State* L, Repaired r, const std::string& kind) {
+  push(L, Shape::from_mesh(std::move(r.mesh), kind));
   const RepairReport& rep = r.report;
   lua_createtable(L, 0, 9);
   set_count(L, "welded_vertices", rep.welded_vertices);
@@ -114,7 +120,30 @@ int shape_repair(lua_State* L) {
   return 2;
 }
 
+// local fixed, report = s:repair{weld_tolerance = 1e-6, max_hole_edges = 64}
+int shape_repair(lua_State* L) {
+  const Shape& s = check<Shape>(L, 1);
+  const Repair o = repair_options(L, options_index(L));
+  return push_repaired(L, repair(to_mesh(s), o), "repair of " + s.kind());
+}
+
+// local part, report = repair_import("scan.stl", {max_hole_edges = 200}):
+// a mesh file that import() would refuse (open, flipped, unwelded), read
+// the way import() reads it (relative to the script, confined to the
+// import folders) and repaired before it becomes a shape.
+int repair_import(lua_State* L) {
+  const Session& s = session(L);
+  const std::string request = luaL_checkstring(L, 1);
+  const Repair o = repair_options(L, options_index(L));
+  const std::filesystem::path file =
+      resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
+  return push_repaired(L, repair(read_mesh_file(file), o), "repaired " + request);
+}
+
 }  // namespace
+
+const luaL_Reg meshops_functions[] = {{"repair_import", guarded<repair_import>},
+                                      {nullptr, nullptr}};
 
 const luaL_Reg meshops_methods[] = {{"subdivide", guarded<shape_subdivide>},
                                     {"decimate", guarded<shape_decimate>},
@@ -130,6 +159,9 @@ void open_meshops(lua_State* L) {
   }
   luaL_setfuncs(L, meshops_methods, 0);
   lua_pop(L, 3);  // methods, __index, metatable
+  lua_pushglobaltable(L);
+  luaL_setfuncs(L, meshops_functions, 0);
+  lua_pop(L, 1);
 }
 
 }  // namespace versor::lua

@@ -3,6 +3,7 @@
 // once it is wired in.
 #include <lua.hpp>
 
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -19,6 +20,10 @@ std::string run(const std::string& source, std::string* printed = nullptr) {
   std::ostringstream out;
   lua::open_versor(L, out);
   lua::open_meshops(L);
+  // import() and repair_import() read from the repair corpus.
+  const std::filesystem::path corpus = std::filesystem::path(VERSOR_TEST_DATA) / "repair";
+  lua::session(L).script_dir = corpus;
+  lua::session(L).import_roots = {std::filesystem::weakly_canonical(corpus)};
   std::string error;
   if (luaL_loadbufferx(L, source.data(), source.size(), "=test", "t") != LUA_OK ||
       lua_pcall(L, 0, 0, 0) != LUA_OK) {
@@ -48,6 +53,25 @@ TEST(MeshopsLua, MethodsReturnNewShapes) {
                 &out),
             "");
   EXPECT_EQ(out, "192\ttrue\n36\t12\n48\ntrue\ttrue\ntrue\n12\tfalse\tno changes\t0\n");
+}
+
+TEST(MeshopsLua, RepairImportTakesWhatImportRefuses) {
+  std::string out;
+  EXPECT_EQ(run(R"(
+    local ok = pcall(import, "hole_square.obj")
+    local fixed, report = repair_import("hole_square.obj")
+    print(ok, fixed:volume(), report.holes_filled, report.fill_triangles, report.description)
+    local soup, r = repair_import("unwelded_soup.obj", {weld_tolerance = 0})
+    print(soup:triangles(), r.welded_vertices, r.changed)
+  )",
+                &out),
+            "");
+  EXPECT_EQ(out,
+            "false\t1000.0\t1\t2\t1 hole filled with 2 triangles\n"
+            "12\t28\ttrue\n");
+  const std::string e = run("repair_import('beyond/nonmanifold_edge.off')");
+  EXPECT_NE(e.find("beyond repair"), std::string::npos) << e;
+  EXPECT_NE(run("repair_import('../good/cube.off')").find("test:1:"), std::string::npos);
 }
 
 TEST(MeshopsLua, CallerMistakesRaise) {
