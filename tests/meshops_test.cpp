@@ -483,6 +483,51 @@ TEST(Repair, ReportsExactlyWhatChanged) {
   EXPECT_EQ(fine.mesh.vertices, cube_mesh({1, 2, 3}, false).vertices);
 }
 
+TEST(Repair, ManyCapsAndALargeCleanMesh) {
+  // A cube of 8×8 squares a face; every top triangle along the top's four
+  // edges is split at the middle of its edge on the cube's edge, and a
+  // zero-area triangle closes the side face there (dyadic coordinates, so
+  // the middles are exactly on their edges). All caps go, the side
+  // triangles are split instead.
+  const Mesh cube = split_flat(split_flat(split_flat(cube_mesh({10, 10, 10}, true))));
+  Mesh capped = cube;
+  auto on_top_edge = [](Vec3 p, Vec3 q) {
+    return p.z == 5 && q.z == 5 &&
+           ((std::fabs(p.x) == 5 && p.x == q.x) || (std::fabs(p.y) == 5 && p.y == q.y));
+  };
+  std::size_t caps = 0;
+  for (std::size_t f = 0, count = capped.triangles.size(); f < count; ++f) {
+    const Triangle t = capped.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      const Vec3 pa = capped.vertices[a], pb = capped.vertices[b], pc = capped.vertices[c];
+      if (pc.z == 5 && on_top_edge(pa, pb)) {
+        const auto mid = static_cast<std::uint32_t>(capped.vertices.size());
+        capped.vertices.push_back((pa + pb) / 2);
+        capped.triangles[f] = {a, mid, c};
+        capped.triangles.push_back({mid, b, c});
+        capped.triangles.push_back({b, mid, a});  // the cap, against the split side
+        ++caps;
+        break;
+      }
+    }
+  }
+  ASSERT_GE(caps, 4u * 7u);  // 8 a cube edge, less where a corner triangle has two
+  ASSERT_TRUE(check_manifold(capped).ok());
+  const Repaired r = repair(capped);
+  EXPECT_EQ(r.report.degenerate_faces, caps);
+  EXPECT_NO_THROW(check_printable(r.mesh, Precision::Double));
+  EXPECT_EQ(r.mesh.triangles.size(), cube.triangles.size() + 2 * caps);
+  EXPECT_NEAR(volume(r.mesh), 1000, 1e-9);
+
+  // A clean 100k-triangle mesh comes back as it was.
+  const Mesh big = sphere_mesh(10, 317);
+  const Repaired same = repair(big);
+  EXPECT_FALSE(same.report.changed()) << same.report.describe();
+  EXPECT_EQ(same.mesh.vertices, big.vertices);
+  EXPECT_EQ(same.mesh.triangles, big.triangles);
+}
+
 TEST(Repair, BeyondRepairIsAClearError) {
   const auto files = files_in(kRepair / "beyond");
   ASSERT_GE(files.size(), 3u);

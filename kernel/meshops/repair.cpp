@@ -83,38 +83,73 @@ std::vector<std::uint32_t> weld(const std::vector<Vec3>& x, double tolerance) {
 
 // ---- degenerate and duplicate triangles ----------------------------------------
 
-// A zero-area triangle whose corners are distinct has one corner on the
-// segment of the other two (a "cap"). It is removed and the triangle on the
-// other side of that segment is split at the corner, which keeps the surface
-// closed. Returns false when there is no single such neighbour.
-bool remove_cap(std::vector<Triangle>& tris, std::size_t cap, const std::vector<Vec3>& x) {
-  const Triangle t = tris[cap];
-  // The corner opposite the longest edge lies on it.
-  int k = 0;
-  double longest = -1;
-  for (int i = 0; i < 3; ++i) {
-    const double len = norm(x[t[(i + 2) % 3]] - x[t[(i + 1) % 3]]);
-    if (len > longest) longest = len, k = i;
-  }
-  const std::uint32_t c = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
-  std::size_t other = tris.size();
+// Zero-area triangles whose corners are distinct ("caps": one corner on the
+// segment of the other two) are removed, and the triangle on the other side
+// of that segment is split at the corner, which keeps the surface closed.
+// A cap with no single neighbour there is dropped (its hole is left to the
+// hole filling). Edges are looked up in a map kept up to date, so the cost
+// is proportional to the caps, not to caps × triangles. Returns the number
+// of caps removed; `tris` may hold removed entries marked by kRemoved.
+constexpr std::uint32_t kRemoved = ~0u;
+
+std::size_t remove_caps(std::vector<Triangle>& tris, const std::vector<Vec3>& x) {
+  auto zero_area = [&](const Triangle& t) {
+    return t[0] != kRemoved && cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]) == Vec3{};
+  };
+  std::vector<std::size_t> work;
   for (std::size_t f = 0; f < tris.size(); ++f) {
-    if (f == cap) continue;
-    const Triangle& u = tris[f];
-    const bool uses_a = u[0] == a || u[1] == a || u[2] == a;
-    const bool uses_b = u[0] == b || u[1] == b || u[2] == b;
-    if (!uses_a || !uses_b) continue;
-    if (other != tris.size()) return false;  // more than one neighbour on that edge
-    other = f;
+    if (zero_area(tris[f])) work.push_back(f);
   }
-  if (other == tris.size()) return false;
-  const Triangle u = tris[other];
-  int j = 0;  // u's corner that is neither a nor b
-  while (u[j] == a || u[j] == b) ++j;
-  const std::uint32_t d = u[j], p = u[(j + 1) % 3], q = u[(j + 2) % 3];  // d -> p -> q
-  tris[other] = {d, p, c};
-  tris[cap] = {d, c, q};
-  return true;
+  if (work.empty()) return 0;
+  std::map<Edge, std::vector<std::size_t>> edges;
+  auto link = [&](std::size_t f, bool add) {
+    const Triangle& t = tris[f];
+    for (int k = 0; k < 3; ++k) {
+      auto& faces = edges[undirected(t[k], t[(k + 1) % 3])];
+      if (add) {
+        faces.push_back(f);
+      } else {
+        faces.erase(std::find(faces.begin(), faces.end(), f));
+      }
+    }
+  };
+  for (std::size_t f = 0; f < tris.size(); ++f) link(f, true);
+  std::size_t removed = 0;
+  // Each split can make at most two new caps; the bound stops a cycle.
+  for (std::size_t step = 0; !work.empty() && step < 4 * tris.size(); ++step) {
+    const std::size_t cap = work.back();
+    work.pop_back();
+    if (!zero_area(tris[cap])) continue;
+    const Triangle t = tris[cap];
+    // The corner opposite the longest edge lies on it.
+    int k = 0;
+    double longest = -1;
+    for (int i = 0; i < 3; ++i) {
+      const double len = norm(x[t[(i + 2) % 3]] - x[t[(i + 1) % 3]]);
+      if (len > longest) longest = len, k = i;
+    }
+    const std::uint32_t c = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
+    const auto& across = edges[undirected(a, b)];
+    ++removed;
+    link(cap, false);
+    if (across.size() != 1) {
+      tris[cap] = {kRemoved, kRemoved, kRemoved};
+      continue;
+    }
+    const std::size_t other = across.front();
+    const Triangle u = tris[other];
+    int j = 0;  // u's corner that is neither a nor b
+    while (u[j] == a || u[j] == b) ++j;
+    const std::uint32_t d = u[j], p = u[(j + 1) % 3], q = u[(j + 2) % 3];  // d -> p -> q
+    link(other, false);
+    tris[other] = {d, p, c};
+    tris[cap] = {d, c, q};
+    link(other, true);
+    link(cap, true);
+    work.push_back(other);
+    work.push_back(cap);
+  }
+  return removed;
 }
 
 struct Cleaned {
@@ -159,20 +194,10 @@ Cleaned clean(std::vector<Triangle> tris, const std::vector<Vec3>& x) {
   for (std::size_t f = 0; f < kept.size(); ++f) {
     if (keep[f]) out.triangles.push_back(kept[f]);
   }
-  // Caps, at most one pass per triangle.
-  for (std::size_t pass = 0, limit = out.triangles.size(); pass < limit; ++pass) {
-    bool found = false;
-    for (std::size_t f = 0; f < out.triangles.size(); ++f) {
-      const Triangle& t = out.triangles[f];
-      if (cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]) != Vec3{}) continue;
-      found = true;
-      ++out.degenerate;
-      if (!remove_cap(out.triangles, f, x))
-        out.triangles.erase(out.triangles.begin() + static_cast<std::ptrdiff_t>(f));
-      break;
-    }
-    if (!found) break;
-  }
+  out.degenerate += remove_caps(out.triangles, x);
+  out.triangles.erase(std::remove_if(out.triangles.begin(), out.triangles.end(),
+                                     [](const Triangle& t) { return t[0] == kRemoved; }),
+                      out.triangles.end());
   return out;
 }
 
