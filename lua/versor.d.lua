@@ -270,6 +270,46 @@ function Shape:genus() end
 ---@return boolean
 function Shape:is_manifold() end
 
+-- ---- mesh operations (lua/bind_meshops.cpp) ------------------------------------------
+
+---Loop (triangles ×4 a step), √3 (×3) or Catmull–Clark (on the polygon form).
+---@param args? {method?: "loop"|"sqrt3"|"catmull_clark", iterations?: integer}
+---@return Shape
+function Shape:subdivide(args) end
+
+---Quadric edge collapses down to `faces` triangles or `ratio` of them; never
+---flips a face or breaks the manifold. max_error (model units) stops it early.
+---@param args {faces?: integer, ratio?: number, max_error?: number, max_normal_deviation?: number}
+---@return Shape
+function Shape:decimate(args) end
+
+---Taubin λ|μ smoothing; keep_volume (default true) scales back to the volume.
+---@param args? {iterations?: integer, lambda?: number, mu?: number, keep_volume?: boolean}
+---@return Shape
+function Shape:smooth(args) end
+
+---@class RepairReport
+---@field welded_vertices integer
+---@field degenerate_faces integer
+---@field duplicate_faces integer
+---@field flipped_faces integer
+---@field holes_filled integer
+---@field fill_triangles integer
+---@field removed_vertices integer
+---@field changed boolean
+---@field description string
+
+---@param args? {weld_tolerance?: number, max_hole_edges?: integer}
+---@return Shape, RepairReport
+function Shape:repair(args) end
+
+---A mesh file import() would refuse (open, flipped, unwelded...), read like
+---import() and repaired; "beyond repair" errors say why not.
+---@param path string
+---@param args? {weld_tolerance?: number, max_hole_edges?: integer}
+---@return Shape, RepairReport
+function repair_import(path, args) end
+
 -- ---- records, quaternions, matrices -----------------------------------------------
 
 ---@return Matrix
