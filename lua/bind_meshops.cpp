@@ -38,8 +38,17 @@ int options_index(lua_State* L) {
   return 2;
 }
 
+// The operation's mesh as a shape. One shape in, one out: it is still the
+// same part, so it keeps `from`'s colour and name (when there is a `from`).
+Shape result(Mesh m, const std::string& kind, const Shape* from) {
+  Shape s = Shape::from_mesh(std::move(m), kind);
+  if (from && from->color()) s = s.with_color(*from->color());
+  if (from && !from->name().empty()) s = s.with_name(from->name());
+  return s;
+}
+
 int ret(lua_State* L, Mesh m, const std::string& what, const Shape& from) {
-  push(L, Shape::from_mesh(std::move(m), what + " of " + from.kind()));
+  push(L, result(std::move(m), what + " of " + from.kind(), &from));
   return 1;
 }
 
@@ -100,9 +109,10 @@ Repair repair_options(lua_State* L, int idx) {
   return o;
 }
 
-// Pushes the repaired shape and the report table; returns 2.
-int push_repaired(lua_State* L, Repaired r, const std::string& kind) {
-  push(L, Shape::from_mesh(std::move(r.mesh), kind));
+// Pushes the repaired shape (with `from`'s attributes) and the report
+// table; returns 2.
+int push_repaired(lua_State* L, Repaired r, const std::string& kind, const Shape* from) {
+  push(L, result(std::move(r.mesh), kind, from));
   const RepairReport& rep = r.report;
   lua_createtable(L, 0, 9);
   set_count(L, "welded_vertices", rep.welded_vertices);
@@ -124,7 +134,7 @@ int push_repaired(lua_State* L, Repaired r, const std::string& kind) {
 int shape_repair(lua_State* L) {
   const Shape& s = check<Shape>(L, 1);
   const Repair o = repair_options(L, options_index(L));
-  return push_repaired(L, repair(to_mesh(s), o), "repair of " + s.kind());
+  return push_repaired(L, repair(to_mesh(s), o), "repair of " + s.kind(), &s);
 }
 
 // local part, report = repair_import("scan.stl", {max_hole_edges = 200}):
@@ -137,7 +147,7 @@ int repair_import(lua_State* L) {
   const Repair o = repair_options(L, options_index(L));
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
-  return push_repaired(L, repair(read_mesh_file(file), o), "repaired " + request);
+  return push_repaired(L, repair(read_mesh_file(file), o), "repaired " + request, nullptr);
 }
 
 }  // namespace

@@ -55,6 +55,20 @@ TEST(MeshopsLua, MethodsReturnNewShapes) {
   EXPECT_EQ(out, "192\ttrue\n36\t12\n48\ntrue\ttrue\ntrue\n12\tfalse\tno changes\t0\n");
 }
 
+TEST(MeshopsLua, ResultsKeepColourAndName) {
+  std::string out;
+  EXPECT_EQ(run(R"(
+    local s = sphere{r = 5, fn = 24}:color("tomato"):name("ball")
+    for _, t in ipairs{s:subdivide{}, s:decimate{ratio = 0.5}, s:smooth{}, (s:repair())} do
+      print(t:name(), t:color()[1])
+    end
+    print(cube(1):smooth{}:name() == "")
+  )",
+                &out),
+            "");
+  EXPECT_EQ(out, "ball\t1.0\nball\t1.0\nball\t1.0\nball\t1.0\ntrue\n");
+}
+
 TEST(MeshopsLua, RepairImportTakesWhatImportRefuses) {
   std::string out;
   EXPECT_EQ(run(R"(
