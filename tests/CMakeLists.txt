@@ -12,6 +12,9 @@ add_executable(versor_tests
   clip_test.cpp
   io_test.cpp
   formats_test.cpp
+  meshops_test.cpp
+  parts_test.cpp
+  meshops_lua_test.cpp
   lua_test.cpp
   api_test.cpp
 )
@@ -91,7 +94,8 @@ if(VERSOR_LIBFUZZER)
   target_compile_features(versor_kernel_fuzz PUBLIC cxx_std_20)
   target_compile_options(versor_kernel_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                                     -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING)
+  target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING OpenMeshCore
+                                                   OpenMeshTools PkgConfig::LIB3MF PkgConfig::LIBZIP)
   # libFuzzer runs the files it is given once (a folder would start fuzzing).
   set(fuzz_inputs)
   foreach(dir IN LISTS VERSOR_FUZZ_DATA)
@@ -100,7 +104,9 @@ if(VERSOR_LIBFUZZER)
   endforeach()
 endif()
 
-foreach(reader stl off obj)
+# The 3MF reader's own corpus (zip packages; the text corpora are fed to it too).
+set(VERSOR_FUZZ_DATA_3MF ${CMAKE_CURRENT_SOURCE_DIR}/data/3mf ${VERSOR_FUZZ_DATA})
+foreach(reader stl off obj 3mf)
   if(VERSOR_LIBFUZZER)
     add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp)
     target_compile_options(fuzz_${reader} PRIVATE ${VERSOR_FUZZ_FLAGS})
@@ -110,6 +116,10 @@ foreach(reader stl off obj)
   else()
     add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp fuzz/standalone_main.cpp)
     target_link_libraries(fuzz_${reader} PRIVATE versor_kernel versor_warnings)
-    add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${VERSOR_FUZZ_DATA})
+    set(data ${VERSOR_FUZZ_DATA})
+    if(reader STREQUAL "3mf")
+      set(data ${VERSOR_FUZZ_DATA_3MF})
+    endif()
+    add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${data})
   endif()
 endforeach()
