@@ -3,6 +3,7 @@ add_library(versor_lua
   convert.cpp
   bind_math.cpp
   bind_shape.cpp
+  bind_meshops.cpp
   bind_script.cpp
   bind_testing.cpp
   output.cpp
