@@ -369,7 +369,16 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
     err << "versor test: " << e.what() << "\nRun 'versor test --help' for usage.\n";
     return 2;
   }
-  if (s.paths.empty()) s.paths.push_back((fs::path(s.root) / "scripts/regression").string());
+  if (s.paths.empty()) {
+    const fs::path folder = (fs::path(s.root) / "scripts/regression").lexically_normal();
+    if (!fs::is_directory(folder)) {
+      err << "versor test: there is no " << folder.generic_string()
+          << "/ here; run versor test in your project's folder (or give --root), or name the "
+             "folders and scripts to run\n";
+      return 2;
+    }
+    s.paths.push_back(folder.string());
+  }
 
   std::string problem;
   const std::vector<fs::path> scripts = collect(s.paths, problem);

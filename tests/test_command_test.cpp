@@ -268,6 +268,11 @@ TEST(TestCommand, BadCommandLineUse) {
   Project p;
   EXPECT_EQ(p.test({}).status, 2);  // no scripts
   EXPECT_EQ(p.test({"/no/such/folder"}).status, 2);
+  const Outcome elsewhere = p.test({"--root", "scripts"});
+  EXPECT_EQ(elsewhere.status, 2);
+  EXPECT_EQ(elsewhere.err.rfind("versor test: there is no scripts/scripts/regression/ here; ", 0),
+            0u)
+      << elsewhere.err;
   EXPECT_EQ(p.test({"-j", "0"}).status, 2);
   // scripts/regression/a.lua and regression/a.lua both map to models/regression/a.off.
   p.script("a.lua", "return cube(1)\n");
