@@ -159,7 +159,7 @@ int export_shape(lua_State* L) {
   WriteOptions w;
   w.ascii_stl = s.options->ascii_stl;
   w.triangle_limit = s.options->limits.triangles;
-  const std::string what = write_shape(path, shape, w, s.result->triangles_written);
+  const std::string what = write_shapes(path, {{"", shape}}, w, s.result->triangles_written);
   s.result->exported.push_back(path);
   if (s.out) *s.out << "wrote " << path.string() << ": " << what << '\n';
   return 0;

@@ -6,6 +6,7 @@
 #include <versor/mesh.h>
 #include <versor/paths.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -281,7 +282,23 @@ int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's
   const std::string request = luaL_checkstring(L, 1);
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
-  return ret(L, Shape::from_mesh(read_mesh_file(file), request));
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".3mf") return ret(L, Shape::from_mesh(read_mesh_file(file), request));
+  // A 3MF holds parts: a list of shapes in file order, named and coloured.
+  std::vector<Part> parts = read_3mf(file);
+  lua_createtable(L, static_cast<int>(parts.size()), 0);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    Part& p = parts[i];
+    Shape shape = Shape::from_mesh(
+        std::move(p.mesh),
+        request + ": " + (p.name.empty() ? "object " + std::to_string(i + 1) : p.name));
+    shape = shape.with_name(p.name);
+    if (p.color) shape = shape.with_color(*p.color);
+    push(L, std::move(shape));
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+  return 1;
 }
 
 // The shapes (and, for hull, points) of an n-ary call: union{a, b, ...} or union(a, b, ...).

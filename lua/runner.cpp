@@ -112,8 +112,13 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
     w.ascii_stl = o.script.ascii_stl;
     w.triangle_limit = o.script.limits.triangles;
     std::size_t written = r.triangles_written;
+    if (!is_directory_target(o.output) && holds_parts(o.output)) {  // one 3MF, every shape
+      const std::string what = write_shapes(o.output, r.shapes, w, written);
+      out << "wrote " << o.output << ": " << what << '\n';
+      return 0;
+    }
     for (std::size_t i = 0; i < paths.size(); ++i) {
-      const std::string what = write_shape(paths[i], r.shapes[i].shape, w, written);
+      const std::string what = write_shapes(paths[i], {r.shapes[i]}, w, written);
       out << "wrote " << paths[i].string() << ": " << what << '\n';
     }
   } catch (const Error& e) {
@@ -135,9 +140,9 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   std::string script;
   app.add_option("script", script, "the Lua script to run")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", o.output,
-                 "write the returned solid here (.stl, .off, .obj); several returned shapes go to "
-                 "FILE-name.ext, or to DIR/name.stl when this ends with '/'; export() writes in "
-                 "this folder");
+                 "write the returned solid here (.stl, .off, .obj, .3mf); several returned shapes "
+                 "go to FILE-name.ext, all into one .3mf, or to DIR/name.stl when this ends with "
+                 "'/'; export() writes in this folder");
   app.add_option("-D,--define", o.defines,
                  "set a param(): name=value (numbers, true/false, "
                  "strings, vectors as [1,2,3])");
@@ -171,13 +176,12 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
       o.script.defines.push_back({d.substr(0, eq), d.substr(eq + 1)});
     }
     if (!o.output.empty() && !is_directory_target(o.output)) {
-      const auto format = format_from_extension(o.output);
-      if (!format) {
+      if (!writable_extension(o.output)) {
         throw CLI::ValidationError(
             "--output", "unsupported format '" + fs::path(o.output).extension().string() +
-                            "' for " + o.output + " (use .stl, .off or .obj, or DIR/)");
+                            "' for " + o.output + " (use .stl, .off, .obj or .3mf, or DIR/)");
       }
-      if (o.script.ascii_stl && *format != MeshFormat::Stl)
+      if (o.script.ascii_stl && format_from_extension(o.output) != MeshFormat::Stl)
         throw CLI::ValidationError("--ascii", "--ascii is for .stl output only");
     }
   } catch (const CLI::ParseError& e) {

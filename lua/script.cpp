@@ -13,6 +13,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "meshops.h"
 
 namespace versor::lua {
 namespace {
@@ -219,6 +220,7 @@ void open_versor(lua_State* L, std::ostream& out) {
   session(L).out = &out;
   lua_register(L, "print", guarded<print>);
   open_shapes(L);
+  open_meshops(L);
   open_script(L);
 }
 

@@ -1,6 +1,9 @@
 // The Lua API as a contract: run_script's results, parameters, export(),
 // several returned shapes, limits for hostile scripts, errors that name the
 // line, and the editor annotations covering every bound name.
+#include <versor/color.h>
+#include <versor/io.h>
+
 #include <lua.hpp>
 
 #include <fstream>
@@ -421,6 +424,46 @@ TEST(CommandLine, AFailedWriteKeepsTheEarlierFile) {
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(contains(r.err, "triangle limit of 100 reached")) << r.err;
   EXPECT_EQ(test::read_file(out), before);
+}
+
+}  // namespace
+}  // namespace versor
+
+namespace versor {
+namespace {
+
+TEST(CommandLine, NamedColouredPartsGoToOne3mfAndComeBack) {
+  test::TempDir dir;
+  test::write_file(dir / "box.lua", R"(
+local lid = cube{20, 20, 2}:color("tomato"):name("lid")
+local base = (cube{20, 20, 10} - cube{18, 18, 9}:translate(1, 1, 1))
+    :translate(30, 0, 0):color{0.2, 0.4, 0.8}:name("base")
+return {lid = lid, base = base})");
+  const fs::path out = dir / "box.3mf";
+  auto r = test::versor_cmd({(dir / "box.lua").string(), "-o", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "2 parts, 40 triangles, volume 1884")) << r.out;
+  const std::vector<Part> parts = read_3mf(out);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].name, "base");
+  EXPECT_EQ(parts[1].name, "lid");
+  ASSERT_TRUE(parts[1].color.has_value());
+  EXPECT_EQ(to_hex(*parts[1].color), "#ff6347");
+  EXPECT_DOUBLE_EQ(volume(parts[0].mesh), 20 * 20 * 10 - 18 * 18 * 9);
+
+  // import() gives the parts back as named, coloured shapes in file order.
+  test::write_file(dir / "again.lua", R"(local parts = import("box.3mf")
+assert(#parts == 2 and parts[1]:name() == "base" and parts[2]:name() == "lid")
+assert(parts[2]:color()[1] == 1 and math.abs(parts[2]:volume() - 800) < 1e-9)
+return parts[1])");
+  auto again = test::versor_cmd({(dir / "again.lua").string(), "-o", (dir / "base.off").string()});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(test::read_file(dir / "base.off").substr(0, 4), "COFF");  // the colour came along
+
+  auto obj = test::versor_cmd({(dir / "box.lua").string(), "-o", (dir / "box.obj").string()});
+  ASSERT_EQ(obj.status, 0) << obj.err;
+  EXPECT_TRUE(contains(test::read_file(dir / "box-lid.mtl"), "Kd 1 0.38823529411764707 "))
+      << test::read_file(dir / "box-lid.mtl");
 }
 
 }  // namespace

@@ -176,9 +176,9 @@ TEST(Runner, CommandLineMistakesExitTwo) {
   EXPECT_EQ(versor_cmd({}).status, 2);
   EXPECT_EQ(versor_cmd({(dir / "missing.lua").string()}).status, 2);
   EXPECT_EQ(s.run({"--frobnicate"}).status, 2);
-  const Outcome r = s.run({"-o", (dir / "x.3mf").string()});
+  const Outcome r = s.run({"-o", (dir / "x.step").string()});
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(contains(r.err, "unsupported format '.3mf'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "unsupported format '.step'")) << r.err;
   EXPECT_EQ(s.run({"-o", (dir / "x.off").string(), "--ascii"}).status, 2);
   EXPECT_EQ(s.run({"--allow-import", (dir / "nope").string()}).status, 2);
   const Outcome v = versor_cmd({"--version"});

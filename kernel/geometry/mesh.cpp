@@ -143,4 +143,14 @@ Mesh transformed(const Mesh& m, const Mat4& map) {
   return r;
 }
 
+void append(Mesh& to, const Mesh& from) {
+  const auto base = static_cast<std::uint32_t>(to.vertices.size());
+  to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
+  to.triangles.reserve(to.triangles.size() + from.triangles.size());
+  for (Triangle t : from.triangles) {
+    for (auto& i : t) i += base;
+    to.triangles.push_back(t);
+  }
+}
+
 }  // namespace versor

@@ -23,6 +23,9 @@ struct Mesh {
   std::vector<Triangle> triangles;
 };
 
+// Adds `from`'s vertices and triangles to `to` (the parts share no vertex).
+void append(Mesh& to, const Mesh& from);
+
 struct Box {
   Vec3 min{}, max{};
   bool empty = true;
