@@ -257,35 +257,6 @@ std::string line_for(const Job& job, const Outcome& o) {
   return s;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // XML 1.0 allows no control characters but tab and line breaks.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r') {
-          out += '?';
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
-
 std::string seconds_text(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", s);
@@ -307,15 +278,15 @@ void write_junit(const fs::path& path, const std::vector<Job>& jobs,
     const std::string name = jobs[i].script.generic_string();
     std::string classname = jobs[i].script.parent_path().generic_string();
     std::replace(classname.begin(), classname.end(), '/', '.');
-    x += "    <testcase name=\"" + xml_escape(name) + "\" classname=\"" + xml_escape(classname) +
-         "\" file=\"" + xml_escape(name) + "\" assertions=\"" + std::to_string(o.expectations) +
+    x += "    <testcase name=\"" + xml_escaped(name) + "\" classname=\"" + xml_escaped(classname) +
+         "\" file=\"" + xml_escaped(name) + "\" assertions=\"" + std::to_string(o.expectations) +
          "\" time=\"" + seconds_text(o.seconds) + "\">\n";
     if (o.verdict != Verdict::Pass) {
       const char* tag = o.verdict == Verdict::Fail ? "failure" : "error";
-      x += std::string("      <") + tag + " message=\"" + xml_escape(first_line(o.summary)) +
-           "\">" + xml_escape(o.details) + "</" + tag + ">\n";
+      x += std::string("      <") + tag + " message=\"" + xml_escaped(first_line(o.summary)) +
+           "\">" + xml_escaped(o.details) + "</" + tag + ">\n";
     }
-    if (!o.printed.empty()) x += "      <system-out>" + xml_escape(o.printed) + "</system-out>\n";
+    if (!o.printed.empty()) x += "      <system-out>" + xml_escaped(o.printed) + "</system-out>\n";
     x += "    </testcase>\n";
   }
   x += "  </testsuite>\n</testsuites>\n";

@@ -41,43 +41,6 @@ constexpr const char* kRelationships =
     "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/>"
     "</Relationships>\n";
 
-// Text for an XML attribute value.
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      case '\n':
-        out += "&#10;";
-        break;
-      case '\r':
-        out += "&#13;";
-        break;
-      case '\t':
-        out += "&#9;";
-        break;
-      default:
-        // Other control characters are not allowed in XML 1.0 at all.
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-  }
-  return out;
-}
-
 int channel(double c) {
   if (!(c > 0)) return 0;  // also NaN
   return static_cast<int>(std::lround(std::min(c, 1.0) * 255));
@@ -114,7 +77,7 @@ std::string model_xml(const std::vector<Part>& parts) {
       material[i] = next++;
       const std::string name =
           parts[i].name.empty() ? "part " + std::to_string(i + 1) : parts[i].name;
-      x += "   <base name=\"" + escaped(name) + "\" displaycolor=\"" +
+      x += "   <base name=\"" + xml_escaped(name) + "\" displaycolor=\"" +
            display_color(*parts[i].color) + "\"/>\n";
     }
     x += "  </basematerials>\n";
@@ -123,7 +86,7 @@ std::string model_xml(const std::vector<Part>& parts) {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const Part& p = parts[i];
     x += "  <object id=\"" + std::to_string(first_object + i) + "\" type=\"model\"";
-    if (!p.name.empty()) x += " name=\"" + escaped(p.name) + "\"";
+    if (!p.name.empty()) x += " name=\"" + xml_escaped(p.name) + "\"";
     if (p.color) x += " pid=\"1\" pindex=\"" + std::to_string(material[i]) + "\"";
     x += ">\n   <mesh>\n    <vertices>\n";
     for (const Vec3& v : p.mesh.vertices) {
@@ -443,6 +406,42 @@ class Reader {
 };
 
 }  // namespace
+
+std::string xml_escaped(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      default:
+        // Other control characters are not allowed in XML 1.0 at all.
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+  }
+  return out;
+}
 
 void write_3mf(std::ostream& out, const std::vector<Part>& parts) {
   if (parts.empty()) fail(ErrorCode::InvalidArgument, "a 3MF file needs at least one part");

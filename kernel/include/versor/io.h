@@ -8,6 +8,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <versor/color.h>
@@ -128,6 +129,10 @@ struct Part {
 // given: the export contract (check_printable) is the caller's.
 // Throws Error(InvalidArgument) for no parts or a part without triangles.
 void write_3mf(std::ostream& out, const std::vector<Part>& parts);
+// Text for an XML attribute value or element (3MF, JUnit reports): & < > " '
+// escaped, tab and line breaks as character references, other control
+// characters (which XML 1.0 does not allow at all) dropped.
+std::string xml_escaped(std::string_view text);
 // write_3mf into `path` through write_file_atomically.
 void write_3mf(const std::filesystem::path& path, const std::vector<Part>& parts);
 
