@@ -10,6 +10,7 @@ add_library(versor_lua
   script.cpp
   runner.cpp
   test_command.cpp
+  limit_options.cpp
 )
 target_include_directories(versor_lua PUBLIC .)
 target_compile_features(versor_lua PUBLIC cxx_std_20)

@@ -14,6 +14,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "limit_options.h"
 #include "output.h"
 #include "script.h"
 #include "test_command.h"
@@ -136,7 +137,6 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   if (argc > 1 && std::string_view(argv[1]) == "test") return test_main(argc, argv, out, err);
   Options o;
   Limits& lim = o.script.limits;
-  double memory_mib = static_cast<double>(lim.memory >> 20);
   CLI::App app{"Versor: runs a Lua modeling script and writes the solids it returns."};
   app.name("versor");
   app.footer(
@@ -156,24 +156,11 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
       ->check(CLI::ExistingDirectory);
-  auto* limits = app.add_option_group("limits", "for untrusted scripts");
-  limits->add_option("--max-instructions", lim.instructions, "Lua instructions")
-      ->capture_default_str();
-  limits->add_option("--max-memory", memory_mib, "Lua memory in MiB")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 1048576.0));
-  limits->add_option("--max-seconds", lim.seconds, "wall time, geometry included")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  limits->add_option("--max-triangles", lim.triangles, "triangles written, all files together")
-      ->capture_default_str();
-  limits->add_option("--max-depth", lim.depth, "Lua call depth")
-      ->capture_default_str()
-      ->check(CLI::Range(10, 1'000'000));
+  const LimitOptions limit_options(app, lim);
   try {
     app.parse(argc, argv);
     o.script.script = script;
-    lim.memory = static_cast<std::size_t>(memory_mib * 1024 * 1024);
+    limit_options.apply();
     for (const std::string& d : o.defines) {
       const auto eq = d.find('=');
       if (eq == std::string::npos || eq == 0)

@@ -26,6 +26,7 @@
 #include <versor/io.h>
 #include <versor/regress.h>
 
+#include "limit_options.h"
 #include "script.h"
 
 namespace versor::lua {
@@ -39,7 +40,7 @@ struct Settings {
   std::string junit;
   unsigned jobs = 0;  // 0: the available cores
   std::string root = ".";
-  double seconds = Limits{}.seconds;  // per script, running and evaluating
+  Limits limits;  // of each script; the time limit also covers evaluating its result
 };
 
 enum class Verdict { Pass, Fail, Error };
@@ -118,12 +119,13 @@ Outcome verdict(Verdict v, std::string summary, std::string details = {}) {
 }
 
 // Runs one script and compares (or, with --update, rewrites) its reference.
-Outcome check(const Job& job, bool update, double seconds) {
+Outcome check(const Job& job, bool update, const Limits& limits) {
   std::ostringstream printed;
   ScriptOptions options;
   options.script = job.script;
   options.out = &printed;
-  options.limits.seconds = seconds;
+  options.limits = limits;
+  const double seconds = limits.seconds;
   const ScriptResult r = run_script(options);
   const std::string shown = job.script.generic_string();
   if (!r.ok) {
@@ -189,11 +191,11 @@ Outcome check(const Job& job, bool update, double seconds) {
   return o;
 }
 
-Outcome check_guarded(const Job& job, bool update, double seconds) {
+Outcome check_guarded(const Job& job, bool update, const Limits& limits) {
   const auto start = std::chrono::steady_clock::now();
   Outcome o;
   try {
-    o = check(job, update, seconds);
+    o = check(job, update, limits);
   } catch (const std::exception& e) {
     o = verdict(Verdict::Error, job.script.generic_string() + ": " + e.what());
   }
@@ -327,11 +329,10 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
   app.add_option("--root", s.root,
                  "the project folder, holding models/ (default: the current folder)")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--max-seconds", s.seconds,
-                 "time limit of each script, running it and evaluating what it returns")
-      ->check(CLI::PositiveNumber);
+  const LimitOptions limit_options(app, s.limits);  // each script's
   try {
     app.parse(argc - 1, argv + 1);
+    limit_options.apply();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) {
       app.exit(e, out, err);
@@ -393,7 +394,7 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
   for (std::size_t w = 0; w < workers; ++w) {
     pool.emplace_back([&] {
       for (std::size_t i; (i = next++) < jobs.size();) {
-        Outcome o = check_guarded(jobs[i], s.update, s.seconds);
+        Outcome o = check_guarded(jobs[i], s.update, s.limits);
         const std::lock_guard lock(mutex);
         outcomes[i] = std::move(o);
         done[i] = true;

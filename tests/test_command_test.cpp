@@ -264,6 +264,17 @@ TEST(TestCommand, ManyScriptsInParallelReportInOrderAndWriteJUnit) {
   EXPECT_NE(xml.find("stack traceback:"), std::string::npos);  // the whole story in the details
 }
 
+// A limit's message names a flag versor test itself takes (the runner's).
+TEST(TestCommand, LimitsAreTheRunnersFlags) {
+  Project p;
+  p.script("spin.lua", "while true do end\n");
+  const Outcome r = p.test({"--max-instructions", "100000"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out).at(0), "ERROR " + p.path("spin.lua") +
+                                    ":1: instruction limit of 100000 reached (raise it with "
+                                    "--max-instructions)");
+}
+
 TEST(TestCommand, BadCommandLineUse) {
   Project p;
   EXPECT_EQ(p.test({}).status, 2);  // no scripts
