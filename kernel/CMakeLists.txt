@@ -27,6 +27,7 @@ add_library(versor_kernel
   geometry/triangulate_cgal.cpp
   model/validate_cgal.cpp
   csg/solid_cgal.cpp
+  csg/coplanar_cgal.cpp
   csg/hull_cgal.cpp
 )
 target_include_directories(versor_kernel PUBLIC include PRIVATE .)

@@ -69,13 +69,54 @@ TEST(Boolean, PlateWithHundredHolesIsExact) {
     for (int j = 0; j < 10; ++j)
       parts.push_back(
           Shape::cylinder(20, 3, 3, {.fn = 32}).translated({10.0 * i + 5, 10.0 * j + 5, -5}));
-  const Solid s = to_solid(Shape::boolean(BoolOp::Difference, parts));
+  const Shape plate = Shape::boolean(BoolOp::Difference, parts);
   const double expected = 50000 - 100 * 5 * ngon_area(3, 32);
-  const Mesh m = s.to_mesh();
+  const Mesh m = to_mesh(plate);
   EXPECT_LT(std::fabs(volume(m) - expected) / expected, 1e-9);
   EXPECT_TRUE(check_manifold(m).ok());
   EXPECT_EQ(genus(m), 100);
-  expect_exportable(Shape::boolean(BoolOp::Difference, parts));
+  // Coplanar pieces merged: each cap is one polygon with 4 + 100·32 corners
+  // and 100 holes, V + 2H - 2 = 3402 triangles; 100 walls of 64 and 4 sides of 2.
+  EXPECT_EQ(m.triangles.size(), 2u * 3402u + 100u * 64u + 4u * 2u);
+  expect_exportable(plate);
+}
+
+TEST(Boolean, CoplanarPiecesAreMergedAndRetriangulated) {
+  // Two 2×2×1 boxes overlapping by 1×1: an 8-cornered prism. Each cap is one
+  // polygon (6 triangles), each of the 8 sides a rectangle (2): corefinement's
+  // extra vertices on the caps and the split side edges are all gone.
+  const Mesh m = to_mesh(
+      Shape::boolean(BoolOp::Union, {box({2, 2, 1}, {0, 0, 0}), box({2, 2, 1}, {1, 1, 0})}));
+  EXPECT_EQ(m.triangles.size(), 2u * 6u + 8u * 2u);
+  EXPECT_EQ(m.vertices.size(), 16u);
+  EXPECT_DOUBLE_EQ(volume(m), 7);
+  EXPECT_TRUE(check_manifold(m).ok());
+  EXPECT_EQ(genus(m), 0);
+}
+
+// Menger sponge level 3 of side 27 as a cube minus 273 bars (bench/models/
+// menger3.lua). OpenSCAD 2021.01 writes 21,456 triangles of genus 1409 for it.
+TEST(Boolean, MengerSpongeIsExactAndCompact) {
+  std::vector<Shape> parts{Shape::cube({27, 27, 27})};
+  for (int level = 1; level <= 3; ++level) {
+    const double s = 27 / std::pow(3, level);
+    const int n = static_cast<int>(std::pow(3, level - 1));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double a = (3 * i + 1) * s, b = (3 * j + 1) * s;
+        parts.push_back(box({s, s, 29}, {a, b, -1}));
+        parts.push_back(box({s, 29, s}, {a, -1, b}));
+        parts.push_back(box({29, s, s}, {-1, a, b}));
+      }
+  }
+  const Shape sponge = Shape::boolean(BoolOp::Difference, parts);
+  const Mesh m = to_mesh(sponge);
+  EXPECT_LT(std::fabs(volume(m) - 8000) / 8000, 1e-9);
+  EXPECT_TRUE(check_manifold(m).ok());
+  EXPECT_EQ(genus(m), 1409);
+  EXPECT_LE(m.triangles.size(), 21456u * 3 / 2);  // within 1.5× of OpenSCAD's count
+  EXPECT_EQ(m.triangles.size(), 21456u);
+  expect_exportable(sponge);
 }
 
 TEST(Boolean, DisjointOperandsAreJoinedWithoutCorefinement) {

@@ -3,22 +3,21 @@
 #include <versor/csg.h>
 #include <versor/error.h>
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <limits>
 #include <string>
 
+#include "csg/exact_mesh.h"
 #include "csg/surface_mesh.h"
 
 namespace versor {
 namespace {
 
-using EK = CGAL::Exact_predicates_exact_constructions_kernel;
-using ExactMesh = CGAL::Surface_mesh<EK::Point_3>;
+using cgal::EK;
+using cgal::ExactMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 Box box_of(const ExactMesh& m) {
@@ -146,6 +145,7 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
                                   "an operand that intersects itself)");
   }
   make_exact(out);
+  cgal::merge_coplanar_patches(out);
   return make(std::move(out));
 }
 

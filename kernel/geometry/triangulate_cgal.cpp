@@ -10,8 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
+
+#include "geometry/cdt_nesting.h"
 
 namespace versor {
 namespace {
@@ -34,38 +35,6 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predi
 
 std::string point_text(double x, double y) {
   return "(" + format_number(x) + ", " + format_number(y) + ")";
-}
-
-// Flood-fill nesting levels from the infinite face, crossing one ring (a
-// constrained edge) per level.
-void mark_nesting(Cdt& cdt) {
-  std::deque<Cdt::Edge> border;
-  auto fill = [&](Cdt::Face_handle start, int level) {
-    if (start->info().nesting != -1) return;
-    std::deque<Cdt::Face_handle> queue{start};
-    start->info().nesting = level;
-    while (!queue.empty()) {
-      const Cdt::Face_handle f = queue.front();
-      queue.pop_front();
-      for (int i = 0; i < 3; ++i) {
-        const Cdt::Face_handle g = f->neighbor(i);
-        if (g->info().nesting != -1) continue;
-        if (cdt.is_constrained(Cdt::Edge(f, i))) {
-          border.emplace_back(f, i);
-        } else {
-          g->info().nesting = level;
-          queue.push_back(g);
-        }
-      }
-    }
-  };
-  fill(cdt.infinite_face(), 0);
-  while (!border.empty()) {
-    const Cdt::Edge e = border.front();
-    border.pop_front();
-    const Cdt::Face_handle g = e.first->neighbor(e.second);
-    if (g->info().nesting == -1) fill(g, e.first->info().nesting + 1);
-  }
 }
 
 bool collinear(const std::vector<Vec2>& ring) {
@@ -132,7 +101,7 @@ void build(const Polygon2& p, Built& b) {
       }
     }
   }
-  mark_nesting(cdt);
+  cgal::mark_nesting(cdt);
 }
 
 }  // namespace
