@@ -131,23 +131,60 @@ TEST(Boolean, DisjointOperandsAreJoinedWithoutCorefinement) {
   EXPECT_EQ(components(u.to_mesh()), 8u);
 }
 
-TEST(Boolean, ChainedRotationsStayValid) {
-  // A chain of unions of boxes each rotated 1e-7 rad further (the issue asks
-  // for ten; four keep the suite fast): exact arithmetic keeps every
-  // intermediate valid. The corners stick out by ~1e-6, so the volume grows
-  // by a little.
+// A chain of 10 unions of boxes each rotated 1e-7 rad further: exact
+// arithmetic keeps every intermediate valid, and the corners stick out by
+// ~1e-6, under a float's resolution at 5 (4.8e-7 is one unit in the last
+// place). Rounding to float then leaves flat triangles and folds slivers
+// through each other; round_for_export removes them (the needles and caps
+// are a few units in the last place) and the mesh passes the export contract.
+TEST(Boolean, ChainedTinyRotationsRoundToAValidMesh) {
   std::vector<Shape> parts;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 10; ++i) {
     parts.push_back(Shape::cube({10, 10, 10}, true)
-                        .rotated(Quat::from_axis_angle_radians({0, 0, 1}, 1e-7 * i)));
+                        .rotated(Quat::from_axis_angle_radians({1, 2, 3}, 1e-7 * i)));
   }
-  Shape acc = parts[0];
+  Shape chain = parts[0];
   for (std::size_t i = 1; i < parts.size(); ++i)
-    acc = Shape::boolean(BoolOp::Union, {acc, parts[i]});
-  const Mesh m = to_mesh(acc);
+    chain = Shape::boolean(BoolOp::Union, {chain, parts[i]});
+  for (const Shape& s : {chain, Shape::boolean(BoolOp::Union, parts)}) {
+    const Mesh m = to_mesh(s);
+    EXPECT_TRUE(check_manifold(m).ok());
+    EXPECT_GT(volume(m), 1000);
+    EXPECT_LT(volume(m), 1000.001);
+    EXPECT_NO_THROW(check_printable(round_for_export(m, Precision::Double), Precision::Double));
+    RoundingRepair repair;
+    const Mesh f = round_for_export(m, Precision::Float, &repair);
+    EXPECT_GT(repair.cleaned, 0u);  // rounding to float did damage, and it was repaired
+    EXPECT_NO_THROW(check_printable(f, Precision::Float));
+    EXPECT_TRUE(check_manifold(f).ok());
+    EXPECT_NEAR(volume(f), 1000, 1e-3);
+    EXPECT_EQ(genus(f), 0);
+  }
+}
+
+// The bench's grid of rotated cubes (bench/models/rotated_cubes.lua), 4×4×4:
+// the planned union and a union of the four layers' unions are the same
+// exact solid. (Eight cubes around a cell corner can leave a void there, so
+// the mesh has inner shells.)
+TEST(Boolean, RotatedCubeGridIsValidAndExportable) {
+  std::vector<Shape> parts, layers;
+  for (int i = 0; i < 4; ++i) {
+    std::vector<Shape> layer;
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k)
+        layer.push_back(Shape::cube({10, 10, 10}, true)
+                            .rotated(Quat::from_axis_angle({1, 2, 3}, 7 * i + 3 * j + k))
+                            .translated({9.0 * i, 9.0 * j, 9.0 * k}));
+    parts.insert(parts.end(), layer.begin(), layer.end());
+    layers.push_back(Shape::boolean(BoolOp::Union, layer));
+  }
+  const Shape grid = Shape::boolean(BoolOp::Union, parts);
+  const Mesh m = to_mesh(grid);
   EXPECT_TRUE(check_manifold(m).ok());
-  EXPECT_GT(volume(m), 1000);
-  EXPECT_LT(volume(m), 1000.001);
+  EXPECT_GT(volume(m), 27.0 * 27 * 27);  // the cubes overlap, so the centers' box is inside
+  EXPECT_LT(volume(m), 64.0 * 1000);
+  EXPECT_NEAR(volume(to_mesh(Shape::boolean(BoolOp::Union, layers))), volume(m), 1e-9 * volume(m));
+  expect_exportable(grid);
 }
 
 TEST(Boolean, RecordsOnBooleanResultsAreExact) {

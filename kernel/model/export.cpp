@@ -21,6 +21,56 @@ std::string precision_name(Precision p) {
   return p == Precision::Float ? "float" : "double";
 }
 
+bool flat(const Mesh& m, const Triangle& t) {
+  const Vec3 a = m.vertices[t[0]];
+  return cross(m.vertices[t[1]] - a, m.vertices[t[2]] - a) == Vec3{};
+}
+
+// Leaves out the vertices no triangle uses (keeping the others' order).
+void drop_unused_vertices(Mesh& m) {
+  std::vector<bool> used(m.vertices.size(), false);
+  for (const Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
+  if (std::find(used.begin(), used.end(), false) == used.end()) return;
+  std::vector<std::uint32_t> compact(m.vertices.size(), 0);
+  Mesh c;
+  for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
+    if (!used[v]) continue;
+    compact[v] = static_cast<std::uint32_t>(c.vertices.size());
+    c.vertices.push_back(m.vertices[v]);
+  }
+  for (const Triangle& t : m.triangles)
+    c.triangles.push_back({compact[t[0]], compact[t[1]], compact[t[2]]});
+  m = std::move(c);
+}
+
+// Rounding can leave triangles flat with three distinct corners (one put on
+// the opposite edge) and fold features smaller than the grid — slivers a few
+// units in the last place wide, where exact faces meet at tiny angles — into
+// the rest of the surface. While either is there (a few rounds at most),
+// needles and caps under 32 units in the last place of the largest
+// coordinate are removed; that only collapses edges onto an endpoint and
+// flips edges, so every point stays a rounded input point.
+void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair) {
+  double magnitude = 1;
+  for (const Vec3& v : m.vertices)
+    magnitude = std::max({magnitude, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  const double tolerance = 32 * magnitude * (precision == Precision::Float ? 0x1p-23 : 0x1p-52);
+  for (int round = 0; round < 8; ++round) {
+    // find_self_intersections needs a 2-manifold; check_printable reports one that is not.
+    if (!check_manifold(m).ok()) return;
+    const bool damaged = std::any_of(m.triangles.begin(), m.triangles.end(),
+                                     [&](const Triangle& t) { return flat(m, t); }) ||
+                         find_self_intersections(m).pairs > 0;
+    if (!damaged) return;
+    const Mesh before = m;
+    remove_almost_degenerate_faces(m, tolerance);
+    drop_unused_vertices(m);
+    if (m.triangles == before.triangles && m.vertices == before.vertices) return;
+    ++repair.cleaned;
+    repair.dropped += before.triangles.size() - m.triangles.size();
+  }
+}
+
 }  // namespace
 
 void check_printable(const Mesh& input, Precision precision) {
@@ -53,10 +103,7 @@ void check_printable(const Mesh& input, Precision precision) {
   std::size_t degenerate = 0;
   Vec3 sample{};
   for (const Triangle& t : m.triangles) {
-    const Vec3 a = m.vertices[t[0]];
-    if (cross(m.vertices[t[1]] - a, m.vertices[t[2]] - a) == Vec3{}) {
-      if (degenerate++ == 0) sample = a;
-    }
+    if (flat(m, t) && degenerate++ == 0) sample = m.vertices[t[0]];
   }
   if (degenerate > 0) {
     fail(ErrorCode::Geometry, std::to_string(degenerate) +
@@ -151,21 +198,8 @@ Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* re
   }
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (!drop[i]) m.triangles.push_back(kept[i]);
-  // Vertices no triangle uses any more are left out.
-  std::vector<bool> used(m.vertices.size(), false);
-  for (const Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
-  if (std::find(used.begin(), used.end(), false) != used.end()) {
-    std::vector<std::uint32_t> compact(m.vertices.size(), 0);
-    Mesh c;
-    for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
-      if (!used[v]) continue;
-      compact[v] = static_cast<std::uint32_t>(c.vertices.size());
-      c.vertices.push_back(m.vertices[v]);
-    }
-    for (const Triangle& t : m.triangles)
-      c.triangles.push_back({compact[t[0]], compact[t[1]], compact[t[2]]});
-    m = std::move(c);
-  }
+  drop_unused_vertices(m);
+  clean_rounding_damage(m, precision, repair);
   if (report) *report = repair;
   return m;
 }

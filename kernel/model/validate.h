@@ -17,4 +17,11 @@ struct SelfIntersections {
 // The mesh must be a closed 2-manifold by index (check_manifold().ok()).
 SelfIntersections find_self_intersections(const Mesh& m);
 
+// Collapses needles (an edge shorter than `tolerance` and 4 times shorter
+// than the longest) onto an endpoint and flips caps (an angle over 160°,
+// height under `tolerance`) with CGAL's experimental
+// remove_almost_degenerate_faces; no point is made or moved. The mesh must
+// be a closed 2-manifold; false when some could not be removed.
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance);
+
 }  // namespace versor

@@ -1,8 +1,10 @@
 // Self-intersection test with CGAL Polygon Mesh Processing.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
 #include <iterator>
 #include <utility>
 #include <vector>
@@ -36,6 +38,17 @@ SelfIntersections find_self_intersections(const Mesh& m) {
                 (a.z() + b.z() + c.z()) / 3};
   }
   return r;
+}
+
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance) {
+  SurfaceMesh sm;
+  if (!cgal::to_surface_mesh(m, sm)) return false;
+  const bool done = PMP::experimental::remove_almost_degenerate_faces(
+      faces(sm), sm, std::cos(160 * CGAL_PI / 180), 4, tolerance,
+      CGAL::parameters::flip_triangle_height_threshold(tolerance));
+  sm.collect_garbage();
+  m = cgal::from_surface_mesh(sm, [](double x) { return x; });
+  return done;
 }
 
 }  // namespace versor
