@@ -45,15 +45,6 @@ TEST(Boolean, TouchingAndIdenticalOperands) {
   const Mesh joined = to_mesh(Shape::boolean(BoolOp::Union, {a, box({1, 1, 1}, {1, 0, 0})}));
   EXPECT_DOUBLE_EQ(volume(joined), 2);
   EXPECT_TRUE(check_manifold(joined).ok());
-  // The case: offset by (1, 1, 0.5), the boxes share only an edge
-  // segment, so their union is not a 2-manifold: a clear error, not a crash.
-  try {
-    to_mesh(Shape::boolean(BoolOp::Union, {a, a.translated({1, 1, 0.5})}));
-    FAIL() << "a non-manifold union was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("would not be a closed 2-manifold"), std::string::npos)
-        << e.what();
-  }
   // Identical operands.
   EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Union, {a, a}))), 1);
   EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Intersection, {a, a}))), 1);
@@ -61,6 +52,82 @@ TEST(Boolean, TouchingAndIdenticalOperands) {
   EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Difference, {a, a})).triangles.empty());
   EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Intersection, {a, box({1, 1, 1}, {5, 5, 5})}))
                   .triangles.empty());
+}
+
+Mesh eval(BoolOp op, const Shape& a, const Shape& b) {
+  return to_mesh(Shape::boolean(op, {a, b}));
+}
+
+// The degenerate contacts, each a valid solid or a clear error.
+TEST(Boolean, DegenerateContacts) {
+  const Shape a = box({1, 1, 1}, {0, 0, 0});
+  // Coplanar faces: a pocket flush with the top, and the block it cuts out.
+  // The top is one square ring (8 triangles), the pocket 2 + 4·2, the rest 5·2.
+  const Shape big = box({2, 2, 2}, {0, 0, 0}), pocket = a.translated({0.5, 0.5, 1});
+  const Mesh cut = eval(BoolOp::Difference, big, pocket);
+  EXPECT_DOUBLE_EQ(volume(cut), 7);
+  EXPECT_EQ(cut.triangles.size(), 28u);
+  EXPECT_EQ(genus(cut), 0);
+  EXPECT_DOUBLE_EQ(volume(eval(BoolOp::Intersection, big, pocket)), 1);
+  EXPECT_DOUBLE_EQ(volume(eval(BoolOp::Union, big, pocket)), 8);
+
+  // Touching faces, a shared edge only, a shared vertex only: nothing in
+  // common, so the intersection is empty and the difference is `a` as it was.
+  for (const Vec3 at : {Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{1, 1, 0.5}}) {
+    const Shape b = a.translated(at);
+    EXPECT_TRUE(eval(BoolOp::Intersection, a, b).triangles.empty()) << to_string(at);
+    const Mesh d = eval(BoolOp::Difference, a, b);
+    EXPECT_DOUBLE_EQ(volume(d), 1) << to_string(at);
+    EXPECT_EQ(d.triangles.size(), 12u) << to_string(at);
+  }
+  // Along an edge (or part of one) the union is not a 2-manifold: an error
+  // that says why.
+  for (const Vec3 at : {Vec3{1, 1, 0}, Vec3{1, 1, 0.5}}) {
+    try {
+      eval(BoolOp::Union, a, a.translated(at));
+      ADD_FAILURE() << "a union along an edge was accepted, at " << to_string(at);
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("the union has no valid result: it would not be a "
+                                           "closed 2-manifold (operands that touch only along an "
+                                           "edge or at a point"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // At a point the union is two closed cubes meeting at one corner: every
+  // edge has its two faces, and the file shares the corner.
+  const Shape corner = Shape::boolean(BoolOp::Union, {a, a.translated({1, 1, 1})});
+  const Mesh c = round_for_export(to_mesh(corner), Precision::Float);
+  EXPECT_DOUBLE_EQ(volume(c), 2);
+  EXPECT_EQ(c.triangles.size(), 24u);
+  EXPECT_EQ(c.vertices.size(), 15u);
+  EXPECT_NO_THROW(check_printable(c, Precision::Float));
+}
+
+// Inclusion–exclusion on spheres (fn = 32, so the facets meet at odd
+// angles): |A ∪ B| = |A| + |B| - |A ∩ B|, and for three spheres with the
+// pairwise and triple intersections. Each side is computed exactly and
+// rounded once, so they agree to rounding.
+TEST(Boolean, SphereUnionsFollowInclusionExclusion) {
+  const Shape s = Shape::sphere(10, {.fn = 32});
+  const Shape a = s, b = s.translated({7, 3, 1}), c = s.translated({2, 8, -3});
+  auto vol = [](const Shape& x) { return volume(to_mesh(x)); };
+  auto both = [](const Shape& x, const Shape& y) {
+    return Shape::boolean(BoolOp::Intersection, {x, y});
+  };
+  const double va = vol(a);
+  const double ab = vol(both(a, b)), ac = vol(both(a, c)), bc = vol(both(b, c));
+  const double abc = vol(Shape::boolean(BoolOp::Intersection, {a, b, c}));
+  EXPECT_GT(ab, 0);
+  EXPECT_GT(abc, 0);
+  const double two = vol(Shape::boolean(BoolOp::Union, {a, b}));
+  EXPECT_NEAR(two, 2 * va - ab, 1e-9 * two);
+  const Shape three = Shape::boolean(BoolOp::Union, {a, b, c});
+  const double v3 = vol(three);
+  EXPECT_NEAR(v3, 3 * va - ab - ac - bc + abc, 1e-9 * v3);
+  EXPECT_TRUE(check_manifold(to_mesh(three)).ok());
+  EXPECT_EQ(genus(to_mesh(three)), 0);
+  expect_exportable(three);
 }
 
 TEST(Boolean, PlateWithHundredHolesIsExact) {
