@@ -3,12 +3,11 @@
 // plane stay apart. Here they are grouped by exact predicates and each group
 // is triangulated again, constrained Delaunay, in its own plane.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Projection_traits_xy_3.h>
-#include <CGAL/Projection_traits_xz_3.h>
-#include <CGAL/Projection_traits_yz_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -25,6 +24,7 @@ using Vertex = ExactMesh::Vertex_index;
 using Face = ExactMesh::Face_index;
 using Halfedge = ExactMesh::Halfedge_index;
 using Corners = std::array<Vertex, 3>;
+using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 // Whether the faces on both sides of h lie in one plane and wind the same
@@ -46,7 +46,16 @@ struct Patches {
   std::size_t size() const { return first.size() - 1; }
 };
 
-Patches find_patches(const ExactMesh& m) {
+Patches find_patches(const ExactMesh& m, const Origins& from) {
+  auto origin = [&](Face f) { return f.idx() < from.origin.size() ? from.origin[f] : kNone; };
+  // Whether the faces on both sides of h are known to be (or not to be) in
+  // one patch, without a test.
+  auto known = [&](Face f, Face g, bool& same) {
+    const std::uint32_t a = origin(f), b = origin(g);
+    if (a == kNone || b == kNone) return false;
+    same = a == b;
+    return same || (a < from.split) == (b < from.split);
+  };
   Patches p;
   p.of.assign(m.number_of_faces(), kNone);
   std::vector<std::uint32_t> count;
@@ -63,7 +72,9 @@ Patches find_patches(const ExactMesh& m) {
       ++count[id];
       for (const Halfedge h : CGAL::halfedges_around_face(m.halfedge(g), m)) {
         const Face n = m.face(m.opposite(h));
-        if (p.of[n] == kNone && same_plane(m, h)) {
+        if (p.of[n] != kNone) continue;
+        bool same = false;
+        if (known(g, n, same) ? same : same_plane(m, h)) {
           p.of[n] = id;
           stack.push_back(n);
         }
@@ -94,42 +105,27 @@ bool droppable(const ExactMesh& m, const Patches& p, const std::vector<char>& fr
   }
   if (cuts == 0) return true;
   if (cuts != 2) return false;
+  // Both cut edges join a face of one patch to a face of the other, so u, v
+  // and w lie in both planes, on the line where they meet: collinear.
   const EK::Point_3& u = m.point(m.source(cut[0]));
   const EK::Point_3& w = m.point(m.source(cut[1]));
-  const EK::Point_3& x = m.point(v);
-  return CGAL::collinear(u, x, w) && CGAL::collinear_are_strictly_ordered_along_line(u, x, w);
+  return CGAL::collinear_are_strictly_ordered_along_line(u, m.point(v), w);
 }
 
 struct FaceInfo {
   int nesting = -1;
 };
 
-// The patch's region triangulated again in the projection `Traits` (one of
-// the coordinate planes, in which the patch is not seen edge-on), through its
-// kept boundary vertices only. False, leaving `out` as it was, when the
-// boundary is not a set of simple rings there.
-template <class Traits>
-bool triangulate_patch(const ExactMesh& m, const Patches& p, std::uint32_t patch,
-                       const std::vector<char>& drop, std::vector<Corners>& out) {
-  using Vb = CGAL::Triangulation_vertex_base_with_info_2<Vertex, Traits>;
-  using Fbb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Traits>;
-  using Fb = CGAL::Constrained_triangulation_face_base_2<Traits, Fbb>;
-  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-  using Cdt =
-      CGAL::Constrained_Delaunay_triangulation_2<Traits, Tds, CGAL::No_constraint_intersection_tag>;
+using Rings = std::vector<std::vector<Vertex>>;
 
-  const Face f0 = p.faces[p.first[patch]];
-  const Halfedge h0 = m.halfedge(f0);
-  const CGAL::Orientation side = Traits().orientation_2_object()(
-      m.point(m.source(h0)), m.point(m.target(h0)), m.point(m.target(m.next(h0))));
-  if (side == CGAL::COLLINEAR) return false;
-
-  // Each border halfedge (patch face on its left, another patch on its
-  // right) once; rings are followed by turning around their target inside
-  // the patch.
+// The patch's boundary as rings of its kept vertices: each border halfedge
+// (patch face on its left, another patch on its right) once, followed by
+// turning around its target inside the patch. False when a ring has fewer
+// than 3 kept vertices or the walk does not close. `seen` marks the
+// halfedges walked (each belongs to one patch, so one vector serves all).
+bool border_rings(const ExactMesh& m, const Patches& p, std::uint32_t patch,
+                  const std::vector<char>& drop, std::vector<char>& seen, Rings& rings) {
   auto inside = [&](Halfedge h) { return p.of[m.face(m.opposite(h))] == patch; };
-  std::vector<char> seen(m.number_of_halfedges(), 0);
-  std::vector<std::vector<Vertex>> rings;
   for (std::uint32_t i = p.first[patch]; i < p.first[patch + 1]; ++i) {
     for (const Halfedge start : CGAL::halfedges_around_face(m.halfedge(p.faces[i]), m)) {
       if (inside(start) || seen[start]) continue;
@@ -149,13 +145,38 @@ bool triangulate_patch(const ExactMesh& m, const Patches& p, std::uint32_t patch
       if (ring.size() < 3) return false;
     }
   }
+  return true;
+}
 
+template <class K, template <class...> class Triangulation, class... Tag>
+using TriangulationOf =
+    Triangulation<K,
+                  CGAL::Triangulation_data_structure_2<
+                      CGAL::Triangulation_vertex_base_with_info_2<Vertex, K>,
+                      CGAL::Constrained_triangulation_face_base_2<
+                          K, CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>>>,
+                  Tag...>;
+// Constrained Delaunay (no slivers where there is a choice, which keeps
+// rounding harmless), with the double kernel's cheap exact predicates when
+// all points are doubles, else with the lazy exact kernel's.
+using DoubleCdt = TriangulationOf<IK, CGAL::Constrained_Delaunay_triangulation_2,
+                                  CGAL::No_constraint_intersection_tag>;
+using ExactCdt = TriangulationOf<EK, CGAL::Constrained_Delaunay_triangulation_2,
+                                 CGAL::No_constraint_intersection_tag>;
+
+// The region the rings bound, triangulated in the plane with `point` giving
+// each vertex's projection; the triangles wind as the patch does when
+// `side` is POSITIVE. False, leaving `out` as it was, when the rings are
+// not simple there.
+template <class Cdt, class ToPoint>
+bool triangulate_rings(const Rings& rings, ToPoint point, CGAL::Orientation side,
+                       std::vector<Corners>& out) {
   Cdt cdt;
   std::vector<std::vector<typename Cdt::Vertex_handle>> handles;
   for (const auto& ring : rings) {
     auto& hs = handles.emplace_back();
     for (const Vertex v : ring) {
-      const auto vh = cdt.insert(m.point(v));
+      const auto vh = cdt.insert(point(v));
       if (vh->info() != Vertex() && vh->info() != v) return false;  // two vertices, one point
       vh->info() = v;
       hs.push_back(vh);
@@ -179,18 +200,54 @@ bool triangulate_patch(const ExactMesh& m, const Patches& p, std::uint32_t patch
     const Vertex a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
     out.push_back(side == CGAL::POSITIVE ? Corners{a, b, c} : Corners{a, c, b});
   }
-  if (out.size() == before) return false;
-  return true;
+  return out.size() > before;
+}
+
+// The patch triangulated again in the coordinate plane that drops `axis`,
+// in which it is not seen edge-on (the exact orientation of its first face
+// says so, and which way it winds there).
+bool triangulate_patch(const ExactMesh& m, const Patches& p, std::uint32_t patch, int axis,
+                       const Rings& rings, std::vector<Corners>& out) {
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  auto exact = [&](Vertex v) {
+    const EK::Point_3& q = m.point(v);
+    return EK::Point_2(q.cartesian(i), q.cartesian(j));
+  };
+  const Halfedge h0 = m.halfedge(p.faces[p.first[patch]]);
+  const CGAL::Orientation side =
+      CGAL::orientation(exact(m.source(h0)), exact(m.target(h0)), exact(m.target(m.next(h0))));
+  if (side == CGAL::COLLINEAR) return false;
+  // An exact point whose coordinates are all doubles (input points, and
+  // intersections that land on one) has a point interval as approximation.
+  const bool doubles = std::all_of(rings.begin(), rings.end(), [&](const auto& ring) {
+    return std::all_of(ring.begin(), ring.end(), [&](Vertex v) {
+      const auto& a = m.point(v).approx();
+      return a.x().is_point() && a.y().is_point() && a.z().is_point();
+    });
+  });
+  if (doubles) {
+    return triangulate_rings<DoubleCdt>(
+        rings,
+        [&](Vertex v) {
+          const auto& a = m.point(v).approx();
+          return IK::Point_2(a.cartesian(i).inf(), a.cartesian(j).inf());
+        },
+        side, out);
+  }
+  return triangulate_rings<ExactCdt>(rings, exact, side, out);
 }
 
 // Projects along the axis the patch's normal points most along (its first
 // face's, from the rounded coordinates; any axis the plane is not parallel
 // to would do, and the exact orientation test rejects one it is).
 bool retriangulate(const ExactMesh& m, const Patches& p, std::uint32_t patch,
-                   const std::vector<char>& drop, std::vector<Corners>& out) {
+                   const std::vector<char>& drop, std::vector<char>& seen,
+                   std::vector<Corners>& out) {
+  Rings rings;
+  if (!border_rings(m, p, patch, drop, seen, rings)) return false;
   const Halfedge h = m.halfedge(p.faces[p.first[patch]]);
   auto approx = [&](Vertex v) {
-    const EK::Point_3& q = m.point(v);
+    const auto& q = m.point(v).approx();
     return std::array<double, 3>{CGAL::to_double(q.x()), CGAL::to_double(q.y()),
                                  CGAL::to_double(q.z())};
   };
@@ -200,24 +257,21 @@ bool retriangulate(const ExactMesh& m, const Patches& p, std::uint32_t patch,
   const double n[3] = {std::fabs(u[1] * w[2] - u[2] * w[1]), std::fabs(u[2] * w[0] - u[0] * w[2]),
                        std::fabs(u[0] * w[1] - u[1] * w[0])};
   const int axis = n[0] >= n[1] && n[0] >= n[2] ? 0 : n[1] >= n[2] ? 1 : 2;
-  switch (axis) {
-    case 0:
-      return triangulate_patch<CGAL::Projection_traits_yz_3<EK>>(m, p, patch, drop, out);
-    case 1:
-      return triangulate_patch<CGAL::Projection_traits_xz_3<EK>>(m, p, patch, drop, out);
-    default:
-      return triangulate_patch<CGAL::Projection_traits_xy_3<EK>>(m, p, patch, drop, out);
-  }
+  return triangulate_patch(m, p, patch, axis, rings, out);
 }
 
 }  // namespace
 
-std::size_t merge_coplanar_patches(ExactMesh& m) {
-  if (m.has_garbage() || m.is_empty()) return 0;
-  const Patches p = find_patches(m);
-  if (p.size() == m.number_of_faces()) return 0;  // no two faces share a plane
+Planes plane_patches(const ExactMesh& m) {
+  return find_patches(m, {}).of;
+}
 
-  std::vector<char> frozen(p.size(), 0), drop, dirty;
+Planes merge_coplanar_patches(ExactMesh& m, const Origins& from) {
+  if (m.has_garbage() || m.is_empty()) return {};
+  Patches p = find_patches(m, from);
+  if (p.size() == m.number_of_faces()) return std::move(p.of);  // no two faces share a plane
+
+  std::vector<char> frozen(p.size(), 0), drop, dirty, seen;
   std::vector<Corners> made;
   std::vector<std::uint32_t> made_first;  // patch -> first row in `made`, for dirty patches
   for (;;) {
@@ -230,10 +284,11 @@ std::size_t merge_coplanar_patches(ExactMesh& m) {
     }
     made.clear();
     made_first.assign(p.size() + 1, 0);
+    seen.assign(m.number_of_halfedges(), 0);
     bool failed = false;
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       made_first[i] = static_cast<std::uint32_t>(made.size());
-      if (dirty[i] && !retriangulate(m, p, i, drop, made)) {
+      if (dirty[i] && !retriangulate(m, p, i, drop, seen, made)) {
         frozen[i] = 1;  // keep its faces, and every vertex it has
         failed = true;
       }
@@ -243,29 +298,30 @@ std::size_t merge_coplanar_patches(ExactMesh& m) {
   }
 
   ExactMesh out;
+  Planes planes;
   std::vector<Vertex> index(m.number_of_vertices(), ExactMesh::null_vertex());
   auto vertex = [&](Vertex v) {
     if (index[v] == ExactMesh::null_vertex()) index[v] = out.add_vertex(m.point(v));
     return index[v];
   };
-  auto add = [&](const Corners& t) {
+  auto add = [&](const Corners& t, std::uint32_t patch) {
+    planes.push_back(patch);
     return out.add_face(vertex(t[0]), vertex(t[1]), vertex(t[2])) != ExactMesh::null_face();
   };
   // Patches in the order of their first face: nearby faces stay together.
   for (std::uint32_t i = 0; i < p.size(); ++i) {
     if (dirty[i]) {
       for (std::uint32_t k = made_first[i]; k < made_first[i + 1]; ++k)
-        if (!add(made[k])) return 0;
+        if (!add(made[k], i)) return std::move(p.of);
       continue;
     }
     for (std::uint32_t k = p.first[i]; k < p.first[i + 1]; ++k) {
       const Halfedge h = m.halfedge(p.faces[k]);
-      if (!add({m.source(h), m.target(h), m.target(m.next(h))})) return 0;
+      if (!add({m.source(h), m.target(h), m.target(m.next(h))}, i)) return std::move(p.of);
     }
   }
-  const std::size_t removed = m.number_of_faces() - out.number_of_faces();
   m = std::move(out);
-  return removed;
+  return planes;
 }
 
 }  // namespace versor::cgal

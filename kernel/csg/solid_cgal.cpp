@@ -35,6 +35,43 @@ void make_exact(ExactMesh& m) {
   for (const auto v : m.vertices()) CGAL::exact(m.point(v));
 }
 
+// Which plane patch of an operand each face of a corefinement result was
+// cut from (cgal::Origins): the second operand's ids follow the first's.
+struct FaceOrigins {
+  FaceOrigins(const ExactMesh& first, const cgal::Planes& pa, const cgal::Planes& pb)
+      : a(&first), in_a(pa), in_b(pb) {
+    std::uint32_t split = 0;
+    for (const std::uint32_t id : in_a) split = std::max(split, id + 1);
+    for (std::uint32_t& id : in_b) id += split;
+    out.split = split;
+  }
+  cgal::Planes& of(const ExactMesh& tm) { return &tm == a ? in_a : in_b; }
+  static std::uint32_t get(const cgal::Planes& v, std::size_t f) {
+    return f < v.size() ? v[f] : kUnknown;
+  }
+  static void set(cgal::Planes& v, std::size_t f, std::uint32_t id) {
+    if (v.size() <= f) v.resize(f + 1, kUnknown);
+    v[f] = id;
+  }
+  static constexpr std::uint32_t kUnknown = std::numeric_limits<std::uint32_t>::max();
+  const ExactMesh* a;
+  cgal::Planes in_a, in_b;
+  cgal::Origins out;
+  std::uint32_t current = kUnknown;
+};
+
+// Corefinement calls back as it splits faces and copies them to the output.
+struct OriginVisitor : PMP::Corefinement::Default_visitor<ExactMesh> {
+  using Face = ExactMesh::Face_index;
+  FaceOrigins* o;
+  explicit OriginVisitor(FaceOrigins* origins) : o(origins) {}
+  void before_subface_creations(Face f, ExactMesh& tm) { o->current = o->get(o->of(tm), f); }
+  void after_subface_created(Face f, ExactMesh& tm) { o->set(o->of(tm), f, o->current); }
+  void after_face_copy(Face from, const ExactMesh& tm, Face to, ExactMesh&) {
+    o->set(o->out.origin, to, o->get(o->of(tm), from));
+  }
+};
+
 // Appends `src` to `dst` as a separate component.
 void append(ExactMesh& dst, const ExactMesh& src) {
   std::vector<ExactMesh::Vertex_index> map(src.number_of_vertices() +
@@ -52,15 +89,17 @@ void append(ExactMesh& dst, const ExactMesh& src) {
 
 struct Solid::Impl {
   ExactMesh mesh;
+  cgal::Planes planes;  // the plane patch of each face
   Box box;
 };
 
 namespace {
 
-Solid make(ExactMesh mesh) {
+Solid make(ExactMesh mesh, cgal::Planes planes) {
   auto impl = std::make_shared<Solid::Impl>();
   impl->box = box_of(mesh);
   impl->mesh = std::move(mesh);
+  impl->planes = std::move(planes);
   return Solid(std::move(impl));
 }
 
@@ -75,7 +114,8 @@ Solid Solid::from_mesh(const Mesh& m) {
   if (!(volume(m) > 0)) fail(ErrorCode::Geometry, "an operand is inside out or flat");
   ExactMesh e;
   if (!cgal::to_surface_mesh(m, e)) fail(ErrorCode::Geometry, "an operand is not a 2-manifold");
-  return make(std::move(e));
+  cgal::Planes planes = cgal::plane_patches(e);
+  return make(std::move(e), std::move(planes));
 }
 
 bool Solid::empty() const {
@@ -101,13 +141,23 @@ Solid Solid::transformed(const Mat4& m) const {
   for (const auto v : e.vertices()) e.point(v) = a.transform(e.point(v));
   if (m.determinant3() < 0) PMP::reverse_face_orientations(e);
   make_exact(e);
-  return make(std::move(e));
+  return make(std::move(e), impl_->planes);  // an affine map keeps planes planes
 }
 
 Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
   ExactMesh e;
-  for (const Solid& s : parts) append(e, s.impl_->mesh);
-  return make(std::move(e));
+  cgal::Planes planes;
+  std::uint32_t next = 0;
+  for (const Solid& s : parts) {
+    append(e, s.impl_->mesh);
+    std::uint32_t count = 0;
+    for (const std::uint32_t id : s.impl_->planes) {
+      planes.push_back(next + id);
+      count = std::max(count, id + 1);
+    }
+    next += count;
+  }
+  return make(std::move(e), std::move(planes));
 }
 
 Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
@@ -125,17 +175,19 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
   ExactMesh x = a.impl().mesh, y = b.impl().mesh, out;
   bool ok = false;
   const char* name = "union";
+  FaceOrigins origins(x, a.impl().planes, b.impl().planes);
+  const auto np = CGAL::parameters::visitor(OriginVisitor{&origins});
   switch (op) {
     case BoolOp::Union:
-      ok = PMP::corefine_and_compute_union(x, y, out);
+      ok = PMP::corefine_and_compute_union(x, y, out, np);
       break;
     case BoolOp::Difference:
       name = "difference";
-      ok = PMP::corefine_and_compute_difference(x, y, out);
+      ok = PMP::corefine_and_compute_difference(x, y, out, np);
       break;
     case BoolOp::Intersection:
       name = "intersection";
-      ok = PMP::corefine_and_compute_intersection(x, y, out);
+      ok = PMP::corefine_and_compute_intersection(x, y, out, np);
       break;
   }
   if (!ok) {
@@ -145,8 +197,8 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
                                   "an operand that intersects itself)");
   }
   make_exact(out);
-  cgal::merge_coplanar_patches(out);
-  return make(std::move(out));
+  cgal::Planes planes = cgal::merge_coplanar_patches(out, origins.out);
+  return make(std::move(out), std::move(planes));
 }
 
 }  // namespace versor

@@ -38,10 +38,17 @@ class MeshNode final : public Node {
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override { return kind_; }
   Mesh mesh() const override { return *mesh_; }
+  // Converted (and its plane patches found) once, however often it is placed.
+  Solid solid() const override {
+    std::call_once(once_, [this] { solid_ = Solid::from_mesh(*mesh_); });
+    return *solid_;
+  }
 
  private:
   std::string kind_;
   std::shared_ptr<const Mesh> mesh_;
+  mutable std::once_flag once_;
+  mutable std::optional<Solid> solid_;
 };
 
 // A region of the plane: circle, square, polygon (normalized).
