@@ -45,9 +45,17 @@ TEST(Boolean, TouchingAndIdenticalOperands) {
   const Mesh joined = to_mesh(Shape::boolean(BoolOp::Union, {a, box({1, 1, 1}, {1, 0, 0})}));
   EXPECT_DOUBLE_EQ(volume(joined), 2);
   EXPECT_TRUE(check_manifold(joined).ok());
-  // Identical operands.
-  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Union, {a, a}))), 1);
-  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Intersection, {a, a}))), 1);
+  // Identical operands (the same node and record) are used once: the cube
+  // comes back as it was, 12 triangles. An equal cube made separately is
+  // corefined with it and gives the same solid.
+  EXPECT_EQ(to_mesh(Shape::boolean(BoolOp::Union, {a, a, a})).triangles.size(), 12u);
+  EXPECT_EQ(to_mesh(Shape::boolean(BoolOp::Intersection, {a, a})).triangles.size(), 12u);
+  const Shape twin = box({1, 1, 1}, {0, 0, 0});
+  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Union, {a, twin}))), 1);
+  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Intersection, {a, twin}))), 1);
+  EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Difference, {a, twin})).triangles.empty());
+  const Shape b = box({1, 1, 1}, {0.5, 0, 0});
+  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Difference, {a, b, b, b}))), 0.5);
   // An empty result is empty, not an error.
   EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Difference, {a, a})).triangles.empty());
   EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Intersection, {a, box({1, 1, 1}, {5, 5, 5})}))

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "csg/parallel.h"
+
 namespace versor {
 namespace {
 
@@ -50,11 +52,11 @@ Solid balanced(std::vector<Solid> s, BoolOp op) {
   level.reserve(s.size());
   for (std::size_t i : order) level.push_back(s[i]);
   while (level.size() > 1) {
-    std::vector<Solid> next;
-    next.reserve((level.size() + 1) / 2);
-    for (std::size_t i = 0; i + 1 < level.size(); i += 2)
-      next.push_back(boolean(level[i], level[i + 1], op));
-    if (level.size() % 2) next.push_back(level.back());
+    // The pairs of a level are independent: both cores take them.
+    std::vector<Solid> next((level.size() + 1) / 2);
+    parallel_for(level.size() / 2,
+                 [&](std::size_t i) { next[i] = boolean(level[2 * i], level[2 * i + 1], op); });
+    if (level.size() % 2) next.back() = level.back();
     level = std::move(next);
   }
   return level.front();

@@ -7,6 +7,7 @@
 
 #include <versor/clip.h>
 
+#include "csg/parallel.h"
 #include "model/node.h"
 
 namespace versor {
@@ -56,9 +57,26 @@ std::string BooleanNode::kind() const {
 
 Solid BooleanNode::solid() const {
   std::call_once(once_, [this] {
-    std::vector<Solid> parts;
-    parts.reserve(operands_.size());
-    for (const Shape& s : operands_) parts.push_back(to_solid(s));
+    // An operand that repeats an earlier one (the same node with the same
+    // record) is evaluated once and, as union and intersection are
+    // idempotent, used once; a difference subtracting its first operand
+    // again is empty.
+    std::vector<Shape> distinct;
+    for (const Shape& s : operands_) {
+      const bool repeat = std::any_of(distinct.begin(), distinct.end(), [&](const Shape& d) {
+        return &d.node() == &s.node() && d.transform() == s.transform();
+      });
+      if (!repeat) {
+        distinct.push_back(s);
+      } else if (op_ == BoolOp::Difference && &s.node() == &operands_.front().node() &&
+                 s.transform() == operands_.front().transform()) {
+        result_ = Solid();
+        return;
+      }
+    }
+    // Operands (exact placements, nested booleans) are independent.
+    std::vector<Solid> parts(distinct.size());
+    parallel_for(parts.size(), [&](std::size_t i) { parts[i] = to_solid(distinct[i]); });
     switch (op_) {
       case BoolOp::Union:
         result_ = unite_all(std::move(parts));
