@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "csg/exact_mesh.h"
@@ -134,11 +135,27 @@ Mesh Solid::to_mesh() const {
 
 Solid Solid::transformed(const Mat4& m) const {
   if (empty()) return *this;
-  const EK::Aff_transformation_3 a(m.m[0][0], m.m[0][1], m.m[0][2], m.m[0][3], m.m[1][0], m.m[1][1],
-                                   m.m[1][2], m.m[1][3], m.m[2][0], m.m[2][1], m.m[2][2],
-                                   m.m[2][3]);
+  // Row i of the map applied to p, with the zero entries (most of them for
+  // a translation or a quarter turn) and unit factors left out of the
+  // exact arithmetic.
+  auto row = [&](const EK::Point_3& p, int i) {
+    std::optional<EK::FT> sum;
+    auto add = [&](const EK::FT& term) { sum = sum ? *sum + term : term; };
+    for (int j = 0; j < 3; ++j) {
+      const double c = m.m[i][j];
+      if (c == 1)
+        add(p.cartesian(j));
+      else if (c != 0)
+        add(c * p.cartesian(j));
+    }
+    if (m.m[i][3] != 0) add(EK::FT(m.m[i][3]));
+    return sum ? *sum : EK::FT(0);
+  };
   ExactMesh e = impl_->mesh;
-  for (const auto v : e.vertices()) e.point(v) = a.transform(e.point(v));
+  for (const auto v : e.vertices()) {
+    const EK::Point_3 p = e.point(v);
+    e.point(v) = EK::Point_3(row(p, 0), row(p, 1), row(p, 2));
+  }
   if (m.determinant3() < 0) PMP::reverse_face_orientations(e);
   make_exact(e);
   return make(std::move(e), impl_->planes);  // an affine map keeps planes planes
