@@ -45,22 +45,97 @@ TEST(Boolean, TouchingAndIdenticalOperands) {
   const Mesh joined = to_mesh(Shape::boolean(BoolOp::Union, {a, box({1, 1, 1}, {1, 0, 0})}));
   EXPECT_DOUBLE_EQ(volume(joined), 2);
   EXPECT_TRUE(check_manifold(joined).ok());
-  // The issue's case: offset by (1, 1, 0.5), the boxes share only an edge
-  // segment, so their union is not a 2-manifold: a clear error, not a crash.
-  try {
-    to_mesh(Shape::boolean(BoolOp::Union, {a, a.translated({1, 1, 0.5})}));
-    FAIL() << "a non-manifold union was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("would not be a closed 2-manifold"), std::string::npos)
-        << e.what();
-  }
-  // Identical operands.
-  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Union, {a, a}))), 1);
-  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Intersection, {a, a}))), 1);
+  // Identical operands (the same node and record) are used once: the cube
+  // comes back as it was, 12 triangles. An equal cube made separately is
+  // corefined with it and gives the same solid.
+  EXPECT_EQ(to_mesh(Shape::boolean(BoolOp::Union, {a, a, a})).triangles.size(), 12u);
+  EXPECT_EQ(to_mesh(Shape::boolean(BoolOp::Intersection, {a, a})).triangles.size(), 12u);
+  const Shape twin = box({1, 1, 1}, {0, 0, 0});
+  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Union, {a, twin}))), 1);
+  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Intersection, {a, twin}))), 1);
+  EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Difference, {a, twin})).triangles.empty());
+  const Shape b = box({1, 1, 1}, {0.5, 0, 0});
+  EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Difference, {a, b, b, b}))), 0.5);
   // An empty result is empty, not an error.
   EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Difference, {a, a})).triangles.empty());
   EXPECT_TRUE(to_mesh(Shape::boolean(BoolOp::Intersection, {a, box({1, 1, 1}, {5, 5, 5})}))
                   .triangles.empty());
+}
+
+Mesh eval(BoolOp op, const Shape& a, const Shape& b) {
+  return to_mesh(Shape::boolean(op, {a, b}));
+}
+
+// The issue's degenerate contacts, each a valid solid or a clear error.
+TEST(Boolean, DegenerateContacts) {
+  const Shape a = box({1, 1, 1}, {0, 0, 0});
+  // Coplanar faces: a pocket flush with the top, and the block it cuts out.
+  // The top is one square ring (8 triangles), the pocket 2 + 4·2, the rest 5·2.
+  const Shape big = box({2, 2, 2}, {0, 0, 0}), pocket = a.translated({0.5, 0.5, 1});
+  const Mesh cut = eval(BoolOp::Difference, big, pocket);
+  EXPECT_DOUBLE_EQ(volume(cut), 7);
+  EXPECT_EQ(cut.triangles.size(), 28u);
+  EXPECT_EQ(genus(cut), 0);
+  EXPECT_DOUBLE_EQ(volume(eval(BoolOp::Intersection, big, pocket)), 1);
+  EXPECT_DOUBLE_EQ(volume(eval(BoolOp::Union, big, pocket)), 8);
+
+  // Touching faces, a shared edge only, a shared vertex only: nothing in
+  // common, so the intersection is empty and the difference is `a` as it was.
+  for (const Vec3 at : {Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{1, 1, 0.5}}) {
+    const Shape b = a.translated(at);
+    EXPECT_TRUE(eval(BoolOp::Intersection, a, b).triangles.empty()) << to_string(at);
+    const Mesh d = eval(BoolOp::Difference, a, b);
+    EXPECT_DOUBLE_EQ(volume(d), 1) << to_string(at);
+    EXPECT_EQ(d.triangles.size(), 12u) << to_string(at);
+  }
+  // Along an edge (or part of one) the union is not a 2-manifold: an error
+  // that says why.
+  for (const Vec3 at : {Vec3{1, 1, 0}, Vec3{1, 1, 0.5}}) {
+    try {
+      eval(BoolOp::Union, a, a.translated(at));
+      ADD_FAILURE() << "a union along an edge was accepted, at " << to_string(at);
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("the union has no valid result: it would not be a "
+                                           "closed 2-manifold (operands that touch only along an "
+                                           "edge or at a point"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // At a point the union is two closed cubes meeting at one corner: every
+  // edge has its two faces, and the file shares the corner.
+  const Shape corner = Shape::boolean(BoolOp::Union, {a, a.translated({1, 1, 1})});
+  const Mesh c = round_for_export(to_mesh(corner), Precision::Float);
+  EXPECT_DOUBLE_EQ(volume(c), 2);
+  EXPECT_EQ(c.triangles.size(), 24u);
+  EXPECT_EQ(c.vertices.size(), 15u);
+  EXPECT_NO_THROW(check_printable(c, Precision::Float));
+}
+
+// Inclusion–exclusion on spheres (fn = 32, so the facets meet at odd
+// angles): |A ∪ B| = |A| + |B| - |A ∩ B|, and for three spheres with the
+// pairwise and triple intersections. Each side is computed exactly and
+// rounded once, so they agree to rounding.
+TEST(Boolean, SphereUnionsFollowInclusionExclusion) {
+  const Shape s = Shape::sphere(10, {.fn = 32});
+  const Shape a = s, b = s.translated({7, 3, 1}), c = s.translated({2, 8, -3});
+  auto vol = [](const Shape& x) { return volume(to_mesh(x)); };
+  auto both = [](const Shape& x, const Shape& y) {
+    return Shape::boolean(BoolOp::Intersection, {x, y});
+  };
+  const double va = vol(a);
+  const double ab = vol(both(a, b)), ac = vol(both(a, c)), bc = vol(both(b, c));
+  const double abc = vol(Shape::boolean(BoolOp::Intersection, {a, b, c}));
+  EXPECT_GT(ab, 0);
+  EXPECT_GT(abc, 0);
+  const double two = vol(Shape::boolean(BoolOp::Union, {a, b}));
+  EXPECT_NEAR(two, 2 * va - ab, 1e-9 * two);
+  const Shape three = Shape::boolean(BoolOp::Union, {a, b, c});
+  const double v3 = vol(three);
+  EXPECT_NEAR(v3, 3 * va - ab - ac - bc + abc, 1e-9 * v3);
+  EXPECT_TRUE(check_manifold(to_mesh(three)).ok());
+  EXPECT_EQ(genus(to_mesh(three)), 0);
+  expect_exportable(three);
 }
 
 TEST(Boolean, PlateWithHundredHolesIsExact) {
@@ -69,13 +144,54 @@ TEST(Boolean, PlateWithHundredHolesIsExact) {
     for (int j = 0; j < 10; ++j)
       parts.push_back(
           Shape::cylinder(20, 3, 3, {.fn = 32}).translated({10.0 * i + 5, 10.0 * j + 5, -5}));
-  const Solid s = to_solid(Shape::boolean(BoolOp::Difference, parts));
+  const Shape plate = Shape::boolean(BoolOp::Difference, parts);
   const double expected = 50000 - 100 * 5 * ngon_area(3, 32);
-  const Mesh m = s.to_mesh();
+  const Mesh m = to_mesh(plate);
   EXPECT_LT(std::fabs(volume(m) - expected) / expected, 1e-9);
   EXPECT_TRUE(check_manifold(m).ok());
   EXPECT_EQ(genus(m), 100);
-  expect_exportable(Shape::boolean(BoolOp::Difference, parts));
+  // Coplanar pieces merged: each cap is one polygon with 4 + 100·32 corners
+  // and 100 holes, V + 2H - 2 = 3402 triangles; 100 walls of 64 and 4 sides of 2.
+  EXPECT_EQ(m.triangles.size(), 2u * 3402u + 100u * 64u + 4u * 2u);
+  expect_exportable(plate);
+}
+
+TEST(Boolean, CoplanarPiecesAreMergedAndRetriangulated) {
+  // Two 2×2×1 boxes overlapping by 1×1: an 8-cornered prism. Each cap is one
+  // polygon (6 triangles), each of the 8 sides a rectangle (2): corefinement's
+  // extra vertices on the caps and the split side edges are all gone.
+  const Mesh m = to_mesh(
+      Shape::boolean(BoolOp::Union, {box({2, 2, 1}, {0, 0, 0}), box({2, 2, 1}, {1, 1, 0})}));
+  EXPECT_EQ(m.triangles.size(), 2u * 6u + 8u * 2u);
+  EXPECT_EQ(m.vertices.size(), 16u);
+  EXPECT_DOUBLE_EQ(volume(m), 7);
+  EXPECT_TRUE(check_manifold(m).ok());
+  EXPECT_EQ(genus(m), 0);
+}
+
+// Menger sponge level 3 of side 27 as a cube minus 273 bars (bench/models/
+// menger3.lua). OpenSCAD 2021.01 writes 21,456 triangles of genus 1409 for it.
+TEST(Boolean, MengerSpongeIsExactAndCompact) {
+  std::vector<Shape> parts{Shape::cube({27, 27, 27})};
+  for (int level = 1; level <= 3; ++level) {
+    const double s = 27 / std::pow(3, level);
+    const int n = static_cast<int>(std::pow(3, level - 1));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double a = (3 * i + 1) * s, b = (3 * j + 1) * s;
+        parts.push_back(box({s, s, 29}, {a, b, -1}));
+        parts.push_back(box({s, 29, s}, {a, -1, b}));
+        parts.push_back(box({29, s, s}, {-1, a, b}));
+      }
+  }
+  const Shape sponge = Shape::boolean(BoolOp::Difference, parts);
+  const Mesh m = to_mesh(sponge);
+  EXPECT_LT(std::fabs(volume(m) - 8000) / 8000, 1e-9);
+  EXPECT_TRUE(check_manifold(m).ok());
+  EXPECT_EQ(genus(m), 1409);
+  EXPECT_LE(m.triangles.size(), 21456u * 3 / 2);  // within 1.5× of OpenSCAD's count
+  EXPECT_EQ(m.triangles.size(), 21456u);
+  expect_exportable(sponge);
 }
 
 TEST(Boolean, DisjointOperandsAreJoinedWithoutCorefinement) {
@@ -90,23 +206,60 @@ TEST(Boolean, DisjointOperandsAreJoinedWithoutCorefinement) {
   EXPECT_EQ(components(u.to_mesh()), 8u);
 }
 
-TEST(Boolean, ChainedRotationsStayValid) {
-  // A chain of unions of boxes each rotated 1e-7 rad further (the issue asks
-  // for ten; four keep the suite fast): exact arithmetic keeps every
-  // intermediate valid. The corners stick out by ~1e-6, so the volume grows
-  // by a little.
+// A chain of 10 unions of boxes each rotated 1e-7 rad further: exact
+// arithmetic keeps every intermediate valid, and the corners stick out by
+// ~1e-6, under a float's resolution at 5 (4.8e-7 is one unit in the last
+// place). Rounding to float then leaves flat triangles and folds slivers
+// through each other; round_for_export removes them (the needles and caps
+// are a few units in the last place) and the mesh passes the export contract.
+TEST(Boolean, ChainedTinyRotationsRoundToAValidMesh) {
   std::vector<Shape> parts;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 10; ++i) {
     parts.push_back(Shape::cube({10, 10, 10}, true)
-                        .rotated(Quat::from_axis_angle_radians({0, 0, 1}, 1e-7 * i)));
+                        .rotated(Quat::from_axis_angle_radians({1, 2, 3}, 1e-7 * i)));
   }
-  Shape acc = parts[0];
+  Shape chain = parts[0];
   for (std::size_t i = 1; i < parts.size(); ++i)
-    acc = Shape::boolean(BoolOp::Union, {acc, parts[i]});
-  const Mesh m = to_mesh(acc);
+    chain = Shape::boolean(BoolOp::Union, {chain, parts[i]});
+  for (const Shape& s : {chain, Shape::boolean(BoolOp::Union, parts)}) {
+    const Mesh m = to_mesh(s);
+    EXPECT_TRUE(check_manifold(m).ok());
+    EXPECT_GT(volume(m), 1000);
+    EXPECT_LT(volume(m), 1000.001);
+    EXPECT_NO_THROW(check_printable(round_for_export(m, Precision::Double), Precision::Double));
+    RoundingRepair repair;
+    const Mesh f = round_for_export(m, Precision::Float, &repair);
+    EXPECT_GT(repair.cleaned, 0u);  // rounding to float did damage, and it was repaired
+    EXPECT_NO_THROW(check_printable(f, Precision::Float));
+    EXPECT_TRUE(check_manifold(f).ok());
+    EXPECT_NEAR(volume(f), 1000, 1e-3);
+    EXPECT_EQ(genus(f), 0);
+  }
+}
+
+// The bench's grid of rotated cubes (bench/models/rotated_cubes.lua), 4×4×4:
+// the planned union and a union of the four layers' unions are the same
+// exact solid. (Eight cubes around a cell corner can leave a void there, so
+// the mesh has inner shells.)
+TEST(Boolean, RotatedCubeGridIsValidAndExportable) {
+  std::vector<Shape> parts, layers;
+  for (int i = 0; i < 4; ++i) {
+    std::vector<Shape> layer;
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k)
+        layer.push_back(Shape::cube({10, 10, 10}, true)
+                            .rotated(Quat::from_axis_angle({1, 2, 3}, 7 * i + 3 * j + k))
+                            .translated({9.0 * i, 9.0 * j, 9.0 * k}));
+    parts.insert(parts.end(), layer.begin(), layer.end());
+    layers.push_back(Shape::boolean(BoolOp::Union, layer));
+  }
+  const Shape grid = Shape::boolean(BoolOp::Union, parts);
+  const Mesh m = to_mesh(grid);
   EXPECT_TRUE(check_manifold(m).ok());
-  EXPECT_GT(volume(m), 1000);
-  EXPECT_LT(volume(m), 1000.001);
+  EXPECT_GT(volume(m), 27.0 * 27 * 27);  // the cubes overlap, so the centers' box is inside
+  EXPECT_LT(volume(m), 64.0 * 1000);
+  EXPECT_NEAR(volume(to_mesh(Shape::boolean(BoolOp::Union, layers))), volume(m), 1e-9 * volume(m));
+  expect_exportable(grid);
 }
 
 TEST(Boolean, RecordsOnBooleanResultsAreExact) {
