@@ -1,11 +1,12 @@
 // Planned evaluation of n-ary booleans: disjoint groups without
 // corefinement, the rest in balanced trees ordered by spatial locality.
-#include <versor/context.h>
 #include <versor/csg.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+
+#include "csg/parallel.h"
 
 namespace versor {
 namespace {
@@ -51,13 +52,11 @@ Solid balanced(std::vector<Solid> s, BoolOp op) {
   level.reserve(s.size());
   for (std::size_t i : order) level.push_back(s[i]);
   while (level.size() > 1) {
-    std::vector<Solid> next;
-    next.reserve((level.size() + 1) / 2);
-    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
-      poll();  // a time limit stops a long plan between operations
-      next.push_back(boolean(level[i], level[i + 1], op));
-    }
-    if (level.size() % 2) next.push_back(level.back());
+    // The pairs of a level are independent: both cores take them.
+    std::vector<Solid> next((level.size() + 1) / 2);
+    parallel_for(level.size() / 2,
+                 [&](std::size_t i) { next[i] = boolean(level[2 * i], level[2 * i + 1], op); });
+    if (level.size() % 2) next.back() = level.back();
     level = std::move(next);
   }
   return level.front();

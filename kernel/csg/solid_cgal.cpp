@@ -1,24 +1,25 @@
 // Exact solids on CGAL Surface_mesh with Epeck, and their corefinement
 // booleans. The only translation unit of csg/ with the corefinement headers.
+#include <versor/context.h>
 #include <versor/csg.h>
 #include <versor/error.h>
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "csg/exact_mesh.h"
 #include "csg/surface_mesh.h"
 
 namespace versor {
 namespace {
 
-using EK = CGAL::Exact_predicates_exact_constructions_kernel;
-using ExactMesh = CGAL::Surface_mesh<EK::Point_3>;
+using cgal::EK;
+using cgal::ExactMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 Box box_of(const ExactMesh& m) {
@@ -35,6 +36,49 @@ Box box_of(const ExactMesh& m) {
 void make_exact(ExactMesh& m) {
   for (const auto v : m.vertices()) CGAL::exact(m.point(v));
 }
+
+// Which plane patch of an operand each face of a corefinement result was
+// cut from (cgal::Origins): the second operand's ids follow the first's.
+struct FaceOrigins {
+  FaceOrigins(const ExactMesh& first, const cgal::Planes& pa, const cgal::Planes& pb)
+      : a(&first), in_a(pa), in_b(pb) {
+    std::uint32_t split = 0;
+    for (const std::uint32_t id : in_a) split = std::max(split, id + 1);
+    for (std::uint32_t& id : in_b) id += split;
+    out.split = split;
+  }
+  cgal::Planes& of(const ExactMesh& tm) { return &tm == a ? in_a : in_b; }
+  static std::uint32_t get(const cgal::Planes& v, std::size_t f) {
+    return f < v.size() ? v[f] : kUnknown;
+  }
+  static void set(cgal::Planes& v, std::size_t f, std::uint32_t id) {
+    if (v.size() <= f) v.resize(f + 1, kUnknown);
+    v[f] = id;
+  }
+  static constexpr std::uint32_t kUnknown = std::numeric_limits<std::uint32_t>::max();
+  const ExactMesh* a;
+  cgal::Planes in_a, in_b;
+  cgal::Origins out;
+  std::uint32_t current = kUnknown;
+};
+
+// Corefinement calls back as it splits faces and copies them to the output.
+struct OriginVisitor : PMP::Corefinement::Default_visitor<ExactMesh> {
+  using Face = ExactMesh::Face_index;
+  FaceOrigins* o;
+  explicit OriginVisitor(FaceOrigins* origins) : o(origins) {}
+  void before_subface_creations(Face f, ExactMesh& tm) {
+    // Splitting faces is the long part of one corefinement: a time limit
+    // stops it here, not only between operations.
+    if ((++calls & 255) == 0) poll();
+    o->current = o->get(o->of(tm), f);
+  }
+  std::uint32_t calls = 0;
+  void after_subface_created(Face f, ExactMesh& tm) { o->set(o->of(tm), f, o->current); }
+  void after_face_copy(Face from, const ExactMesh& tm, Face to, ExactMesh&) {
+    o->set(o->out.origin, to, o->get(o->of(tm), from));
+  }
+};
 
 // Appends `src` to `dst` as a separate component.
 void append(ExactMesh& dst, const ExactMesh& src) {
@@ -53,15 +97,17 @@ void append(ExactMesh& dst, const ExactMesh& src) {
 
 struct Solid::Impl {
   ExactMesh mesh;
+  cgal::Planes planes;  // the plane patch of each face
   Box box;
 };
 
 namespace {
 
-Solid make(ExactMesh mesh) {
+Solid make(ExactMesh mesh, cgal::Planes planes) {
   auto impl = std::make_shared<Solid::Impl>();
   impl->box = box_of(mesh);
   impl->mesh = std::move(mesh);
+  impl->planes = std::move(planes);
   return Solid(std::move(impl));
 }
 
@@ -76,7 +122,8 @@ Solid Solid::from_mesh(const Mesh& m) {
   if (!(volume(m) > 0)) fail(ErrorCode::Geometry, "an operand is inside out or flat");
   ExactMesh e;
   if (!cgal::to_surface_mesh(m, e)) fail(ErrorCode::Geometry, "an operand is not a 2-manifold");
-  return make(std::move(e));
+  cgal::Planes planes = cgal::plane_patches(e);
+  return make(std::move(e), std::move(planes));
 }
 
 bool Solid::empty() const {
@@ -95,20 +142,46 @@ Mesh Solid::to_mesh() const {
 
 Solid Solid::transformed(const Mat4& m) const {
   if (empty()) return *this;
-  const EK::Aff_transformation_3 a(m.m[0][0], m.m[0][1], m.m[0][2], m.m[0][3], m.m[1][0], m.m[1][1],
-                                   m.m[1][2], m.m[1][3], m.m[2][0], m.m[2][1], m.m[2][2],
-                                   m.m[2][3]);
+  // Row i of the map applied to p, with the zero entries (most of them for
+  // a translation or a quarter turn) and unit factors left out of the
+  // exact arithmetic.
+  auto row = [&](const EK::Point_3& p, int i) {
+    std::optional<EK::FT> sum;
+    auto add = [&](const EK::FT& term) { sum = sum ? *sum + term : term; };
+    for (int j = 0; j < 3; ++j) {
+      const double c = m.m[i][j];
+      if (c == 1)
+        add(p.cartesian(j));
+      else if (c != 0)
+        add(c * p.cartesian(j));
+    }
+    if (m.m[i][3] != 0) add(EK::FT(m.m[i][3]));
+    return sum ? *sum : EK::FT(0);
+  };
   ExactMesh e = impl_->mesh;
-  for (const auto v : e.vertices()) e.point(v) = a.transform(e.point(v));
+  for (const auto v : e.vertices()) {
+    const EK::Point_3 p = e.point(v);
+    e.point(v) = EK::Point_3(row(p, 0), row(p, 1), row(p, 2));
+  }
   if (m.determinant3() < 0) PMP::reverse_face_orientations(e);
   make_exact(e);
-  return make(std::move(e));
+  return make(std::move(e), impl_->planes);  // an affine map keeps planes planes
 }
 
 Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
   ExactMesh e;
-  for (const Solid& s : parts) append(e, s.impl_->mesh);
-  return make(std::move(e));
+  cgal::Planes planes;
+  std::uint32_t next = 0;
+  for (const Solid& s : parts) {
+    append(e, s.impl_->mesh);
+    std::uint32_t count = 0;
+    for (const std::uint32_t id : s.impl_->planes) {
+      planes.push_back(next + id);
+      count = std::max(count, id + 1);
+    }
+    next += count;
+  }
+  return make(std::move(e), std::move(planes));
 }
 
 Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
@@ -126,17 +199,19 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
   ExactMesh x = a.impl().mesh, y = b.impl().mesh, out;
   bool ok = false;
   const char* name = "union";
+  FaceOrigins origins(x, a.impl().planes, b.impl().planes);
+  const auto np = CGAL::parameters::visitor(OriginVisitor{&origins});
   switch (op) {
     case BoolOp::Union:
-      ok = PMP::corefine_and_compute_union(x, y, out);
+      ok = PMP::corefine_and_compute_union(x, y, out, np);
       break;
     case BoolOp::Difference:
       name = "difference";
-      ok = PMP::corefine_and_compute_difference(x, y, out);
+      ok = PMP::corefine_and_compute_difference(x, y, out, np);
       break;
     case BoolOp::Intersection:
       name = "intersection";
-      ok = PMP::corefine_and_compute_intersection(x, y, out);
+      ok = PMP::corefine_and_compute_intersection(x, y, out, np);
       break;
   }
   if (!ok) {
@@ -146,7 +221,8 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
                                   "an operand that intersects itself)");
   }
   make_exact(out);
-  return make(std::move(out));
+  cgal::Planes planes = cgal::merge_coplanar_patches(out, origins.out);
+  return make(std::move(out), std::move(planes));
 }
 
 }  // namespace versor
