@@ -305,7 +305,7 @@ TEST(Hull, OfPointsAndShapes) {
 
 // Minkowski of convex shapes: box ⊕ box is the box of the summed sizes; a
 // rounded plate (box ⊕ sphere) spans the box plus the sphere's widest ring.
-TEST(Minkowski, ConvexSumsAndNonConvexRefusal) {
+TEST(Minkowski, ConvexSums) {
   const Shape a = Shape::cube({1, 2, 3}), b = Shape::cube({2, 2, 2}, true);
   const Mesh m = to_mesh(Shape::minkowski({a, b}));
   EXPECT_NEAR(volume(m), 3 * 4 * 5, 1e-12);
@@ -317,15 +317,36 @@ TEST(Minkowski, ConvexSumsAndNonConvexRefusal) {
   EXPECT_NEAR(box.max.x - box.min.x, 10 + 2 * std::sin(3.5 / 8 * std::numbers::pi), 1e-12);
   EXPECT_TRUE(check_manifold(rounded).ok());
   expect_exportable(Shape::minkowski({Shape::cube({10, 10, 2}), Shape::sphere(1, {.fn = 16})}));
-  const Shape l =
-      Shape::boolean(BoolOp::Difference,
-                     {Shape::cube({2, 2, 2}), Shape::cube({1, 1, 3}).translated({1, 1, -0.5})});
+}
+
+// One non-convex operand: (A + c) ∪ ⋃ hull(f ⊕ C) over A's triangles. An L
+// plate (10×10×2 minus a 5×5 corner) grown by the unit cube is the L of
+// (11·11 − 5·5)·3; a ring keeps its hole (genus 1); the result is exportable.
+TEST(Minkowski, OneNonConvexOperandIsSummedFaceByFace) {
+  const Shape l = Shape::boolean(
+      BoolOp::Difference, {Shape::cube({10, 10, 2}), Shape::cube({5, 5, 2}).translated({5, 5, 0})});
+  const Shape grown = Shape::minkowski({l, Shape::cube({1, 1, 1})});
+  const Mesh m = to_mesh(grown);
+  EXPECT_NEAR(volume(m), (11 * 11 - 5 * 5) * 3, 1e-9);
+  EXPECT_TRUE(test::near(bounds(m).max, {11, 11, 3}, 1e-12));
+  EXPECT_EQ(genus(m), 0);
+  expect_exportable(grown);
+  // Order does not matter, and a lone operand is itself.
+  EXPECT_NEAR(volume(to_mesh(Shape::minkowski({Shape::cube({1, 1, 1}), l}))), 288, 1e-9);
+  EXPECT_NEAR(volume(to_mesh(Shape::minkowski({l}))), 75 * 2, 1e-9);
+
+  const Shape ring = Shape::boolean(BoolOp::Difference, {Shape::cylinder(2, 10, 10, {.fn = 24}),
+                                                         Shape::cylinder(2, 6, 6, {.fn = 24})});
+  const Mesh r = to_mesh(Shape::minkowski({ring, Shape::cube({1, 1, 1}, true)}));
+  EXPECT_TRUE(check_manifold(r).ok());
+  EXPECT_EQ(genus(r), 1);
+  EXPECT_NEAR(bounds(r).max.z - bounds(r).min.z, 3, 1e-12);
+
   try {
-    Shape::minkowski({a, l});
+    Shape::minkowski({l, Shape::cube({1, 1, 1}), ring});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("minkowski: operand 2 (difference of 2) is not convex"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("(operand 3) are both non-convex"), std::string::npos)
         << e.what();
   }
 }

@@ -231,33 +231,71 @@ Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
           {}};
 }
 
+namespace {
+
+// The sums of every point of `a` with every point of `b`.
+std::vector<Vec3> pairwise_sums(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  std::vector<Vec3> out;
+  out.reserve(a.size() * b.size());
+  for (const Vec3& p : a)
+    for (const Vec3& q : b) out.push_back(p + q);
+  return out;
+}
+
+// Convex exactly when the hull adds no volume (to 1e-9 relative).
+bool is_convex(const Mesh& m, const Mesh& hull) {
+  const double v = volume(m), hv = volume(hull);
+  return std::fabs(hv - v) <= 1e-9 * std::max(1.0, std::fabs(hv));
+}
+
+}  // namespace
+
 Shape Shape::minkowski(const std::vector<Shape>& shapes) {
   if (shapes.empty()) fail(ErrorCode::InvalidArgument, "minkowski needs at least one shape");
-  std::vector<Vec3> sum{{0, 0, 0}};
+  // Convex operands sum to one convex set (the hull of the vertex sums); at
+  // most one operand may be non-convex.
+  std::vector<Vec3> convex{{0, 0, 0}};
+  std::optional<Mesh> other;
+  std::string other_kind;
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     const Shape& s = shapes[k];
     if (s.dim() != Dim::Three) {
       fail(ErrorCode::InvalidArgument,
            "minkowski of 2D shapes is not supported yet (" + s.kind() + ")");
     }
-    const Mesh m = to_mesh(s);
-    // Convex exactly when the hull adds no volume (to 1e-9 relative).
+    Mesh m = to_mesh(s);
     const Mesh h = convex_hull(m.vertices);
-    const double v = volume(m), hv = volume(h);
-    if (std::fabs(hv - v) > 1e-9 * std::max(1.0, std::fabs(hv))) {
-      fail(ErrorCode::Geometry,
-           "minkowski: operand " + std::to_string(k + 1) + " (" + s.kind() +
-               ") is not convex; sums of non-convex shapes are not supported yet");
+    if (is_convex(m, h)) {
+      convex = convex_hull(pairwise_sums(convex, h.vertices)).vertices;
+    } else if (!other) {
+      other = std::move(m);
+      other_kind = s.kind();
+    } else {
+      fail(ErrorCode::Geometry, "minkowski: operands " + other_kind + " and " + s.kind() +
+                                    " (operand " + std::to_string(k + 1) +
+                                    ") are both non-convex; at most one operand may be");
     }
-    std::vector<Vec3> next;
-    next.reserve(sum.size() * h.vertices.size());
-    for (const Vec3& a : sum)
-      for (const Vec3& b : h.vertices) next.push_back(a + b);
-    sum = shapes.size() > k + 1 ? convex_hull(next).vertices : std::move(next);
   }
-  return {std::make_shared<MeshNode>("minkowski of " + std::to_string(shapes.size()) + " shapes",
-                                     convex_hull(sum)),
-          {}};
+  const std::string kind = "minkowski of " + std::to_string(shapes.size()) + " shapes";
+  if (!other) return {std::make_shared<MeshNode>(kind, convex_hull(convex)), {}};
+
+  // A ⊕ C for a closed A and a convex C is (A + c) ∪ ⋃ hull(f ⊕ C) over the
+  // triangles f of A, for any point c of C: a point a + b of the sum either
+  // lies in A + c, or the segment from a + b - c to a crosses the boundary of
+  // A in some face f at a', and a + b = a' + (a point of the segment from c
+  // to b, which is in C). The union is exact (unite_all).
+  if (convex.size() == 1) return {std::make_shared<MeshNode>(kind, *other), {}};  // A ⊕ {0}
+  const Vec3 c = convex.front();
+  std::vector<Solid> pieces;
+  pieces.reserve(other->triangles.size() + 1);
+  pieces.push_back(Solid::from_mesh(transformed(*other, Mat4::translation(c))));
+  for (const Triangle& t : other->triangles) {
+    poll();
+    const std::vector<Vec3> corners{other->vertices[t[0]], other->vertices[t[1]],
+                                    other->vertices[t[2]]};
+    pieces.push_back(Solid::from_mesh(convex_hull(pairwise_sums(corners, convex))));
+  }
+  return {std::make_shared<MeshNode>(kind, unite_all(std::move(pieces)).to_mesh()), {}};
 }
 
 Shape Shape::offset(const Offset& o) const {

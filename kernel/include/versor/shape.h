@@ -61,9 +61,10 @@ class Shape {
   static Shape boolean(BoolOp op, const std::vector<Shape>& operands);
   // Convex hull of shapes (their vertices) and extra points.
   static Shape hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points = {});
-  // Minkowski sum of convex 3D shapes: the hull of all sums of their
-  // vertices. A non-convex operand is an error naming it (decomposition into
-  // convex parts is not implemented yet).
+  // Minkowski sum of 3D shapes: convex operands through the hull of their
+  // vertex sums; one non-convex operand A with the convex rest C as
+  // (A + c) ∪ ⋃ hull(f ⊕ C) over A's triangles, united exactly. Two
+  // non-convex operands are an error naming them.
   static Shape minkowski(const std::vector<Shape>& shapes);
   // A 2D shape grown (delta > 0) or shrunk by |delta| (clip.h).
   Shape offset(const Offset& o) const;
