@@ -353,3 +353,29 @@ TEST(Minkowski, OneNonConvexOperandIsSummedFaceByFace) {
 
 }  // namespace
 }  // namespace versor
+
+namespace versor {
+namespace {
+
+// A quarter turn is an exact permutation (no 2.2e-16 residues), so a cube
+// turned 90° about a pivot meets its neighbour face to face exactly and the
+// union merges to one 10×20×10 box of 12 triangles.
+TEST(Booleans, QuarterTurnsMeetExactly) {
+  for (const Vec3 axis : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+    for (int k = -4; k <= 4; ++k) {
+      const Mat4 r = Mat4::rotation(Quat::from_axis_angle(axis, 90.0 * k));
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) EXPECT_EQ(r.m[i][j], std::round(r.m[i][j])) << k;
+    }
+  }
+  const Shape a = Shape::cube({10, 10, 10});
+  const Shape b = a.rotated_about(Quat::from_axis_angle({0, 0, 1}, 90), {10, 0, 0});
+  const Mesh u = to_mesh(Shape::boolean(BoolOp::Union, {a, b}));
+  EXPECT_EQ(volume(u), 2000);
+  EXPECT_EQ(u.triangles.size(), 12u);
+  EXPECT_TRUE(test::near(bounds(u).min, {0, -10, 0}, 0));
+  expect_exportable(Shape::boolean(BoolOp::Union, {a, b}));
+}
+
+}  // namespace
+}  // namespace versor

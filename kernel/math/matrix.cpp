@@ -34,6 +34,18 @@ Mat4 Mat4::rotation(const Quat& q) {
   r.m[2][0] = 2 * (x * z - w * y);
   r.m[2][1] = 2 * (y * z + w * x);
   r.m[2][2] = 1 - 2 * (x * x + y * y);
+  // Quarter turns: sin 45° squared is not exactly ½ in doubles, which leaves
+  // residues like -2.2e-16 where the matrix has 0 and 1.0000000000000002
+  // where it has 1. Snapping entries that close to -1, 0 or 1 makes every
+  // rotation by a multiple of 90° an exact permutation, so faces that should
+  // be coplanar after it are, and booleans see exact contacts.
+  constexpr double kSnap = 0x1p-50;  // about 8.9e-16
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double near = std::round(r.m[i][j]);
+      if (std::fabs(r.m[i][j] - near) < kSnap) r.m[i][j] = near;
+    }
+  }
   return r;
 }
 

@@ -1,4 +1,5 @@
 #include <versor/error.h>
+#include <versor/matrix.h>
 #include <versor/quaternion.h>
 
 #include <cmath>
@@ -110,9 +111,9 @@ AxisAngle Quat::axis_angle() const {
 }
 
 Vec3 Quat::rotate(Vec3 p) const {
-  const Vec3 v{x, y, z};
-  const Vec3 t = 2.0 * cross(v, p);
-  return p + w * t + cross(v, t);
+  // Through the rotation matrix, whose quarter turns are exact permutations,
+  // so records and meshes agree on them bit for bit.
+  return Mat4::rotation(*this).apply_direction(p);
 }
 
 Quat operator*(const Quat& a, const Quat& b) {
