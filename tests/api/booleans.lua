@@ -35,6 +35,19 @@ local grown = offset{sq, r = 1, fn = 64}:area()
 assert(grown > 140 + 0.98 * math.pi and grown < 140 + math.pi, "offset r rounds: " .. grown)
 near(sq:offset{delta = -1}:area(), 64, 1e-9, "s:offset shrinks")
 
+-- mesh operations
+local ball = sphere{r = 5, fn = 16}
+local finer = ball:subdivide{method = "loop", iterations = 1}
+assert(finer:triangles() == 4 * ball:triangles() and finer:is_manifold(), "loop: 4x faces")
+assert(ball:subdivide{method = "sqrt3", iterations = 1}:triangles() == 3 * ball:triangles(),
+       "sqrt3: 3x faces")
+local coarse = sphere{r = 5, fn = 64}:decimate{faces = 500}
+assert(coarse:triangles() <= 500 and coarse:is_manifold(), "decimate: " .. coarse:triangles())
+local smooth = cube(10):subdivide{method = "loop", iterations = 2}:smooth{iterations = 3}
+assert(smooth:is_manifold() and smooth:volume() > 0, "smooth")
+local fixed, report = ball:repair()
+assert(fixed:volume() == ball:volume() and not report.changed, "repair of a good mesh changes nothing")
+
 -- queries
 local box = cube{2, 3, 4}
 near(box:volume(), 24, 0, "volume") near(box:area(), 52, 0, "area")

@@ -14,4 +14,6 @@ export(plate, "exported_plate.stl")
 export(plate:translate(0, 0, 10), "sub/exported_plate.obj")
 export(plate, "exported_plate.off")
 print("teeth", teeth)
+expect(plate):manifold():genus(0):bounds({0, 0, 0}, size, 0)
+expect(plate):volume(hollow and 200 - 8 * 8 * 1 or 200, 1e-12)
 return {plate = plate, peg = cylinder{h = teeth / 10, r = 1}:translate(20, 0, 0)}
