@@ -26,7 +26,16 @@ target_compile_definitions(versor_tests PRIVATE
   VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 include(GoogleTest)
-gtest_discover_tests(versor_tests DISCOVERY_TIMEOUT 60)
+# Sanitizer builds read tests/lsan.supp (a third-party leak in lib3mf's reader).
+set(test_env "")
+if(VERSOR_SANITIZE)
+  set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+if(test_env)
+  gtest_discover_tests(versor_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${test_env}")
+else()
+  gtest_discover_tests(versor_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Every bundled example and every shape script in tests/shapes/ (each asserts
 # its own closed-form values) is written by the real executable and read by
@@ -130,3 +139,8 @@ foreach(reader stl off obj 3mf)
     add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${data})
   endif()
 endforeach()
+
+if(test_env)
+  get_property(script_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${script_tests} PROPERTIES ENVIRONMENT "${test_env}")
+endif()
