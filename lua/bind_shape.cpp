@@ -409,11 +409,9 @@ int shape_mirror(lua_State* L) {  // s:mirror{nx, ny, nz} or s:mirror(nx, ny, nz
 }
 
 // The shape under a matrix value (its steps replayed, as place() does) or a
-// nested table (one general step); a singular map is refused.
+// nested table (one general step).
 Shape multiplied(lua_State* L, const Shape& s, int idx) {
-  const Affine a = check_affine(L, idx);
-  if (!(std::fabs(a.matrix().determinant3()) > 1e-300)) return s.multmatrix(a.matrix());  // throws
-  return test<Affine>(L, idx) ? s.placed(a) : s.multmatrix(a.matrix());
+  return s.multmatrix(check_affine(L, idx));
 }
 
 int shape_multmatrix(lua_State* L) {

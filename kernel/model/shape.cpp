@@ -363,13 +363,13 @@ Shape Shape::mirrored(Vec3 n) const {
   return then(Step::matrix(Mat4::reflection(n)));
 }
 
-Shape Shape::multmatrix(const Mat4& m) const {
-  const double det = m.determinant3();
+Shape Shape::multmatrix(const Affine& a) const {
+  const double det = a.matrix().determinant3();
   if (!(std::fabs(det) > 1e-300)) {
     fail(ErrorCode::InvalidArgument, "multmatrix: the matrix is singular (determinant " +
                                          format_number(det) + "), so the image would be flat");
   }
-  return then(Step::matrix(m));
+  return placed(a);
 }
 
 Shape Shape::with_color(const Color& c) const {

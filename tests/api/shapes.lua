@@ -11,7 +11,10 @@ near(circle{r = 10, fn = 64}:area(), ngon(64, 10), 1e-12, "circle r=")
 near(circle{d = 20, fn = 64}:area(), ngon(64, 10), 1e-12, "circle d=")
 near(circle(10):area(), ngon(30, 10), 1e-12, "circle default fa=12 fs=2: 30 segments")
 near(circle{r = 10, fa = 5, fs = 0.1}:area(), ngon(72, 10), 1e-12, "circle fa=")
-assert(#tostring(circle{r = 10, tol = 0.01}) > 0)
+-- tol: the fewest segments whose chord sagitta r (1 - cos(pi / n)) is at most tol
+local n_tol = math.ceil(math.pi / math.acos(1 - 0.01 / 10))
+near(circle{r = 10, tol = 0.01}:area(), ngon(n_tol, 10), 1e-12, "circle tol=")
+assert(10 * (1 - math.cos(math.pi / n_tol)) <= 0.01, "sagitta within tol")
 near(circle{r = 10, fn = 64, fit = "outer"}:area(), 64 * 100 * math.tan(math.pi / 64), 1e-12,
      "circle fit=outer")
 local cb = circle{r = 1, fn = 4, center = {5, 6}}:bounds()

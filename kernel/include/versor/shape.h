@@ -82,8 +82,9 @@ class Shape {
   Shape placed(const Affine& a) const;
   // Reflection in the plane through the origin with this normal (nonzero).
   Shape mirrored(Vec3 normal) const;
-  // Any affine map with a nonzero determinant (a flat image has no volume).
-  Shape multmatrix(const Mat4& m) const;
+  // Any affine map with a nonzero determinant (a flat image has no volume),
+  // its steps replayed as placed() does.
+  Shape multmatrix(const Affine& a) const;
 
   // @name Attributes: kept by transforms, dropped by booleans and other
   // operations that make a new solid from several shapes.
