@@ -249,9 +249,10 @@ local bad = polyhedron{points = p, faces = faces}
 return u:volume()
 )");
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(contains(r.error, "late.lua:11: union of 2 failed")) << r.error;  // asked here
+  EXPECT_TRUE(contains(r.error, "late.lua:11: polyhedron 8 points 8 faces intersects itself"))
+      << r.error;  // asked here
   EXPECT_TRUE(contains(r.error, "(in the shape made at ")) << r.error;
-  EXPECT_TRUE(contains(r.error, "late.lua:10)")) << r.error;  // made here
+  EXPECT_TRUE(contains(r.error, "late.lua:9)")) << r.error;  // made here
   EXPECT_TRUE(contains(r.error, "stack traceback:")) << r.error;
 
   // Found at export, after the script ended: the runner names line 9.

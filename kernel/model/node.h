@@ -45,11 +45,9 @@ class MeshNode final : public Node {
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override { return kind_; }
   Mesh mesh() const override { return *mesh_; }
-  // Converted (and its plane patches found) once, however often it is placed.
-  Solid solid() const override {
-    std::call_once(once_, [this] { solid_ = Solid::from_mesh(*mesh_); });
-    return *solid_;
-  }
+  // Converted (and its plane patches found) once, however often it is
+  // placed; a mesh that intersects itself has no inside to combine.
+  Solid solid() const override;
 
  private:
   std::string kind_;

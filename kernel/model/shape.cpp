@@ -12,6 +12,7 @@
 
 #include "csg/parallel.h"
 #include "model/node.h"
+#include "model/validate.h"
 
 namespace versor {
 namespace {
@@ -39,6 +40,22 @@ std::string res_text(int segments) {
 }  // namespace
 
 // ---- nodes ------------------------------------------------------------------
+
+Solid MeshNode::solid() const {
+  std::call_once(once_, [this] {
+    Solid s = Solid::from_mesh(*mesh_);
+    const SelfIntersections si = find_self_intersections(*mesh_);
+    if (si.pairs > 0) {
+      fail(ErrorCode::Geometry,
+           kind_ + " intersects itself (" + std::to_string(si.pairs) +
+               " pairs of triangles cross, first near " + to_string(si.sample) +
+               "), so it has no inside a boolean could use; untangle it in a mesh tool "
+               "(repair() welds and orients, it does not remove crossings)");
+    }
+    solid_ = std::move(s);
+  });
+  return *solid_;
+}
 
 BooleanNode::BooleanNode(BoolOp op, std::vector<Shape> operands)
     : op_(op), operands_(std::move(operands)) {
