@@ -7,6 +7,7 @@
 #include <versor/geometry.h>
 #include <versor/shape.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -260,6 +261,34 @@ TEST(Boolean, RotatedCubeGridIsValidAndExportable) {
   EXPECT_LT(volume(m), 64.0 * 1000);
   EXPECT_NEAR(volume(to_mesh(Shape::boolean(BoolOp::Union, layers))), volume(m), 1e-9 * volume(m));
   expect_exportable(grid);
+}
+
+// A moved primitive enters a boolean at the coordinates it would be exported
+// with on its own (the nearest doubles), so the corners a union keeps are
+// those very points; a turned one keeps its exact image and its flat faces.
+TEST(Boolean, MovedPrimitivesArePlacedAtTheirExportedPoints) {
+  const Shape post = Shape::cylinder(4, 1.1, 1.1, {.fn = 24}).translated({0.1, 0.2, 0.3});
+  const Shape slab = box({3, 3, 1}, {-1.4, -1.3, 4});  // overlaps the post's top
+  const Mesh alone = to_mesh(post);
+  const Mesh both = to_mesh(Shape::boolean(BoolOp::Union, {post, slab}));
+  std::size_t kept = 0;
+  for (const Vec3& v : alone.vertices) {
+    if (v.z > 4) continue;  // the top ring is inside the slab
+    ++kept;
+    EXPECT_NE(std::find(both.vertices.begin(), both.vertices.end(), v), both.vertices.end())
+        << to_string(v);
+  }
+  EXPECT_EQ(kept, 24u);
+  // A box turned 30° and one moved along its turned x axis (by exactly the
+  // rotation matrix's first column) by less than its size: they share four
+  // exactly coplanar faces, each merged into one polygon, which rounded
+  // images would have bent apart.
+  const Quat q = Quat::from_axis_angle({1, 2, 3}, 30);
+  const Shape a = Shape::cube({2, 2, 2}).rotated(q);
+  const Shape b = Shape::cube({2, 2, 2}).rotated(q).translated(q.rotate({1, 0, 0}));
+  const Mesh u = to_mesh(Shape::boolean(BoolOp::Union, {a, b}));
+  EXPECT_NEAR(volume(u), 12, 1e-12);
+  EXPECT_EQ(u.triangles.size(), 12u);
 }
 
 TEST(Boolean, RecordsOnBooleanResultsAreExact) {

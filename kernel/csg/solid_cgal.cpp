@@ -135,6 +135,9 @@ std::size_t Solid::triangles() const {
 Box Solid::bounds() const {
   return impl_->box;
 }
+const std::vector<std::uint32_t>& Solid::face_patches() const {
+  return impl_->planes;
+}
 
 Mesh Solid::to_mesh() const {
   return cgal::from_surface_mesh(impl_->mesh, [](const EK::FT& x) { return CGAL::to_double(x); });

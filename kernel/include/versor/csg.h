@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -27,6 +28,9 @@ class Solid {
   bool empty() const;
   std::size_t triangles() const;
   Box bounds() const;  // of the coordinates rounded to double
+  // The plane patch of each face (maximal edge-connected sets of faces in
+  // one plane), numbered from 0; faces in the order of from_mesh's triangles.
+  const std::vector<std::uint32_t>& face_patches() const;
   // Coordinates rounded to the nearest double.
   Mesh to_mesh() const;
   // Exact image under an affine map (its entries are taken as exact).
