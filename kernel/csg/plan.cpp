@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
+
+#include <versor/context.h>
+#include <versor/error.h>
 
 #include "csg/parallel.h"
 
@@ -37,7 +41,41 @@ std::uint64_t morton(const Box& b, const Box& all) {
   return code;
 }
 
-// Pairs neighbours level by level: ⌈log2 n⌉ rounds, each operand joins once a round.
+// A union whose operands may touch each other only along edges or at
+// points: joins any two that can be joined, as long as some can.
+Solid patient_union(std::vector<Solid> s) {
+  while (s.size() > 1) {
+    bool joined = false;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      for (std::size_t j = i + 1; j < s.size();) {
+        poll();
+        if (std::optional<Solid> u = try_boolean(s[i], s[j], BoolOp::Union)) {
+          s[i] = *std::move(u);
+          s.erase(s.begin() + static_cast<std::ptrdiff_t>(j));
+          joined = true;
+        } else {
+          ++j;
+        }
+      }
+    }
+    if (!joined) {
+      // Two that meet at a point only may still be the whole result.
+      if (s.size() == 2) return boolean(s[0], s[1], BoolOp::Union);
+      fail(ErrorCode::Geometry,
+           "the union has no valid result: " + std::to_string(s.size()) +
+               " of its parts touch each other only along edges or at points, and no "
+               "order of joining them gives a closed 2-manifold");
+    }
+  }
+  return s.front();
+}
+
+// Pairs neighbours level by level: ⌈log2 n⌉ rounds, each operand joins once
+// a round. A union of two that touch only along an edge or at a point has no
+// 2-manifold result, but the whole may have one (a third operand bridges
+// them), so such a pair goes up unjoined, and the next round pairs the other
+// neighbours, so it meets another partner. A round that joins nothing
+// leaves the rest to patient_union.
 Solid balanced(std::vector<Solid> s, BoolOp op) {
   if (s.empty()) return {};
   Box all;
@@ -51,12 +89,33 @@ Solid balanced(std::vector<Solid> s, BoolOp op) {
   std::vector<Solid> level;
   level.reserve(s.size());
   for (std::size_t i : order) level.push_back(s[i]);
+  std::size_t first = 0;
   while (level.size() > 1) {
+    // Pairs (first + 2i, first + 2i + 1); the ones outside go up as they are.
+    const std::size_t pairs = (level.size() - first) / 2;
+    std::vector<std::optional<Solid>> joined(pairs);
     // The pairs of a level are independent: both cores take them.
-    std::vector<Solid> next((level.size() + 1) / 2);
-    parallel_for(level.size() / 2,
-                 [&](std::size_t i) { next[i] = boolean(level[2 * i], level[2 * i + 1], op); });
-    if (level.size() % 2) next.back() = level.back();
+    parallel_for(pairs, [&](std::size_t i) {
+      const Solid& a = level[first + 2 * i];
+      const Solid& b = level[first + 2 * i + 1];
+      joined[i] = op == BoolOp::Union ? try_boolean(a, b, op) : boolean(a, b, op);
+    });
+    std::vector<Solid> next;
+    next.reserve(level.size());
+    if (first) next.push_back(level.front());
+    for (std::size_t i = 0; i < pairs; ++i) {
+      if (joined[i]) {
+        next.push_back(*std::move(joined[i]));
+      } else {
+        next.push_back(level[first + 2 * i]);
+        next.push_back(level[first + 2 * i + 1]);
+      }
+    }
+    for (std::size_t i = first + 2 * pairs; i < level.size(); ++i) next.push_back(level[i]);
+    if (next.size() == level.size()) return patient_union(std::move(next));
+    // After a refused pair the next round pairs the other neighbours.
+    const bool refused = next.size() > level.size() - pairs;
+    first = refused && first == 0 && next.size() > 2 ? 1 : 0;
     level = std::move(next);
   }
   return level.front();
@@ -129,7 +188,12 @@ Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends) {
   std::erase_if(subtrahends,
                 [&](const Solid& s) { return s.empty() || apart(s.bounds(), from.bounds()); });
   if (subtrahends.empty()) return from;
-  return boolean(from, unite_all(std::move(subtrahends)), BoolOp::Difference);
+  const Solid cut = unite_all(subtrahends);
+  if (!cut.pinch()) return boolean(from, cut, BoolOp::Difference);
+  // Subtrahends that meet at a corner only: one by one instead.
+  Solid rest = from;
+  for (const Solid& s : subtrahends) rest = boolean(rest, s, BoolOp::Difference);
+  return rest;
 }
 
 }  // namespace versor

@@ -11,6 +11,8 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "csg/exact_mesh.h"
 #include "csg/surface_mesh.h"
@@ -93,6 +95,37 @@ void append(ExactMesh& dst, const ExactMesh& src) {
   }
 }
 
+Vec3 rounded(const EK::Point_3& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+// A point where parts of the mesh meet at a point only: a vertex whose
+// faces form more than one fan (corefinement leaves such a corner as one
+// vertex that the halfedge structure cannot circle, and a later
+// corefinement can then crash or loop), or two vertices at one point.
+std::optional<Vec3> cgal_pinch(const ExactMesh& m) {
+  std::vector<std::uint32_t> faces(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
+  for (const auto f : m.faces())
+    for (const auto v : CGAL::vertices_around_face(m.halfedge(f), m)) ++faces[v];
+  for (const auto v : m.vertices()) {
+    std::uint32_t fan = 0;
+    for (const auto h : CGAL::halfedges_around_target(m.halfedge(v), m)) fan += !m.is_border(h);
+    if (fan != faces[v]) return rounded(m.point(v));
+  }
+  std::vector<std::pair<Vec3, ExactMesh::Vertex_index>> at;
+  at.reserve(m.number_of_vertices());
+  for (const auto v : m.vertices()) {
+    at.push_back({rounded(m.point(v)), v});
+  }
+  std::sort(at.begin(), at.end(), [](const auto& l, const auto& r) {
+    return std::tie(l.first.x, l.first.y, l.first.z) < std::tie(r.first.x, r.first.y, r.first.z);
+  });
+  for (std::size_t i = 0; i < at.size(); ++i)
+    for (std::size_t j = i + 1; j < at.size() && at[j].first == at[i].first; ++j)
+      if (m.point(at[i].second) == m.point(at[j].second)) return at[i].first;
+  return std::nullopt;
+}
+
 }  // namespace
 
 struct Solid::Impl {
@@ -135,6 +168,10 @@ std::size_t Solid::triangles() const {
 Box Solid::bounds() const {
   return impl_->box;
 }
+std::optional<Vec3> Solid::pinch() const {
+  return cgal_pinch(impl_->mesh);
+}
+
 const std::vector<std::uint32_t>& Solid::face_patches() const {
   return impl_->planes;
 }
@@ -187,7 +224,33 @@ Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
   return make(std::move(e), std::move(planes));
 }
 
+namespace {
+
+const char* name_of(BoolOp op) {
+  return op == BoolOp::Union ? "union" : op == BoolOp::Difference ? "difference" : "intersection";
+}
+
+// One corefinement; none when the result is not a 2-manifold, or (unless
+// `pinched_ok`) has parts that meet at a point only.
+std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok);
+
+}  // namespace
+
 Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
+  if (std::optional<Solid> r = corefine(a, b, op, true)) return *std::move(r);
+  fail(ErrorCode::Geometry, std::string("the ") + name_of(op) +
+                                " has no valid result: it would not be a closed 2-manifold "
+                                "(operands that touch only along an edge or at a point, or "
+                                "an operand that intersects itself)");
+}
+
+std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op) {
+  return corefine(a, b, op, false);
+}
+
+namespace {
+
+std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok) {
   if (a.empty() || b.empty()) {
     switch (op) {
       case BoolOp::Union:
@@ -195,13 +258,22 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
       case BoolOp::Difference:
         return a;
       case BoolOp::Intersection:
-        return {};
+        return Solid();
+    }
+  }
+  // A corner where two parts of an operand meet is outside what
+  // corefinement handles (it can crash on one): refused, with the place.
+  for (const Solid* s : {&a, &b}) {
+    if (const std::optional<Vec3> at = cgal_pinch(s->impl().mesh)) {
+      fail(ErrorCode::Geometry,
+           std::string("an operand of the ") + name_of(op) + " has two parts meeting at " +
+               to_string(*at) +
+               " only, which cannot be combined further; move them apart or overlap them");
     }
   }
   // Corefinement refines its inputs in place: work on copies, Solids are values.
   ExactMesh x = a.impl().mesh, y = b.impl().mesh, out;
   bool ok = false;
-  const char* name = "union";
   FaceOrigins origins(x, a.impl().planes, b.impl().planes);
   const auto np = CGAL::parameters::visitor(OriginVisitor{&origins});
   switch (op) {
@@ -209,23 +281,19 @@ Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
       ok = PMP::corefine_and_compute_union(x, y, out, np);
       break;
     case BoolOp::Difference:
-      name = "difference";
       ok = PMP::corefine_and_compute_difference(x, y, out, np);
       break;
     case BoolOp::Intersection:
-      name = "intersection";
       ok = PMP::corefine_and_compute_intersection(x, y, out, np);
       break;
   }
-  if (!ok) {
-    fail(ErrorCode::Geometry, std::string("the ") + name +
-                                  " has no valid result: it would not be a closed 2-manifold "
-                                  "(operands that touch only along an edge or at a point, or "
-                                  "an operand that intersects itself)");
-  }
+  if (!ok) return std::nullopt;
+  if (!pinched_ok && cgal_pinch(out)) return std::nullopt;
   make_exact(out);
   cgal::Planes planes = cgal::merge_coplanar_patches(out, origins.out);
   return make(std::move(out), std::move(planes));
 }
+
+}  // namespace
 
 }  // namespace versor

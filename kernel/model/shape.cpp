@@ -265,15 +265,109 @@ bool is_convex(const Mesh& m, const Mesh& hull) {
   return std::fabs(hv - v) <= 1e-9 * std::max(1.0, std::fabs(hv));
 }
 
+// One corner of each connected part of the surface (joined by shared vertices).
+std::vector<Vec3> part_corners(const Mesh& m) {
+  std::vector<std::uint32_t> parent(m.vertices.size());
+  for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const Triangle& t : m.triangles) {
+    parent[find(t[1])] = find(t[0]);
+    parent[find(t[2])] = find(t[0]);
+  }
+  std::vector<char> seen(m.vertices.size(), 0);
+  std::vector<Vec3> corners;
+  for (const Triangle& t : m.triangles) {
+    const std::uint32_t r = find(t[0]);
+    if (!seen[r]) {
+      seen[r] = 1;
+      corners.push_back(m.vertices[t[0]]);
+    }
+  }
+  return corners;
+}
+
+// The solid hull of two triangles' sums; none when they are parallel (the
+// sum is flat, and a union of solids does not see it).
+std::optional<Solid> hull_of_sum(const std::vector<Vec3>& f, const std::vector<Vec3>& g) {
+  const Vec3 nf = cross(f[1] - f[0], f[2] - f[0]), ng = cross(g[1] - g[0], g[2] - g[0]);
+  if (cross(nf, ng) == Vec3{}) return std::nullopt;
+  try {
+    return Solid::from_mesh(convex_hull(pairwise_sums(f, g)));
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::Geometry) throw;
+    return std::nullopt;  // all nine sums in one plane after all
+  }
+}
+
+std::vector<Vec3> corners_of(const Mesh& m, const Triangle& t) {
+  return {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
+}
+
+// More triangle pairs than this take minutes and gigabytes.
+constexpr std::size_t kMaxMinkowskiPairs = 100000;
+
+// A ⊕ B for closed A and B, neither convex. With a corner a_j of each part
+// of A's surface and b_k of each part of B's,
+//   A ⊕ B = ⋃ (a_j + B) ∪ ⋃ (A + b_k) ∪ ⋃ hull(f ⊕ g) over triangles f of A, g of B.
+// Every piece lies in A ⊕ B. Conversely, for x = a + b with a in the part
+// A_j of A: along a path in A_j from a_j to a, x minus the path runs from
+// x − a_j to b ∈ B, so x is in a_j + B or x ∈ A ⊕ g for a face g of B.
+// A ⊕ g = (A + c) ∪ ⋃_f hull(f ⊕ g) for a corner c of g (the one-convex
+// case below), and A + w ⊆ (A + v) ∪ ⋃_f hull(f ⊕ e) along each edge e = vw
+// of g, so walking B's surface from b_k, every A + c lies in (A + b_k) and
+// the hulls.
+Mesh sum_of_nonconvex(const Mesh& a, const Mesh& b, const std::string& what) {
+  const std::size_t pairs = a.triangles.size() * b.triangles.size();
+  if (pairs > kMaxMinkowskiPairs) {
+    fail(ErrorCode::Geometry,
+         what + ": two non-convex operands are summed triangle by triangle, and " +
+             std::to_string(a.triangles.size()) + " × " + std::to_string(b.triangles.size()) +
+             " = " + std::to_string(pairs) + " pairs is more than " +
+             std::to_string(kMaxMinkowskiPairs) +
+             "; make one operand convex (hull) or coarser (fn)");
+  }
+  std::vector<Solid> pieces;
+  for (const Vec3& c : part_corners(a))
+    pieces.push_back(Solid::from_mesh(transformed(b, Mat4::translation(c))));
+  for (const Vec3& c : part_corners(b))
+    pieces.push_back(Solid::from_mesh(transformed(a, Mat4::translation(c))));
+  for (const Triangle& f : a.triangles) {
+    poll();
+    const std::vector<Vec3> fc = corners_of(a, f);
+    for (const Triangle& g : b.triangles)
+      if (auto piece = hull_of_sum(fc, corners_of(b, g))) pieces.push_back(std::move(*piece));
+  }
+  return unite_all(std::move(pieces)).to_mesh();
+}
+
+// A ⊕ C for a closed A and a convex C is (A + c) ∪ ⋃ hull(f ⊕ C) over the
+// triangles f of A, for any point c of C: a point a + b of the sum either
+// lies in A + c, or the segment from a + b - c to a crosses the boundary of
+// A in some face f at a', and a + b = a' + (a point of the segment from c
+// to b, which is in C). The union is exact (unite_all).
+Mesh sum_with_convex(const Mesh& a, const std::vector<Vec3>& convex) {
+  const Vec3 c = convex.front();
+  std::vector<Solid> pieces;
+  pieces.reserve(a.triangles.size() + 1);
+  pieces.push_back(Solid::from_mesh(transformed(a, Mat4::translation(c))));
+  for (const Triangle& t : a.triangles) {
+    poll();
+    pieces.push_back(Solid::from_mesh(convex_hull(pairwise_sums(corners_of(a, t), convex))));
+  }
+  return unite_all(std::move(pieces)).to_mesh();
+}
+
 }  // namespace
 
 Shape Shape::minkowski(const std::vector<Shape>& shapes) {
   if (shapes.empty()) fail(ErrorCode::InvalidArgument, "minkowski needs at least one shape");
-  // Convex operands sum to one convex set (the hull of the vertex sums); at
-  // most one operand may be non-convex.
+  // Convex operands sum to one convex set (the hull of the vertex sums);
+  // the non-convex ones are summed pairwise, then with that set.
   std::vector<Vec3> convex{{0, 0, 0}};
   std::optional<Mesh> other;
-  std::string other_kind;
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     const Shape& s = shapes[k];
     if (s.dim() != Dim::Three) {
@@ -286,33 +380,15 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes) {
       convex = convex_hull(pairwise_sums(convex, h.vertices)).vertices;
     } else if (!other) {
       other = std::move(m);
-      other_kind = s.kind();
     } else {
-      fail(ErrorCode::Geometry, "minkowski: operands " + other_kind + " and " + s.kind() +
-                                    " (operand " + std::to_string(k + 1) +
-                                    ") are both non-convex; at most one operand may be");
+      other = sum_of_nonconvex(
+          *other, m, "minkowski with " + s.kind() + " (operand " + std::to_string(k + 1) + ")");
     }
   }
   const std::string kind = "minkowski of " + std::to_string(shapes.size()) + " shapes";
   if (!other) return {std::make_shared<MeshNode>(kind, convex_hull(convex)), {}};
-
-  // A ⊕ C for a closed A and a convex C is (A + c) ∪ ⋃ hull(f ⊕ C) over the
-  // triangles f of A, for any point c of C: a point a + b of the sum either
-  // lies in A + c, or the segment from a + b - c to a crosses the boundary of
-  // A in some face f at a', and a + b = a' + (a point of the segment from c
-  // to b, which is in C). The union is exact (unite_all).
   if (convex.size() == 1) return {std::make_shared<MeshNode>(kind, *other), {}};  // A ⊕ {0}
-  const Vec3 c = convex.front();
-  std::vector<Solid> pieces;
-  pieces.reserve(other->triangles.size() + 1);
-  pieces.push_back(Solid::from_mesh(transformed(*other, Mat4::translation(c))));
-  for (const Triangle& t : other->triangles) {
-    poll();
-    const std::vector<Vec3> corners{other->vertices[t[0]], other->vertices[t[1]],
-                                    other->vertices[t[2]]};
-    pieces.push_back(Solid::from_mesh(convex_hull(pairwise_sums(corners, convex))));
-  }
-  return {std::make_shared<MeshNode>(kind, unite_all(std::move(pieces)).to_mesh()), {}};
+  return {std::make_shared<MeshNode>(kind, sum_with_convex(*other, convex)), {}};
 }
 
 Shape Shape::offset(const Offset& o) const {

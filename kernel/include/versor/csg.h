@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <versor/matrix.h>
@@ -28,6 +29,10 @@ class Solid {
   bool empty() const;
   std::size_t triangles() const;
   Box bounds() const;  // of the coordinates rounded to double
+  // A point where parts of the solid meet at a point only (a union of
+  // solids touching at a corner), which later booleans refuse; none when
+  // there is none.
+  std::optional<Vec3> pinch() const;
   // The plane patch of each face (maximal edge-connected sets of faces in
   // one plane), numbered from 0; faces in the order of from_mesh's triangles.
   const std::vector<std::uint32_t>& face_patches() const;
@@ -51,6 +56,12 @@ class Solid {
 // One exact boolean operation. Throws Error(Geometry) when CGAL cannot
 // produce a closed 2-manifold result (e.g. an operand intersects itself).
 Solid boolean(const Solid& a, const Solid& b, BoolOp op);
+// The same, but none when the result would not be a 2-manifold or would
+// have parts meeting at a point only (operands that touch along an edge or
+// at a point): in an n-ary union another order may still get there. Both
+// refuse an operand with parts meeting at a point (Error(Geometry)): only a
+// final result may have them.
+std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op);
 
 // N-ary operations, never evaluated left to right: operands whose bounding
 // boxes touch no other are joined without corefinement; the rest are
