@@ -8,6 +8,7 @@
 // rounded to the 2^-20 grid, which bounds the tolerances used.
 #include <versor/clip.h>
 #include <versor/error.h>
+#include <versor/export.h>
 #include <versor/geometry.h>
 #include <versor/mesh.h>
 #include <versor/polygon.h>
@@ -170,6 +171,29 @@ TEST(Clip2d, HoleTouchingTheOuterRing) {
     EXPECT_EQ(p->rings.size(), 1u);
     EXPECT_EQ(genus(m), 0);
   }
+}
+
+// A circle touching an edge from inside (its lowest corner at (5, 0) on
+// y = 0): the hole opens into a bay at that point, and the cut there is wide
+// enough (four float units) that an STL of the extrusion keeps both corners
+// apart instead of welding them into a non-manifold edge.
+TEST(Clip2d, TangentHoleSurvivesFloatRounding) {
+  std::vector<Vec2> circle;
+  for (int i = 0; i < 32; ++i) {
+    const double t = 2 * std::numbers::pi * i / 32 - std::numbers::pi / 2;
+    circle.push_back({5 + 2 * std::cos(t), 2 + 2 * std::sin(t)});
+  }
+  circle[0] = {5, 0};  // exactly on the edge
+  const Polygon2 hole{{circle}};
+  const Polygon2 d = boolean2d({square(0, 0, 10), hole}, BoolOp::Difference);
+  expect_valid(d);
+  EXPECT_NEAR(area(d), 100 - area(hole), 1e-5);  // corners on the 2^-20 grid
+  EXPECT_EQ(d.rings.size(), 1u);
+  const Mesh m = linear_extrude(d, {.height = 3});
+  EXPECT_TRUE(check_manifold(m).ok()) << check_manifold(m).describe();
+  const Mesh f = round_for_export(m, Precision::Float);
+  EXPECT_NO_THROW(check_printable(f, Precision::Float));
+  EXPECT_EQ(f.vertices.size(), m.vertices.size());  // nothing welded
 }
 
 TEST(Clip2d, DifferenceLeavingNothingIsEmpty) {

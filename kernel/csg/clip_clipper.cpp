@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -221,6 +222,15 @@ struct DirectedEdge {
   cl::IntPoint from, to;
 };
 
+// Distance from p to the segment e, in grid units (rounded).
+double distance_to(cl::IntPoint p, const DirectedEdge& e) {
+  const double ax = static_cast<double>(e.from.X), ay = static_cast<double>(e.from.Y);
+  const double dx = static_cast<double>(e.to.X) - ax, dy = static_cast<double>(e.to.Y) - ay;
+  const double px = static_cast<double>(p.X) - ax, py = static_cast<double>(p.Y) - ay;
+  const double t = std::clamp((px * dx + py * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return std::hypot(px - t * dx, py - t * dy);
+}
+
 // How a ring goes on after an edge: by edge `next`, either through the
 // shared end point itself or, cutting the corner, through two points `a` (on
 // the arriving edge) and `b` (on the leaving one).
@@ -232,7 +242,7 @@ struct Link {
 
 // Links the edges meeting at p (ends sorted around it), or false when they do
 // not alternate between leaving and arriving (rings overlap there).
-bool link_at(cl::IntPoint p, std::vector<End>& ends, std::vector<Link>& links) {
+bool link_at(cl::IntPoint p, std::vector<End>& ends, std::vector<Link>& links, double clearance) {
   if (ends.size() == 2) {  // a plain vertex
     const std::size_t in = ends[0].out ? ends[1].edge : ends[0].edge;
     const std::size_t out = ends[0].out ? ends[0].edge : ends[1].edge;
@@ -272,8 +282,12 @@ bool link_at(cl::IntPoint p, std::vector<End>& ends, std::vector<Link>& links) {
     link.next = leave.edge;
     if (k == widest) continue;
     if (cross({0, 0}, leave.dir, arrive.dir) <= 0) return false;  // only the widest may be ≥ 180°
-    const double d = std::min(std::max(0.125, std::ldexp(scale, -40)),
-                              0.25 * std::min(length(leave.dir), length(arrive.dir)));
+    // A cut that float rounding (STL, 3MF) would undo welds the point back:
+    // 2^-21 of its magnitude is four float units in the last place, when
+    // the edges are long and no other edge is near enough to be crossed.
+    const double shortest = std::min(length(leave.dir), length(arrive.dir));
+    const double d = std::max(std::min(0.125, 0.25 * shortest),
+                              std::min({std::ldexp(scale, -21), 0.25 * shortest, clearance / 2}));
     link.cut = true;
     link.a = along(p, arrive.dir, d);
     link.b = along(p, leave.dir, d);
@@ -292,10 +306,13 @@ bool link_at(cl::IntPoint p, std::vector<End>& ends, std::vector<Link>& links) {
 // leaving end counter-clockwise to the next arriving end. The widest sector
 // keeps P; in every other one (all narrower than 180°) the arriving edge is
 // joined to the leaving edge by a chord across the sector at distance d from
-// P, which removes a triangle of area below d²/2 from the region. d is 1/8 of
-// a grid unit, so the triangle holds no other grid point and no other edge,
-// and grows with the precision of doubles only far from the origin (beyond
-// 2^17 units). Rings may merge (a hole touching its outer ring opens into a
+// P, which removes a triangle of area below d²/2 from the region. d is four
+// float units in the last place of P (2^-21 of its magnitude), so that the
+// two corners stay apart when a file rounds them to float, as long as that
+// is under a quarter of both edges and half the distance to the nearest
+// other edge, so the triangle holds no other point or edge; never less than
+// 1/8 of a grid unit (or a quarter of the edges), which holds no other grid
+// point either. Rings may merge (a hole touching its outer ring opens into a
 // bay) or split (a ring pinched at a point) on the way.
 std::optional<std::vector<std::vector<Vec2>>> separate(const std::vector<cl::Path>& rings) {
   std::vector<DirectedEdge> all;
@@ -358,7 +375,15 @@ std::optional<std::vector<std::vector<Vec2>>> separate(const std::vector<cl::Pat
       const cl::IntPoint other = out ? edges[e].to : edges[e].from;
       ends.push_back({{other.X - p.X, other.Y - p.Y}, e, out});
     }
-    if (ends.size() % 2 != 0 || !link_at(p, ends, links)) return std::nullopt;
+    if (ends.size() % 2 != 0) return std::nullopt;
+    // How far the nearest edge not at p is, where p is shared (rare).
+    double clearance = 0;
+    if (ends.size() > 2) {
+      clearance = std::numeric_limits<double>::infinity();
+      for (const DirectedEdge& e : edges)
+        if (e.from != p && e.to != p) clearance = std::min(clearance, distance_to(p, e));
+    }
+    if (!link_at(p, ends, links, clearance)) return std::nullopt;
   }
 
   std::vector<std::vector<Vec2>> out;
