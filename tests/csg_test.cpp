@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "support.h"
 
@@ -113,6 +114,36 @@ TEST(Boolean, DegenerateContacts) {
   EXPECT_NO_THROW(check_printable(c, Precision::Float));
 }
 
+// `a + b + c + ...` from a script nests binary unions, which are planned as
+// one n-ary union (CornersWherePartsMeet... shows it is one plan; the
+// speed shows in bench/run sphere_chain): the same solid as union{...}, and
+// a chain of differences is a - (b ∪ c ∪ ...).
+TEST(Boolean, ChainedOperatorsArePlannedAsOne) {
+  std::vector<Shape> balls;
+  for (int i = 0; i < 8; ++i)
+    balls.push_back(Shape::sphere(1, {.fn = 12}).translated({1.2 * (i % 4), 1.3 * (i / 4), 0}));
+  Shape chain = balls[0];
+  for (std::size_t i = 1; i < balls.size(); ++i)
+    chain = Shape::boolean(BoolOp::Union, {chain, balls[i]});
+  const Mesh u = to_mesh(Shape::boolean(BoolOp::Union, balls)), c = to_mesh(chain);
+  // (CGAL breaks ties by heap addresses, so the triangulation, though not
+  // the solid, may differ from run to run: compare the corners as sets.)
+  auto corners = [](Mesh m) {
+    std::sort(m.vertices.begin(), m.vertices.end(),
+              [](Vec3 p, Vec3 q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); });
+    return m.vertices;
+  };
+  EXPECT_EQ(corners(c), corners(u));
+  EXPECT_NEAR(volume(c), volume(u), 1e-12);
+  EXPECT_NEAR(area(c), area(u), 1e-12);
+  Shape cut = box({10, 4, 1}, {-2, -1, -0.25});
+  for (const Shape& b : balls) cut = Shape::boolean(BoolOp::Difference, {cut, b});
+  std::vector<Shape> all{box({10, 4, 1}, {-2, -1, -0.25})};
+  all.insert(all.end(), balls.begin(), balls.end());
+  EXPECT_NEAR(volume(to_mesh(cut)), volume(to_mesh(Shape::boolean(BoolOp::Difference, all))),
+              1e-12);
+}
+
 // A union of parts that meet at a corner only is a final result; used as an
 // operand it is refused with the place (CGAL's corefinement can crash or
 // loop on such a corner). In an n-ary union the plan joins around it: cubes
@@ -127,12 +158,26 @@ TEST(Boolean, CornersWherePartsMeetAreJoinedAroundOrRefused) {
     EXPECT_TRUE(check_manifold(m).ok());
     EXPECT_EQ(genus(m), 0);
   }
+  // Lua's `a + b + bridge` is (a + b) + bridge: the inner union is planned
+  // with the outer one, even once evaluated (as it is pinched), and so is
+  // `block - a - b`, which subtracts a and b one by one.
   const Shape corner = Shape::boolean(BoolOp::Union, {a, b});
+  for (int evaluated = 0; evaluated < 2; ++evaluated) {
+    if (evaluated) {
+      EXPECT_DOUBLE_EQ(volume(to_mesh(corner)), 2);
+    }
+    const Shape chained = Shape::boolean(BoolOp::Union, {corner, bridge});
+    EXPECT_NEAR(volume(to_mesh(chained)), 2.75, 1e-12);
+  }
+  const Shape block = box({4, 4, 4}, {-1, -1, -1});
+  const Shape minus_a = Shape::boolean(BoolOp::Difference, {block, a});
+  EXPECT_NEAR(volume(to_mesh(Shape::boolean(BoolOp::Difference, {minus_a, b}))), 64 - 2, 1e-12);
+  // A placed pinched union is one operand, refused with the place.
   try {
-    to_mesh(Shape::boolean(BoolOp::Difference, {corner, bridge}));
+    to_mesh(Shape::boolean(BoolOp::Difference, {corner.translated({0, 0, 0.25}), bridge}));
     ADD_FAILURE() << "an operand pinched at a corner was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("has two parts meeting at (1, 1, 1) only"),
+    EXPECT_NE(std::string(e.what()).find("has two parts meeting at (1, 1, 1.25) only"),
               std::string::npos)
         << e.what();
   }

@@ -4,6 +4,7 @@
 // by the call that made it; only MatrixNode works at evaluation.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -80,10 +81,13 @@ class BooleanNode final : public Node {
   Solid solid() const override;
 
  private:
+  std::vector<Shape> flattened() const;
+
   BoolOp op_;
   std::vector<Shape> operands_;
   mutable std::once_flag once_;
   mutable std::optional<Solid> result_;
+  mutable std::atomic<bool> evaluated_{false};  // result_ is set
 };
 
 // A general affine map the child's record could not hold.
