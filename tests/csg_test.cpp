@@ -172,6 +172,15 @@ TEST(Boolean, CornersWherePartsMeetAreJoinedAroundOrRefused) {
   const Shape block = box({4, 4, 4}, {-1, -1, -1});
   const Shape minus_a = Shape::boolean(BoolOp::Difference, {block, a});
   EXPECT_NEAR(volume(to_mesh(Shape::boolean(BoolOp::Difference, {minus_a, b}))), 64 - 2, 1e-12);
+  // Subtrahends sharing an edge have no union: they are taken one by one,
+  // and the error is the difference's (its result would share the edge).
+  try {
+    to_mesh(Shape::boolean(BoolOp::Difference, {block, a, box({1, 1, 1}, {1, 1, 0})}));
+    ADD_FAILURE() << "a difference leaving a non-manifold edge was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the difference has no valid result"), std::string::npos)
+        << e.what();
+  }
   // A placed pinched union is one operand, refused with the place.
   try {
     to_mesh(Shape::boolean(BoolOp::Difference, {corner.translated({0, 0, 0.25}), bridge}));

@@ -188,9 +188,16 @@ Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends) {
   std::erase_if(subtrahends,
                 [&](const Solid& s) { return s.empty() || apart(s.bounds(), from.bounds()); });
   if (subtrahends.empty()) return from;
-  const Solid cut = unite_all(subtrahends);
-  if (!cut.pinch()) return boolean(from, cut, BoolOp::Difference);
-  // Subtrahends that meet at a corner only: one by one instead.
+  std::optional<Solid> cut;
+  try {
+    cut = unite_all(subtrahends);
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::Geometry) throw;
+  }
+  if (cut && !cut->pinch()) return boolean(from, *cut, BoolOp::Difference);
+  // Subtrahends that touch along an edge or meet at a corner only have no
+  // union to subtract: one by one instead (and if the result itself is not
+  // a 2-manifold, the difference says so).
   Solid rest = from;
   for (const Solid& s : subtrahends) rest = boolean(rest, s, BoolOp::Difference);
   return rest;
