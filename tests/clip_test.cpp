@@ -384,6 +384,33 @@ TEST(Clip2d, UnionOfManyRectanglesMatchesAnExactSweep) {
   EXPECT_NEAR(volume(m), reference, 1e-9);
 }
 
+// Minkowski sums of regions against box decompositions (the sum of unions
+// is the union of the pairwise sums of rectangles) and a convex closed form:
+// for a convex P, [0, s]² ⊕ P has area s² + s·(width + height of P) + |P|.
+TEST(Clip2d, MinkowskiSumsOfRegions) {
+  EXPECT_NEAR(area(minkowski2d(square(0, 0, 2), square(5, 5, 1))), 9, kCutArea);
+  const Polygon2 l = boolean2d({rect(0, 0, 2, 1), rect(0, 0, 1, 2)}, BoolOp::Union);
+  const Polygon2 ll = minkowski2d(l, l);
+  expect_valid(ll);
+  EXPECT_NEAR(area(ll), 13, kCutArea);  // the staircase 4, 3, 2 wide
+  const Polygon2 frame = boolean2d({square(0, 0, 6), square(1, 1, 4)}, BoolOp::Difference);
+  const Polygon2 fl = minkowski2d(frame, l);
+  expect_valid(fl);
+  EXPECT_NEAR(area(fl), 59, kCutArea);  // 8×8 minus [3, 5]² and the corner cell (7, 7)
+  EXPECT_EQ(holes(fl), 1);
+  std::vector<Vec2> gon;
+  for (int i = 0; i < 32; ++i) {
+    const double t = 2 * std::numbers::pi * i / 32;
+    gon.push_back({std::cos(t), std::sin(t)});
+  }
+  const Polygon2 disk{{gon}};
+  const Polygon2 rounded = minkowski2d(square(0, 0, 2), disk);
+  expect_valid(rounded);
+  // The 32-gon's corners lie off the 2^-20 grid by up to half a unit.
+  EXPECT_NEAR(area(rounded), 4 + 2 * (2 + 2) + area(disk), 1e-5);
+  EXPECT_TRUE(minkowski2d(square(0, 0, 1), Polygon2{}).rings.empty());
+}
+
 TEST(Clip2d, BadInputIsAnInvalidArgument) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();

@@ -543,6 +543,34 @@ Polygon2 boolean2d(const std::vector<Polygon2>& operands, BoolOp op) {
   });
 }
 
+// A ⊕ B = ⋃ (a_j + B) ∪ ⋃ (A + b_k) ∪ (∂A ⊕ ∂B), with a corner a_j of each
+// ring of A and b_k of each ring of B (the argument is the one for solids,
+// beside sum_of_nonconvex in model/shape.cpp). Clipper's MinkowskiSum of a
+// ring of B along the rings of A is the parallelograms of every pair of
+// their edges, united with A moved by the ring's first corner.
+Polygon2 minkowski2d(const Polygon2& a, const Polygon2& b) {
+  cl::Paths ra = to_paths(a, "minkowski: first shape, ");
+  cl::Paths rb = to_paths(b, "minkowski: second shape, ");
+  return guarded("2D minkowski", [&] {
+    ra = region(ra);
+    rb = region(rb);
+    if (ra.empty() || rb.empty()) return Polygon2{};
+    std::vector<cl::Paths> pieces;
+    for (const cl::Path& ring : rb) {
+      cl::Paths swept;
+      cl::MinkowskiSum(ring, ra, swept, true);
+      pieces.push_back(region(swept));
+    }
+    for (const cl::Path& ring : ra) {
+      cl::Paths moved = rb;
+      for (cl::Path& m : moved)
+        for (cl::IntPoint& q : m) q = {q.X + ring[0].X, q.Y + ring[0].Y};
+      pieces.push_back(std::move(moved));
+    }
+    return finish(unite(pieces, 0, pieces.size()));
+  });
+}
+
 Polygon2 offset2d(const Polygon2& p, const Offset& o) {
   if (!std::isfinite(o.delta)) {
     fail(ErrorCode::InvalidArgument, "offset: delta " + format_number(o.delta) + " is not finite");

@@ -399,6 +399,19 @@ Mesh sum_with_convex(const Mesh& a, const std::vector<Vec3>& convex) {
 
 Shape Shape::minkowski(const std::vector<Shape>& shapes) {
   if (shapes.empty()) fail(ErrorCode::InvalidArgument, "minkowski needs at least one shape");
+  if (shapes.front().dim() == Dim::Two) {
+    Polygon2 sum = to_polygon(shapes.front());
+    for (std::size_t k = 1; k < shapes.size(); ++k) {
+      if (shapes[k].dim() != Dim::Two) {
+        fail(ErrorCode::InvalidArgument,
+             "cannot mix 2D and 3D shapes in one minkowski (" + shapes[k].kind() + ")");
+      }
+      sum = minkowski2d(sum, to_polygon(shapes[k]));
+    }
+    return {std::make_shared<PolygonNode>(
+                "minkowski of " + std::to_string(shapes.size()) + " shapes (2D)", std::move(sum)),
+            {}};
+  }
   // Convex operands sum to one convex set (the hull of the vertex sums);
   // the non-convex ones are summed pairwise, then with that set.
   std::vector<Vec3> convex{{0, 0, 0}};
@@ -407,7 +420,7 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes) {
     const Shape& s = shapes[k];
     if (s.dim() != Dim::Three) {
       fail(ErrorCode::InvalidArgument,
-           "minkowski of 2D shapes is not supported yet (" + s.kind() + ")");
+           "cannot mix 2D and 3D shapes in one minkowski (" + s.kind() + ")");
     }
     Mesh m = to_mesh(s);
     const Mesh h = convex_hull(m.vertices);

@@ -10,9 +10,12 @@
 // Two exceptions keep results acceptable to triangulate():
 // - Where rings of a result would meet at a point (two squares sharing a
 //   corner, a hole touching its outer ring), every filled sector there but
-//   the widest is cut off by a chord 1/8 of a grid unit (2^-23) from the
-//   point (more beyond 2^17, where doubles get coarser): less than 2^-47 of
-//   area per cut. A hole touching its outer ring thus opens into a bay.
+//   the widest is cut off by a chord four float units in the last place
+//   (2^-21 of the point's magnitude) from the point, so that a file's float
+//   rounding keeps the two new corners apart; less where edges are short
+//   or another edge is near, never under 1/8 of a grid unit (2^-23). The
+//   area cut is below d²/2. A hole touching its outer ring thus opens into
+//   a bay.
 // - Where Clipper's rounding leaves edges crossing next to a vertex
 //   (degenerate input: many collinear or nearly touching edges), the edges
 //   near the vertex are snapped through it, moving them by a few grid units
@@ -63,5 +66,9 @@ struct Offset {
 // Throws Error(InvalidArgument) for a non-finite delta, bad segments or
 // miter_limit, or a result that would leave the coordinate range.
 Polygon2 offset2d(const Polygon2& p, const Offset& o);
+
+// The Minkowski sum of two regions (either may be non-convex or have
+// holes), on the same grid and with the same clean-up as boolean2d.
+Polygon2 minkowski2d(const Polygon2& a, const Polygon2& b);
 
 }  // namespace versor
