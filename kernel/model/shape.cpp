@@ -345,15 +345,16 @@ std::vector<Vec3> corners_of(const Mesh& m, const Triangle& t) {
 constexpr std::size_t kMaxMinkowskiPairs = 100000;
 
 // A ⊕ B for closed A and B, neither convex. With a corner a_j of each part
-// of A's surface and b_k of each part of B's,
-//   A ⊕ B = ⋃ (a_j + B) ∪ ⋃ (A + b_k) ∪ ⋃ hull(f ⊕ g) over triangles f of A, g of B.
-// Every piece lies in A ⊕ B. Conversely, for x = a + b with a in the part
-// A_j of A: along a path in A_j from a_j to a, x minus the path runs from
-// x − a_j to b ∈ B, so x is in a_j + B or x ∈ A ⊕ g for a face g of B.
-// A ⊕ g = (A + c) ∪ ⋃_f hull(f ⊕ g) for a corner c of g (the one-convex
-// case below), and A + w ⊆ (A + v) ∪ ⋃_f hull(f ⊕ e) along each edge e = vw
-// of g, so walking B's surface from b_k, every A + c lies in (A + b_k) and
-// the hulls.
+// of A's surface,
+//   A ⊕ B = ⋃ (a_j + B) ∪ ⋃ (A ⊕ g) over the triangles g of B,
+// and each A ⊕ g (g is convex) is the one-convex sum below. Every piece lies
+// in A ⊕ B. Conversely, for x = a + b with a in the part A_j of A: along a
+// path in A_j from a_j to a, x minus the path runs from x − a_j to b ∈ B,
+// so x is in a_j + B or, where it crosses B's surface, in A ⊕ g for a face
+// g of B. Each A ⊕ g is united on its own first: its pieces overlap (A + c
+// contains every hull's corner on A, and neighbouring hulls share the prism
+// of their edge), whereas hulls of different g often touch only along edges
+// or at points, which corefinement handles badly.
 Mesh sum_of_nonconvex(const Mesh& a, const Mesh& b, const std::string& what) {
   const std::size_t pairs = a.triangles.size() * b.triangles.size();
   if (pairs > kMaxMinkowskiPairs) {
@@ -367,13 +368,14 @@ Mesh sum_of_nonconvex(const Mesh& a, const Mesh& b, const std::string& what) {
   std::vector<Solid> pieces;
   for (const Vec3& c : part_corners(a))
     pieces.push_back(Solid::from_mesh(transformed(b, Mat4::translation(c))));
-  for (const Vec3& c : part_corners(b))
-    pieces.push_back(Solid::from_mesh(transformed(a, Mat4::translation(c))));
-  for (const Triangle& f : a.triangles) {
-    poll();
-    const std::vector<Vec3> fc = corners_of(a, f);
-    for (const Triangle& g : b.triangles)
-      if (auto piece = hull_of_sum(fc, corners_of(b, g))) pieces.push_back(std::move(*piece));
+  for (const Triangle& g : b.triangles) {
+    const std::vector<Vec3> gc = corners_of(b, g);
+    std::vector<Solid> group{Solid::from_mesh(transformed(a, Mat4::translation(gc[0])))};
+    for (const Triangle& f : a.triangles) {
+      poll();
+      if (auto piece = hull_of_sum(corners_of(a, f), gc)) group.push_back(std::move(*piece));
+    }
+    pieces.push_back(unite_all(std::move(group)));
   }
   return unite_all(std::move(pieces)).to_mesh();
 }
