@@ -99,6 +99,25 @@ Vec3 rounded(const EK::Point_3& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
+// Whether the halfedge structure is consistent and every face a triangle,
+// by bounded steps (a corrupt `next` cycle would make a face circulator run
+// forever). CGAL's corefinement can leave a corrupt one where its result
+// would be pinched at a vertex.
+bool well_formed(const ExactMesh& m) {
+  for (const auto h : m.halfedges()) {
+    if (m.opposite(m.opposite(h)) != h || m.prev(m.next(h)) != h || m.next(m.prev(h)) != h ||
+        m.target(h) != m.source(m.next(h))) {
+      return false;
+    }
+  }
+  for (const auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    if (m.next(m.next(m.next(h))) != h || m.face(m.next(h)) != f || m.face(m.prev(h)) != f)
+      return false;
+  }
+  return true;
+}
+
 // A point where parts of the mesh meet at a point only: a vertex whose
 // faces form more than one fan (corefinement leaves such a corner as one
 // vertex that the halfedge structure cannot circle, and a later
@@ -287,7 +306,7 @@ std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pi
       ok = PMP::corefine_and_compute_intersection(x, y, out, np);
       break;
   }
-  if (!ok) return std::nullopt;
+  if (!ok || !well_formed(out)) return std::nullopt;
   if (!pinched_ok && cgal_pinch(out)) return std::nullopt;
   make_exact(out);
   cgal::Planes planes = cgal::merge_coplanar_patches(out, origins.out);
