@@ -451,41 +451,16 @@ TEST(Minkowski, OneNonConvexOperandIsSummedFaceByFace) {
   EXPECT_NEAR(bounds(r).max.z - bounds(r).min.z, 3, 1e-12);
 }
 
-// Two non-convex operands: ⋃ (a_j + B) ∪ ⋃ (A + b_k) ∪ ⋃ hull(f ⊕ g). Against
-// closed forms from box decompositions, where the sum is a union of box
-// sums: an L prism with itself is the staircase of 13 × 2; a square frame
-// (genus 1) with that L keeps a 2×2 hole, 59 unit cells of 8×8, height 2.
-TEST(Minkowski, TwoNonConvexOperandsAreSummedPairByPair) {
+// Two non-convex operands are refused, naming them (their sum would unite
+// pieces that touch along edges and at points, where CGAL's corefinement
+// can loop forever).
+TEST(Minkowski, TwoNonConvexOperandsAreRefused) {
   const Shape l = Shape::boolean(BoolOp::Union, {Shape::cube({2, 1, 1}), Shape::cube({1, 2, 1})});
-  const Mesh ll = to_mesh(Shape::minkowski({l, l}));
-  EXPECT_NEAR(volume(ll), 26, 1e-9);
-  EXPECT_TRUE(test::near(bounds(ll).min, {0, 0, 0}, 1e-12));
-  EXPECT_TRUE(test::near(bounds(ll).max, {4, 4, 2}, 1e-12));
-  EXPECT_TRUE(check_manifold(ll).ok());
-  EXPECT_EQ(genus(ll), 0);
-
-  const Shape frame = Shape::boolean(
-      BoolOp::Difference, {Shape::cube({6, 6, 1}), Shape::cube({4, 4, 3}).translated({1, 1, -1})});
-  const Shape sum = Shape::minkowski({frame, l});
-  const Mesh m = to_mesh(sum);
-  EXPECT_NEAR(volume(m), 59 * 2, 1e-9);
-  EXPECT_EQ(genus(m), 1);
-  EXPECT_TRUE(test::near(bounds(m).max, {8, 8, 2}, 1e-12));
-  expect_exportable(sum);
-  // Three operands, two of them non-convex: the staircase grown by the unit
-  // cube, 22 cells of 6×6, height 3.
-  const Mesh three = to_mesh(Shape::minkowski({l, Shape::cube({1, 1, 1}), l}));
-  EXPECT_NEAR(volume(three), 22 * 3, 1e-9);
-
-  // Beyond 100,000 triangle pairs the sum is refused, naming the operand.
-  const Shape bored = Shape::boolean(BoolOp::Difference,
-                                     {Shape::sphere(5, {.fn = 96}), Shape::cube({1, 1, 20}, true)});
   try {
-    Shape::minkowski({l, bored});
+    Shape::minkowski({l, Shape::cube({1, 1, 1}), l});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("(operand 2): two non-convex operands are summed"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("(operand 3) are both non-convex"), std::string::npos)
         << e.what();
   }
 }

@@ -300,84 +300,8 @@ bool is_convex(const Mesh& m, const Mesh& hull) {
   return std::fabs(hv - v) <= 1e-9 * std::max(1.0, std::fabs(hv));
 }
 
-// One corner of each connected part of the surface (joined by shared vertices).
-std::vector<Vec3> part_corners(const Mesh& m) {
-  std::vector<std::uint32_t> parent(m.vertices.size());
-  for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (const Triangle& t : m.triangles) {
-    parent[find(t[1])] = find(t[0]);
-    parent[find(t[2])] = find(t[0]);
-  }
-  std::vector<char> seen(m.vertices.size(), 0);
-  std::vector<Vec3> corners;
-  for (const Triangle& t : m.triangles) {
-    const std::uint32_t r = find(t[0]);
-    if (!seen[r]) {
-      seen[r] = 1;
-      corners.push_back(m.vertices[t[0]]);
-    }
-  }
-  return corners;
-}
-
-// The solid hull of two triangles' sums; none when they are parallel (the
-// sum is flat, and a union of solids does not see it).
-std::optional<Solid> hull_of_sum(const std::vector<Vec3>& f, const std::vector<Vec3>& g) {
-  const Vec3 nf = cross(f[1] - f[0], f[2] - f[0]), ng = cross(g[1] - g[0], g[2] - g[0]);
-  if (cross(nf, ng) == Vec3{}) return std::nullopt;
-  try {
-    return Solid::from_mesh(convex_hull(pairwise_sums(f, g)));
-  } catch (const Error& e) {
-    if (e.code() != ErrorCode::Geometry) throw;
-    return std::nullopt;  // all nine sums in one plane after all
-  }
-}
-
 std::vector<Vec3> corners_of(const Mesh& m, const Triangle& t) {
   return {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
-}
-
-// More triangle pairs than this take minutes and gigabytes.
-constexpr std::size_t kMaxMinkowskiPairs = 100000;
-
-// A ⊕ B for closed A and B, neither convex. With a corner a_j of each part
-// of A's surface,
-//   A ⊕ B = ⋃ (a_j + B) ∪ ⋃ (A ⊕ g) over the triangles g of B,
-// and each A ⊕ g (g is convex) is the one-convex sum below. Every piece lies
-// in A ⊕ B. Conversely, for x = a + b with a in the part A_j of A: along a
-// path in A_j from a_j to a, x minus the path runs from x − a_j to b ∈ B,
-// so x is in a_j + B or, where it crosses B's surface, in A ⊕ g for a face
-// g of B. Each A ⊕ g is united on its own first: its pieces overlap (A + c
-// contains every hull's corner on A, and neighbouring hulls share the prism
-// of their edge), whereas hulls of different g often touch only along edges
-// or at points, which corefinement handles badly.
-Mesh sum_of_nonconvex(const Mesh& a, const Mesh& b, const std::string& what) {
-  const std::size_t pairs = a.triangles.size() * b.triangles.size();
-  if (pairs > kMaxMinkowskiPairs) {
-    fail(ErrorCode::Geometry,
-         what + ": two non-convex operands are summed triangle by triangle, and " +
-             std::to_string(a.triangles.size()) + " × " + std::to_string(b.triangles.size()) +
-             " = " + std::to_string(pairs) + " pairs is more than " +
-             std::to_string(kMaxMinkowskiPairs) +
-             "; make one operand convex (hull) or coarser (fn)");
-  }
-  std::vector<Solid> pieces;
-  for (const Vec3& c : part_corners(a))
-    pieces.push_back(Solid::from_mesh(transformed(b, Mat4::translation(c))));
-  for (const Triangle& g : b.triangles) {
-    const std::vector<Vec3> gc = corners_of(b, g);
-    std::vector<Solid> group{Solid::from_mesh(transformed(a, Mat4::translation(gc[0])))};
-    for (const Triangle& f : a.triangles) {
-      poll();
-      if (auto piece = hull_of_sum(corners_of(a, f), gc)) group.push_back(std::move(*piece));
-    }
-    pieces.push_back(unite_all(std::move(group)));
-  }
-  return unite_all(std::move(pieces)).to_mesh();
 }
 
 // A ⊕ C for a closed A and a convex C is (A + c) ∪ ⋃ hull(f ⊕ C) over the
@@ -414,10 +338,11 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes) {
                 "minkowski of " + std::to_string(shapes.size()) + " shapes (2D)", std::move(sum)),
             {}};
   }
-  // Convex operands sum to one convex set (the hull of the vertex sums);
-  // the non-convex ones are summed pairwise, then with that set.
+  // Convex operands sum to one convex set (the hull of the vertex sums); at
+  // most one operand may be non-convex.
   std::vector<Vec3> convex{{0, 0, 0}};
   std::optional<Mesh> other;
+  std::string other_kind;
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     const Shape& s = shapes[k];
     if (s.dim() != Dim::Three) {
@@ -430,9 +355,15 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes) {
       convex = convex_hull(pairwise_sums(convex, h.vertices)).vertices;
     } else if (!other) {
       other = std::move(m);
+      other_kind = s.kind();
     } else {
-      other = sum_of_nonconvex(
-          *other, m, "minkowski with " + s.kind() + " (operand " + std::to_string(k + 1) + ")");
+      // Summing two non-convex solids means uniting thousands of pieces that
+      // touch each other along edges and at points, where CGAL's
+      // corefinement can loop forever (seen in append_patches_to_triangle_
+      // mesh): refused until the sum avoids such contacts.
+      fail(ErrorCode::Geometry, "minkowski: operands " + other_kind + " and " + s.kind() +
+                                    " (operand " + std::to_string(k + 1) +
+                                    ") are both non-convex; at most one operand may be");
     }
   }
   const std::string kind = "minkowski of " + std::to_string(shapes.size()) + " shapes";
