@@ -24,12 +24,13 @@ using cgal::EK;
 using cgal::ExactMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
+Vec3 rounded(const EK::Point_3& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
 Box box_of(const ExactMesh& m) {
   Box b;
-  for (const auto v : m.vertices()) {
-    const EK::Point_3& p = m.point(v);
-    b.add(Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-  }
+  for (const auto v : m.vertices()) b.add(rounded(m.point(v)));
   return b;
 }
 
@@ -93,10 +94,6 @@ void append(ExactMesh& dst, const ExactMesh& src) {
     for (const auto v : CGAL::vertices_around_face(src.halfedge(f), src)) t[i++] = map[v];
     dst.add_face(t[0], t[1], t[2]);
   }
-}
-
-Vec3 rounded(const EK::Point_3& p) {
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
 // Whether the halfedge structure is consistent and every face a triangle,
@@ -245,30 +242,6 @@ Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
 
 namespace {
 
-const char* name_of(BoolOp op) {
-  return op == BoolOp::Union ? "union" : op == BoolOp::Difference ? "difference" : "intersection";
-}
-
-// One corefinement; none when the result is not a 2-manifold, or (unless
-// `pinched_ok`) has parts that meet at a point only.
-std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok);
-
-}  // namespace
-
-Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
-  if (std::optional<Solid> r = corefine(a, b, op, true)) return *std::move(r);
-  fail(ErrorCode::Geometry, std::string("the ") + name_of(op) +
-                                " has no valid result: it would not be a closed 2-manifold "
-                                "(operands that touch only along an edge or at a point, or "
-                                "an operand that intersects itself)");
-}
-
-std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op) {
-  return corefine(a, b, op, false);
-}
-
-namespace {
-
 std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok) {
   if (a.empty() || b.empty()) {
     switch (op) {
@@ -314,5 +287,17 @@ std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pi
 }
 
 }  // namespace
+
+Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
+  if (std::optional<Solid> r = corefine(a, b, op, true)) return *std::move(r);
+  fail(ErrorCode::Geometry, std::string("the ") + name_of(op) +
+                                " has no valid result: it would not be a closed 2-manifold "
+                                "(operands that touch only along an edge or at a point, or "
+                                "an operand that intersects itself)");
+}
+
+std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op) {
+  return corefine(a, b, op, false);
+}
 
 }  // namespace versor

@@ -69,10 +69,7 @@ BooleanNode::BooleanNode(BoolOp op, std::vector<Shape> operands)
 }
 
 std::string BooleanNode::kind() const {
-  const char* name = op_ == BoolOp::Union        ? "union"
-                     : op_ == BoolOp::Difference ? "difference"
-                                                 : "intersection";
-  return std::string(name) + " of " + std::to_string(operands_.size());
+  return std::string(name_of(op_)) + " of " + std::to_string(operands_.size());
 }
 
 // A script's `a + b + c + d` is ((a + b) + c) + d: evaluated as written it
@@ -274,11 +271,8 @@ Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
     }
     regions.push_back(to_polygon(s));
   }
-  const char* name = op == BoolOp::Union        ? "union"
-                     : op == BoolOp::Difference ? "difference"
-                                                : "intersection";
   return {std::make_shared<PolygonNode>(
-              std::string(name) + " of " + std::to_string(operands.size()) + " (2D)",
+              std::string(name_of(op)) + " of " + std::to_string(operands.size()) + " (2D)",
               boolean2d(regions, op)),
           {}};
 }

@@ -19,6 +19,10 @@
 namespace versor {
 
 enum class BoolOp { Union, Difference, Intersection };
+// "union", "difference", "intersection" (for messages and descriptions).
+constexpr const char* name_of(BoolOp op) {
+  return op == BoolOp::Union ? "union" : op == BoolOp::Difference ? "difference" : "intersection";
+}
 
 class Solid {
  public:
