@@ -17,6 +17,8 @@ add_library(versor_kernel
   model/context.cpp
   model/color.cpp
   csg/plan.cpp
+  csg/plane_geom.cpp
+  csg/plane_boolean.cpp
   csg/clip_clipper.cpp
   model/export.cpp
   io/atomic_file.cpp

@@ -19,8 +19,13 @@ add_executable(versor_tests
   lua_test.cpp
   api_test.cpp
   test_command_test.cpp
+  plane_test.cpp
+  engine_diff_test.cpp
 )
-target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
+target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
+                                           CGAL::CGAL gmpxx gmp)
+# The engine's unit tests reach its private headers (kernel/csg/plane_*.h).
+target_include_directories(versor_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel)
 target_compile_definitions(versor_tests PRIVATE
   VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,0 +1,1302 @@
+// The plane-based boolean engine (docs/engine.md): snap the operands to one
+// grid, find the faces that meet, split each such face by the planes of the
+// faces that meet it (a conforming convex subdivision per face), give every
+// cell the winding numbers of all operands just in front of it (one exact
+// ray cast per face, then across the cells' edges), keep the cells where the
+// expression changes, and join what is kept into one closed surface.
+#include <versor/context.h>
+#include <versor/error.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+
+#include "csg/parallel.h"
+#include "csg/plane_bvh.h"
+#include "csg/plane_mesh.h"
+
+namespace versor::plane {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+thread_local Stats stats;
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// ---- the grid ---------------------------------------------------------------
+
+// The largest power of two dividing x (x finite, nonzero).
+double pow2_dividing(double x) {
+  int e = 0;
+  const double m = std::frexp(std::fabs(x), &e);  // |x| = m 2^e, 0.5 <= m < 1
+  const auto mantissa = static_cast<std::uint64_t>(std::ldexp(m, 53));
+  return std::ldexp(1.0, e - 53 + std::countr_zero(mantissa));
+}
+
+// The grid of one evaluation: fine enough that snapping moves a point by
+// less than 2^-25 of the model's largest extent, as coarse as the inputs
+// allow exactly (a model in whole millimetres snaps to itself), and never
+// coarser than an earlier result's grid, so that result is used exactly.
+Grid choose_grid(const std::vector<Operand>& ops) {
+  Box world;
+  double h_exact = std::numeric_limits<double>::infinity();
+  for (const Operand& op : ops) {
+    if (op.mesh) {
+      for (const Vec3& v : op.mesh->vertices) {
+        world.add(v);
+        for (int k = 0; k < 3; ++k)
+          if (v[k] != 0) h_exact = std::min(h_exact, pow2_dividing(v[k]));
+      }
+    } else if (op.solid && !op.solid->empty()) {
+      world.add(op.solid->box);
+      h_exact = std::min(h_exact, op.solid->grid.h);
+    }
+  }
+  Grid g;
+  if (world.empty) return g;
+  Vec3 c;
+  double e = 0;
+  for (int k = 0; k < 3; ++k) {
+    c[k] = world.min[k] / 2 + world.max[k] / 2;
+    e = std::max({e, world.max[k] - c[k], c[k] - world.min[k]});
+  }
+  e = e * (1 + 1e-9) + std::numeric_limits<double>::denorm_min();
+  // |x - origin| <= e + 2^22 h must stay below 2^25 - 2 grid units.
+  const double room = static_cast<double>((1 << kBits) - (1 << 22) - 8);
+  double h = std::exp2(std::ceil(std::log2(e / room)));
+  while (e > room * h) h *= 2;
+  if (h_exact >= h && std::isfinite(h_exact)) h = h_exact;
+  g.h = h;
+  const double unit = h * (1 << 23);
+  for (int k = 0; k < 3; ++k) g.origin[k] = std::nearbyint(c[k] / unit) * unit;
+  return g;
+}
+
+// ---- the scene: every operand's faces on the grid ---------------------------
+
+struct GridHash {
+  std::size_t operator()(const Grid3& g) const {
+    std::uint64_t h = static_cast<std::uint64_t>(g[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(g[1]) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= (static_cast<std::uint64_t>(g[2]) + 0x85EBCA6Bu) ^ (h << 7);
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+// A conservative box (grid units) of points.
+double margin_for(const Box3& b) {
+  double m = 0;
+  for (int k = 0; k < 3; ++k) m = std::max({m, std::fabs(b.lo[k]), std::fabs(b.hi[k])});
+  return 1e-6 + 1e-12 * m;
+}
+
+struct Scene {
+  Grid grid;
+  std::vector<Point> points;
+  std::vector<Plane> planes;
+  // Faces (CSR): operand, supporting plane, corners [begin, begin + count).
+  std::vector<std::uint32_t> op, support, begin{0};
+  std::vector<std::uint32_t> corner;  // point per slot
+  std::vector<std::uint32_t> edge;    // plane per slot: the edge from this corner to the next
+  std::vector<std::uint32_t> across;  // per slot: the slot running the same edge back, or kNone
+  std::vector<Box3> box;
+  std::vector<std::uint32_t> op_begin{0};  // faces of operand k: [op_begin[k], op_begin[k + 1])
+  std::vector<Box3> op_box;
+
+  std::uint32_t faces() const { return static_cast<std::uint32_t>(op.size()); }
+  std::uint32_t count(std::uint32_t f) const { return begin[f + 1] - begin[f]; }
+  const Point& at(std::uint32_t f, std::uint32_t k) const { return points[corner[begin[f] + k]]; }
+  const Plane& plane_of(std::uint32_t f, std::uint32_t k) const {
+    return planes[edge[begin[f] + k]];
+  }
+
+  std::uint32_t add_plane(const Plane& p) {
+    planes.push_back(p);
+    return static_cast<std::uint32_t>(planes.size() - 1);
+  }
+  void end_face() {
+    begin.push_back(static_cast<std::uint32_t>(corner.size()));
+    const std::uint32_t f = faces() - 1;
+    Box3 b = Box3::around(&points[corner[begin[f]]].ax);
+    for (std::uint32_t s = begin[f] + 1; s < begin[f + 1]; ++s) b.add(&points[corner[s]].ax);
+    box.push_back(b.grown(margin_for(b)));
+  }
+  // Links each slot to the one running its edge the other way, when the
+  // edge has exactly those two (a non-manifold or open edge links nothing).
+  void link(std::uint32_t first_face) {
+    struct E {
+      std::uint32_t lo, hi, slot;
+      bool forward;
+    };
+    std::vector<E> edges;
+    for (std::uint32_t f = first_face; f < faces(); ++f) {
+      for (std::uint32_t k = 0; k < count(f); ++k) {
+        const std::uint32_t s = begin[f] + k, u = corner[s],
+                            v = corner[begin[f] + (k + 1) % count(f)];
+        edges.push_back({std::min(u, v), std::max(u, v), s, u < v});
+      }
+    }
+    std::sort(edges.begin(), edges.end(), [](const E& a, const E& b) {
+      return std::tie(a.lo, a.hi, a.slot) < std::tie(b.lo, b.hi, b.slot);
+    });
+    across.resize(corner.size(), kNone);
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i;
+      while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+      if (j - i == 2 && edges[i].forward != edges[i + 1].forward) {
+        across[edges[i].slot] = edges[i + 1].slot;
+        across[edges[i + 1].slot] = edges[i].slot;
+      }
+      i = j;
+    }
+  }
+};
+
+void add_mesh(Scene& sc, const Mesh& m) {
+  const Grid& g = sc.grid;
+  std::unordered_map<Grid3, std::uint32_t, GridHash> index;
+  std::vector<std::uint32_t> vmap(m.vertices.size());
+  std::vector<Grid3> coords(m.vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    Grid3 c;
+    for (int k = 0; k < 3; ++k) {
+      const double t = (m.vertices[i][k] - g.origin[k]) / g.h;
+      if (!(std::fabs(t) <= static_cast<double>(kLimit)))
+        throw Unsupported("a vertex lies outside the grid");
+      c[k] = std::llround(t);
+    }
+    coords[i] = c;
+    const auto [it, fresh] = index.try_emplace(c, static_cast<std::uint32_t>(sc.points.size()));
+    if (fresh) sc.points.push_back(Point::on_grid(c));
+    vmap[i] = it->second;
+  }
+  const std::uint32_t first = sc.faces();
+  for (const Triangle& t : m.triangles) {
+    const std::uint32_t a = vmap[t[0]], b = vmap[t[1]], c = vmap[t[2]];
+    if (a == b || b == c || a == c) continue;
+    const Grid3 &ga = coords[t[0]], &gb = coords[t[1]], &gc = coords[t[2]];
+    const Plane s = plane_through(ga, gb, gc);
+    if (s.degenerate()) continue;  // three points on a line: no area, no face
+    const int axis = s.dominant_axis();
+    sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
+    sc.support.push_back(sc.add_plane(s));
+    sc.corner.insert(sc.corner.end(), {a, b, c});
+    sc.edge.push_back(sc.add_plane(edge_plane(ga, gb, axis, gc)));
+    sc.edge.push_back(sc.add_plane(edge_plane(gb, gc, axis, ga)));
+    sc.edge.push_back(sc.add_plane(edge_plane(gc, ga, axis, gb)));
+    sc.end_face();
+  }
+  sc.link(first);
+}
+
+// x · 2^k + s, wrapping (the true result fits; the intermediate may not).
+i128 rescaled(i128 x, int k, i128 s) {
+  const auto u = (static_cast<exact::u128>(x) << k) + static_cast<exact::u128>(s);
+  return static_cast<i128>(u);
+}
+
+// An earlier result on this grid: the same points and planes, with
+// coordinates multiplied by 2^k and shifted (exact; the bounds of
+// plane_geom.h still hold, since every plane passes through the box).
+void add_solid(Scene& sc, const PlaneMesh& pm) {
+  const int k = static_cast<int>(std::lround(std::log2(pm.grid.h / sc.grid.h)));
+  std::int64_t shift[3];
+  for (int i = 0; i < 3; ++i)
+    shift[i] = std::llround((pm.grid.origin[i] - sc.grid.origin[i]) / sc.grid.h);
+  const auto point_base = static_cast<std::uint32_t>(sc.points.size());
+  for (const Point& p : pm.points) {
+    if (p.grid) {
+      Grid3 c;
+      for (int i = 0; i < 3; ++i) c[i] = static_cast<std::int64_t>(rescaled(p.g[i], k, shift[i]));
+      sc.points.push_back(Point::on_grid(c));
+    } else {
+      Int<3> x[3] = {p.x, p.y, p.z};
+      for (int i = 0; i < 3; ++i)
+        x[i] = exact::shifted_left(x[i], k) + exact::mul<3>(Int<1>(shift[i]), p.w);
+      sc.points.push_back(Point::homogeneous(x[0], x[1], x[2], p.w));
+    }
+  }
+  const auto plane_base = static_cast<std::uint32_t>(sc.planes.size());
+  for (const Plane& q : pm.planes) {
+    const i128 ns = static_cast<i128>(q.n[0]) * shift[0] + static_cast<i128>(q.n[1]) * shift[1] +
+                    static_cast<i128>(q.n[2]) * shift[2];
+    sc.planes.emplace_back(q.n[0], q.n[1], q.n[2], rescaled(q.d, k, -ns));
+  }
+  const std::uint32_t first = sc.faces();
+  for (std::size_t f = 0; f < pm.faces(); ++f) {
+    sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
+    sc.support.push_back(plane_base + pm.support[f]);
+    for (std::uint32_t s = pm.begin[f]; s < pm.begin[f + 1]; ++s) {
+      sc.corner.push_back(point_base + pm.corner[s]);
+      sc.edge.push_back(plane_base + pm.edge[s]);
+    }
+    sc.end_face();
+  }
+  sc.link(first);
+}
+
+// ---- the expression -----------------------------------------------------------
+
+// Operands are numbered in the order their leaves are met depth first, so
+// that each node's operands are one range [lo, hi).
+struct Tree {
+  struct Node {
+    bool leaf;
+    BoolOp op;
+    std::uint32_t lo, hi;
+    std::vector<std::uint32_t> children;
+  };
+  std::vector<Node> nodes;
+  std::vector<std::uint32_t> order;  // operand given -> position
+
+  struct Entry {
+    std::uint32_t op;
+    std::int32_t w;
+  };
+  using Winding = std::vector<Entry>;  // sorted by op, no zero entries
+
+  bool inside(const Winding& w) const {
+    return w.empty() ? false : eval(0, w.data(), w.data() + w.size());
+  }
+
+ private:
+  // Whether points with windings [b, e) (all within node's range) are in
+  // the node's solid. Every node is empty where no operand is.
+  bool eval(std::uint32_t n, const Entry* b, const Entry* e) const {
+    const Node& node = nodes[n];
+    if (node.leaf) return b != e && b->w > 0;
+    const auto& ch = node.children;
+    std::size_t groups = 0;
+    bool first_in = false;
+    for (const Entry* p = b; p != e;) {
+      // The child holding operand p->op: the last whose lo <= op.
+      std::size_t lo = 0, hi = ch.size();
+      while (hi - lo > 1) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (nodes[ch[mid]].lo <= p->op)
+          lo = mid;
+        else
+          hi = mid;
+      }
+      const Entry* q = p;
+      while (q != e && q->op < nodes[ch[lo]].hi) ++q;
+      const bool in = eval(ch[lo], p, q);
+      ++groups;
+      switch (node.op) {
+        case BoolOp::Union:
+          if (in) return true;
+          break;
+        case BoolOp::Intersection:
+          if (!in) return false;
+          break;
+        case BoolOp::Difference:
+          if (lo == 0) {
+            if (!in) return false;
+            first_in = true;
+          } else if (in) {
+            return false;
+          }
+          break;
+      }
+      p = q;
+    }
+    switch (node.op) {
+      case BoolOp::Union:
+        return false;
+      case BoolOp::Intersection:
+        return groups == ch.size();
+      case BoolOp::Difference:
+        return first_in;
+    }
+    return false;
+  }
+};
+
+Tree make_tree(const Expression& ex, std::size_t operands) {
+  if (ex.nodes.empty()) fail(ErrorCode::InvalidArgument, "empty boolean expression");
+  Tree t;
+  t.nodes.resize(ex.nodes.size());
+  t.order.assign(operands, kNone);
+  std::uint32_t next = 0;
+  // Depth first, explicitly (expressions can be deep).
+  struct Todo {
+    std::uint32_t node;
+    bool done;
+  };
+  std::vector<Todo> todo{{0, false}};
+  while (!todo.empty()) {
+    const Todo d = todo.back();
+    todo.pop_back();
+    const Expression::Node& src = ex.nodes[d.node];
+    Tree::Node& dst = t.nodes[d.node];
+    if (src.leaf) {
+      if (src.operand >= operands || t.order[src.operand] != kNone)
+        fail(ErrorCode::InvalidArgument, "a boolean expression names an operand twice");
+      dst = {true, BoolOp::Union, next, next + 1, {}};
+      t.order[src.operand] = next++;
+      continue;
+    }
+    if (!d.done) {
+      dst = {false, src.op, next, next, src.children};
+      todo.push_back({d.node, true});
+      for (std::size_t i = src.children.size(); i-- > 0;) todo.push_back({src.children[i], false});
+    } else {
+      dst.lo = t.nodes[src.children.front()].lo;
+      dst.hi = next;
+    }
+  }
+  for (std::uint32_t o : t.order)
+    if (o == kNone) fail(ErrorCode::InvalidArgument, "an operand is not in the expression");
+  return t;
+}
+
+// ---- candidates ---------------------------------------------------------------
+
+struct Cand {
+  std::uint32_t g;
+  bool coplanar;
+  bool front;  // g has a corner strictly in front of the face's plane
+  bool same;   // coplanar and facing the same way
+};
+
+// How the corners of face f lie relative to a plane.
+struct Sides {
+  int pos = 0, neg = 0, zero = 0;
+  // On one side, touching the plane at one corner at most: cannot matter.
+  bool apart() const { return (pos == 0 || neg == 0) && zero <= 1 && (pos || neg); }
+};
+Sides sides_of(const Scene& sc, std::uint32_t f, const Plane& p) {
+  Sides r;
+  for (std::uint32_t k = 0; k < sc.count(f); ++k) {
+    const int s = side(sc.at(f, k), p);
+    r.pos += s > 0;
+    r.neg += s < 0;
+    r.zero += s == 0;
+  }
+  return r;
+}
+
+// How face g meets the plane of face f; false when it cannot matter (it
+// stays on one side, touching the plane at one point at most).
+bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
+  const Plane& sf = sc.planes[sc.support[f]];
+  const Plane& sg = sc.planes[sc.support[g]];
+  const Sides gs = sides_of(sc, g, sf);
+  c = {g, false, gs.pos > 0, false};
+  if (gs.pos == 0 && gs.neg == 0) {
+    c.coplanar = true;
+    c.front = false;
+    c.same = static_cast<i128>(sf.n[0]) * sg.n[0] + static_cast<i128>(sf.n[1]) * sg.n[1] +
+                 static_cast<i128>(sf.n[2]) * sg.n[2] >
+             0;
+    return true;
+  }
+  return !gs.apart() && !sides_of(sc, f, sg).apart();
+}
+
+// ---- one face's subdivision -------------------------------------------------------
+
+constexpr std::uint32_t kLocal = 0x80000000u;
+
+struct HalfEdge {
+  std::uint32_t v;     // start vertex (scene point, or kLocal | local point)
+  std::uint32_t next;  // in the cell's loop
+  std::uint32_t twin;  // the same edge in the neighbouring cell, or kNone on the face's boundary
+  std::uint32_t cell;
+  std::uint32_t plane;  // 2 · plane index + flip; the cell is on its positive side
+  std::uint32_t slot;   // the face's edge it lies on (boundary), or kNone
+  bool alive = true;
+};
+
+struct Cell {
+  std::uint32_t edge;
+  std::uint32_t leaf;  // its BSP node
+  Box3 box;
+  Tree::Winding front;             // windings just in front of it
+  std::vector<Tree::Entry> cover;  // coplanar operands covering it: +1 same way, -1 opposite
+  bool known = false;
+  std::int8_t keep = 0;  // +1 as the face, -1 flipped, 0 not kept
+};
+
+struct BspNode {
+  std::uint32_t plane;  // plane ref, inner nodes
+  std::uint32_t pos = kNone, neg = kNone;
+  std::uint32_t cell = kNone;  // leaves
+};
+
+struct Sub {
+  std::uint32_t face = kNone;
+  std::vector<Cand> cands;
+  std::vector<Point> local;
+  std::vector<HalfEdge> he;
+  std::vector<Cell> cells;
+  std::vector<BspNode> bsp;
+};
+
+const Plane& plane_at(const Scene& sc, std::uint32_t ref) {
+  return sc.planes[ref >> 1];
+}
+int side_ref(const Point& p, const Scene& sc, std::uint32_t ref) {
+  const int s = side(p, plane_at(sc, ref));
+  return ref & 1 ? -s : s;
+}
+int side_ref(const Perturbed& p, const Scene& sc, std::uint32_t ref) {
+  const int s = side(p, plane_at(sc, ref));
+  return ref & 1 ? -s : s;
+}
+
+const Point& point_of(const Scene& sc, const Sub& sub, std::uint32_t v) {
+  return v & kLocal ? sub.local[v & ~kLocal] : sc.points[v];
+}
+
+void cell_box(const Scene& sc, Sub& sub, std::uint32_t c) {
+  std::uint32_t h = sub.cells[c].edge;
+  Box3 b = Box3::around(&point_of(sc, sub, sub.he[h].v).ax);
+  for (h = sub.he[h].next; h != sub.cells[c].edge; h = sub.he[h].next)
+    b.add(&point_of(sc, sub, sub.he[h].v).ax);
+  sub.cells[c].box = b.grown(margin_for(b));
+}
+
+void start_sub(const Scene& sc, Sub& sub) {
+  const std::uint32_t f = sub.face, n = sc.count(f);
+  sub.he.resize(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    sub.he[k] = {
+        sc.corner[sc.begin[f] + k], (k + 1) % n, kNone, 0, 2 * sc.edge[sc.begin[f] + k], k};
+  }
+  sub.cells.push_back({0, 0, {}, {}, {}});
+  sub.bsp.push_back({});
+  sub.bsp[0].cell = 0;
+  cell_box(sc, sub, 0);
+}
+
+// Puts vertex w inside half-edge h (and inside its twin).
+void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
+  const auto h2 = static_cast<std::uint32_t>(sub.he.size());
+  HalfEdge e = sub.he[h];
+  sub.he.push_back({w, e.next, kNone, e.cell, e.plane, e.slot});
+  sub.he[h].next = h2;
+  if (e.twin != kNone) {
+    const std::uint32_t t = e.twin;
+    const auto t2 = static_cast<std::uint32_t>(sub.he.size());
+    const HalfEdge te = sub.he[t];
+    sub.he.push_back({w, te.next, kNone, te.cell, te.plane, te.slot});
+    sub.he[t].next = t2;
+    sub.he[h].twin = t2;
+    sub.he[t2].twin = h;
+    sub.he[h2].twin = t;
+    sub.he[t].twin = h2;
+  }
+}
+
+// Splits cell c by plane ref x when x crosses its inside; false when not.
+bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
+  const Plane& sf = sc.planes[sc.support[sub.face]];
+  std::vector<std::uint32_t> loop;
+  std::vector<int> sign;
+  for (std::uint32_t h = sub.cells[c].edge;;) {
+    loop.push_back(h);
+    sign.push_back(side_ref(point_of(sc, sub, sub.he[h].v), sc, x));
+    h = sub.he[h].next;
+    if (h == sub.cells[c].edge) break;
+  }
+  const bool has_pos = std::find(sign.begin(), sign.end(), 1) != sign.end();
+  const bool has_neg = std::find(sign.begin(), sign.end(), -1) != sign.end();
+  if (!has_pos || !has_neg) return false;
+  // New corners where x crosses an edge strictly.
+  const std::size_t m = loop.size();
+  std::vector<std::uint32_t> walk;  // half-edges in order, new ones included
+  std::vector<int> walk_sign;
+  for (std::size_t i = 0; i < m; ++i) {
+    walk.push_back(loop[i]);
+    walk_sign.push_back(sign[i]);
+    const std::size_t j = (i + 1) % m;
+    if (sign[i] * sign[j] >= 0) continue;
+    const std::optional<Point> w = meet(sf, plane_at(sc, sub.he[loop[i]].plane), plane_at(sc, x));
+    if (!w) throw Unsupported("a splitting plane meets an edge in no point");
+    sub.local.push_back(*w);
+    split_edge(sub, loop[i], kLocal | static_cast<std::uint32_t>(sub.local.size() - 1));
+    walk.push_back(sub.he[loop[i]].next);  // starts at the new corner, which lies on x
+    walk_sign.push_back(0);
+  }
+  // Exactly two corners lie on x now: a (before the positive run) and b
+  // (before the negative run).
+  loop = std::move(walk);
+  sign = std::move(walk_sign);
+  const std::size_t n = loop.size();
+  std::size_t ia = n, ib = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (sign[i] != 0) continue;
+    const int after = sign[(i + 1) % n];
+    if (after > 0) ia = i;
+    if (after < 0) ib = i;
+  }
+  if (ia == n || ib == n) throw Unsupported("a cell split found no crossing");
+  const std::uint32_t ha = loop[ia], hb = loop[ib];
+  const std::uint32_t into_a = loop[(ia + n - 1) % n], into_b = loop[(ib + n - 1) % n];
+  const std::uint32_t a = sub.he[ha].v, b = sub.he[hb].v;
+  const auto c2 = static_cast<std::uint32_t>(sub.cells.size());
+  const auto e1 = static_cast<std::uint32_t>(sub.he.size()), e2 = e1 + 1;
+  sub.he.push_back({b, ha, e2, c, x, kNone});
+  sub.he.push_back({a, hb, e1, c2, x ^ 1u, kNone});
+  sub.he[into_b].next = e1;
+  sub.he[into_a].next = e2;
+  sub.cells[c].edge = ha;
+  sub.cells.push_back({hb, kNone, {}, {}, {}});
+  for (std::uint32_t h = hb;;) {
+    sub.he[h].cell = c2;
+    h = sub.he[h].next;
+    if (h == hb) break;
+  }
+  // The cell's BSP leaf becomes a node over the two halves.
+  const std::uint32_t node = sub.cells[c].leaf;
+  const auto lp = static_cast<std::uint32_t>(sub.bsp.size()), ln = lp + 1;
+  sub.bsp.push_back({});
+  sub.bsp.push_back({});
+  sub.bsp[lp].cell = c;
+  sub.bsp[ln].cell = c2;
+  sub.bsp[node] = {x, lp, ln, kNone};
+  sub.cells[c].leaf = lp;
+  sub.cells[c2].leaf = ln;
+  cell_box(sc, sub, c);
+  cell_box(sc, sub, c2);
+  return true;
+}
+
+// Splits every cell that `box` overlaps by plane ref x; the points `pts`
+// (the splitting face's corners) prune the BSP: a subtree on the other side
+// of a node's plane from all of them cannot be touched.
+void insert(const Scene& sc, Sub& sub, std::uint32_t x, const Box3& box,
+            const std::vector<const Point*>& pts) {
+  std::vector<std::uint32_t> todo{0};
+  while (!todo.empty()) {
+    const std::uint32_t n = todo.back();
+    todo.pop_back();
+    if (sub.bsp[n].cell != kNone) {
+      const std::uint32_t c = sub.bsp[n].cell;
+      if (sub.cells[c].box.overlaps(box)) split_cell(sc, sub, c, x);
+      continue;
+    }
+    bool pos = false, neg = false;
+    for (const Point* p : pts) {
+      const int s = side_ref(*p, sc, sub.bsp[n].plane);
+      pos |= s >= 0;
+      neg |= s <= 0;
+    }
+    if (pos) todo.push_back(sub.bsp[n].pos);
+    if (neg) todo.push_back(sub.bsp[n].neg);
+  }
+}
+
+void subdivide(const Scene& sc, Sub& sub) {
+  start_sub(sc, sub);
+  std::vector<const Point*> pts;
+  for (const Cand& c : sub.cands) {
+    const std::uint32_t g = c.g;
+    if (!c.coplanar) {
+      pts.clear();
+      for (std::uint32_t k = 0; k < sc.count(g); ++k) pts.push_back(&sc.at(g, k));
+      insert(sc, sub, 2 * sc.support[g], sc.box[g], pts);
+    } else {
+      const std::uint32_t n = sc.count(g);
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const Point &p = sc.at(g, k), &q = sc.at(g, (k + 1) % n);
+        Box3 b = Box3::around(&p.ax);
+        b.add(&q.ax);
+        b = b.grown(margin_for(b));
+        pts.assign({&p, &q});
+        insert(sc, sub, 2 * sc.edge[sc.begin[g] + k], b, pts);
+      }
+    }
+  }
+}
+
+// ---- windings -------------------------------------------------------------------
+
+void add_to(Tree::Winding& w, std::uint32_t op, std::int32_t d) {
+  if (d == 0) return;
+  auto it = std::lower_bound(w.begin(), w.end(), op,
+                             [](const Tree::Entry& e, std::uint32_t o) { return e.op < o; });
+  if (it != w.end() && it->op == op) {
+    it->w += d;
+    if (it->w == 0) w.erase(it);
+  } else {
+    w.insert(it, {op, d});
+  }
+}
+
+struct Engine {
+  Scene sc;
+  Tree tree;
+  Bvh bvh;
+  mutable std::atomic<std::size_t> rays{0};
+
+  // The windings at a perturbed point, by a ray along +x.
+  Tree::Winding ray(const Perturbed& o) const {
+    Tree::Winding w;
+    const Point& v = *o.v;
+    const double margin = 1e-6 + 1e-12 * (std::fabs(v.ax) + std::fabs(v.ay) + std::fabs(v.az));
+    const Plane* edges[64];
+    std::vector<const Plane*> many;
+    bvh.ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t g) {
+      const std::uint32_t n = sc.count(g);
+      const Plane* const* list = edges;
+      if (n <= 64) {
+        for (std::uint32_t k = 0; k < n; ++k) edges[k] = &sc.plane_of(g, k);
+      } else {
+        many.resize(n);
+        for (std::uint32_t k = 0; k < n; ++k) many[k] = &sc.plane_of(g, k);
+        list = many.data();
+      }
+      const int c = ray_crossing(o, sc.planes[sc.support[g]], list, static_cast<int>(n));
+      if (c) add_to(w, sc.op[g], c);
+    });
+    ++rays;
+    return w;
+  }
+
+  // A corner of face f that is strictly convex, with its neighbours.
+  Perturbed corner_point(std::uint32_t f) const {
+    const std::uint32_t n = sc.count(f);
+    const Plane& s = sc.planes[sc.support[f]];
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t prev = (k + n - 1) % n, next = (k + 1) % n;
+      if (side(sc.at(f, next), sc.plane_of(f, prev)) > 0)
+        return {&sc.at(f, k), &sc.at(f, next), &sc.at(f, prev), {s.n[0], s.n[1], s.n[2]}};
+    }
+    throw Unsupported("a face has no convex corner");
+  }
+};
+
+// The BSP leaf holding a perturbed point.
+std::uint32_t locate(const Scene& sc, const Sub& sub, const Perturbed& p) {
+  std::uint32_t n = 0;
+  while (sub.bsp[n].cell == kNone) {
+    const int s = side_ref(p, sc, sub.bsp[n].plane);
+    if (s == 0) throw Unsupported("a perturbed point lies on a splitting plane");
+    n = s > 0 ? sub.bsp[n].pos : sub.bsp[n].neg;
+  }
+  return sub.bsp[n].cell;
+}
+
+// Winding change from cell P to the cell Q across half-edge h of P: a path
+// just in front of the face, crossing the edge at a generic point p (just
+// after its start), crosses every face of another operand that holds p and
+// reaches in front of this face, once. (Where an operand's flat side is cut
+// into several triangles the edge may run through two of them; p lies in
+// one.)
+void edge_delta(const Engine& en, const Sub& sub, std::uint32_t h, Tree::Winding& w) {
+  const Scene& sc = en.sc;
+  const HalfEdge& e = sub.he[h];
+  const Point& a = point_of(sc, sub, e.v);
+  const Point& b = point_of(sc, sub, sub.he[e.next].v);
+  Box3 eb = Box3::around(&a.ax);
+  eb.add(&b.ax);
+  const std::uint32_t q = e.twin;
+  for (const Cand& c : sub.cands) {
+    if (c.coplanar || !c.front) continue;
+    const std::uint32_t g = c.g;
+    if (!sc.box[g].overlaps(eb)) continue;
+    const Plane& sg = sc.planes[sc.support[g]];
+    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) continue;
+    bool inside = true;
+    for (std::uint32_t k = 0; k < sc.count(g) && inside; ++k) {
+      const Plane& l = sc.plane_of(g, k);
+      const int sa = side(a, l);
+      inside = sa > 0 || (sa == 0 && side(b, l) >= 0);
+    }
+    if (!inside) continue;
+    // Which side of g the cell across lies on.
+    int s = 0;
+    for (std::uint32_t t = sub.he[q].next; t != q && s == 0; t = sub.he[t].next)
+      s = side(point_of(sc, sub, sub.he[t].v), sg);
+    if (s == 0) throw Unsupported("a cell lies in a crossing plane");
+    add_to(w, sc.op[g], -s);
+  }
+}
+
+void classify(const Engine& en, Sub& sub) {
+  const Scene& sc = en.sc;
+  const std::uint32_t f = sub.face;
+  const Perturbed seed = en.corner_point(f);
+  const std::uint32_t c0 = locate(sc, sub, seed);
+  sub.cells[c0].front = en.ray(seed);
+  sub.cells[c0].known = true;
+  std::vector<std::uint32_t> todo{c0};
+  while (!todo.empty()) {
+    const std::uint32_t c = todo.back();
+    todo.pop_back();
+    for (std::uint32_t h = sub.cells[c].edge;;) {
+      const std::uint32_t t = sub.he[h].twin;
+      if (t != kNone) {
+        Cell& q = sub.cells[sub.he[t].cell];
+        if (!q.known) {
+          q.front = sub.cells[c].front;
+          edge_delta(en, sub, h, q.front);
+          q.known = true;
+          todo.push_back(sub.he[t].cell);
+        }
+      }
+      h = sub.he[h].next;
+      if (h == sub.cells[c].edge) break;
+    }
+  }
+  // Coplanar covers.
+  for (Cell& cell : sub.cells) {
+    for (const Cand& c : sub.cands) {
+      if (!c.coplanar || !sc.box[c.g].overlaps(cell.box)) continue;
+      bool inside = true;
+      for (std::uint32_t h = cell.edge; inside;) {
+        const Point& p = point_of(sc, sub, sub.he[h].v);
+        for (std::uint32_t k = 0; k < sc.count(c.g) && inside; ++k)
+          inside = side(p, sc.plane_of(c.g, k)) >= 0;
+        h = sub.he[h].next;
+        if (h == cell.edge) break;
+      }
+      if (inside) add_to(cell.cover, sc.op[c.g], c.same ? 1 : -1);
+    }
+  }
+}
+
+// Whether a piece of operand `op` with these windings in front (and these
+// coplanar covers) bounds the result, and which way: +1 as its face, -1
+// flipped, 0 not at all. Of coincident pieces only the first operand's is
+// kept.
+std::int8_t decide(const Tree& tree, std::uint32_t op, const Tree::Winding& front,
+                   const std::vector<Tree::Entry>& cover) {
+  for (const Tree::Entry& c : cover)
+    if (c.op < op) return 0;
+  Tree::Winding back = front;
+  add_to(back, op, 1);
+  for (const Tree::Entry& c : cover) add_to(back, c.op, c.w);
+  const bool in_front = tree.inside(front), in_back = tree.inside(back);
+  if (in_front == in_back) return 0;
+  return in_back ? 1 : -1;
+}
+
+// ---- output ----------------------------------------------------------------------------
+
+// A kept polygon: corners (global point refs) and the plane ref of each edge.
+struct Poly {
+  std::uint32_t support;  // plane ref
+  std::vector<std::uint32_t> v, plane;
+  bool split = false;  // cut from a face that meets other operands
+};
+
+// Joins the kept cells of one face into convex polygons (greedily, across
+// whole shared chains of edges), drops corners where the boundary runs
+// straight on, and appends them with point refs offset by `base` for the
+// face's own points.
+void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>& out) {
+  const std::uint32_t sup = sc.support[sub.face];
+  auto global = [&](std::uint32_t v) { return v & kLocal ? base + (v & ~kLocal) : v; };
+  const std::size_t cells = sub.cells.size();
+  std::vector<std::uint32_t> owner(cells);
+  std::iota(owner.begin(), owner.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (owner[x] != x) x = owner[x] = owner[owner[x]];
+    return x;
+  };
+  auto end_of = [&](std::uint32_t h) { return sub.he[sub.he[h].next].v; };
+  auto prev_of = [&](std::uint32_t h) {
+    std::uint32_t p = h;
+    while (sub.he[p].next != h) p = sub.he[p].next;
+    return p;
+  };
+  // The loop head of each merged polygon (by root cell).
+  std::vector<std::uint32_t> head(cells);
+  for (std::size_t c = 0; c < cells; ++c) head[c] = sub.cells[c].edge;
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (!sub.cells[c].keep) continue;
+    bool merged = true;
+    while (merged) {
+      merged = false;
+      const std::uint32_t root = find(static_cast<std::uint32_t>(c));
+      std::uint32_t h = head[root];
+      do {
+        const std::uint32_t t = sub.he[h].twin;
+        if (t != kNone && sub.he[t].alive) {
+          const std::uint32_t other = find(sub.he[t].cell);
+          if (other != root && sub.cells[other].keep == sub.cells[root].keep) {
+            // The whole chain shared with `other`, from h backwards and forwards.
+            std::uint32_t first = h, last = h;
+            for (std::uint32_t p = prev_of(first);
+                 sub.he[p].twin != kNone && find(sub.he[sub.he[p].twin].cell) == other && p != last;
+                 p = prev_of(first))
+              first = p;
+            for (std::uint32_t nx = sub.he[last].next;
+                 sub.he[nx].twin != kNone && find(sub.he[sub.he[nx].twin].cell) == other &&
+                 nx != first;
+                 nx = sub.he[last].next)
+              last = nx;
+            const std::uint32_t t_first = sub.he[first].twin, t_last = sub.he[last].twin;
+            const std::uint32_t pa = prev_of(first), na = sub.he[last].next;
+            const std::uint32_t pb = prev_of(t_last), nb = sub.he[t_first].next;
+            const bool convex_s =
+                side_ref(point_of(sc, sub, end_of(nb)), sc, sub.he[pa].plane) >= 0;
+            const bool convex_e =
+                side_ref(point_of(sc, sub, end_of(na)), sc, sub.he[pb].plane) >= 0;
+            if (convex_s && convex_e) {
+              for (std::uint32_t x = first;; x = sub.he[x].next) {
+                sub.he[x].alive = false;
+                sub.he[sub.he[x].twin].alive = false;
+                if (x == last) break;
+              }
+              sub.he[pa].next = nb;
+              sub.he[pb].next = na;
+              owner[other] = root;
+              head[root] = pa;
+              merged = true;
+              break;
+            }
+          }
+        }
+        h = sub.he[h].next;
+      } while (h != head[root]);
+    }
+  }
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (!sub.cells[c].keep || find(static_cast<std::uint32_t>(c)) != c) continue;
+    // Corners, without the ones where the boundary runs straight on.
+    std::vector<std::uint32_t> loop;
+    for (std::uint32_t h = head[c];;) {
+      loop.push_back(h);
+      h = sub.he[h].next;
+      if (h == head[c]) break;
+    }
+    Poly p;
+    p.support = 2 * sup;
+    p.split = true;
+    const std::size_t n = loop.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t into = loop[(i + n - 1) % n];
+      const Point& next = point_of(sc, sub, end_of(loop[i]));
+      if (side_ref(next, sc, sub.he[into].plane) == 0) continue;  // straight on
+      p.v.push_back(global(sub.he[loop[i]].v));
+      p.plane.push_back(sub.he[loop[i]].plane);
+    }
+    // Each kept corner's edge runs to the next kept corner on its plane.
+    if (sub.cells[c].keep < 0) {
+      std::reverse(p.v.begin(), p.v.end());
+      std::reverse(p.plane.begin(), p.plane.end());
+      // Edge i now runs v[i] -> v[i+1]: the plane of the old edge v[i+1] -> v[i].
+      std::rotate(p.plane.begin(), p.plane.begin() + 1, p.plane.end());
+      p.support ^= 1u;
+    }
+    out.push_back(std::move(p));
+  }
+}
+
+}  // namespace
+
+const Stats& last_stats() {
+  return stats;
+}
+
+Vec3 PlaneMesh::world(const Point& p) const {
+  return {grid.origin.x + grid.h * p.ax, grid.origin.y + grid.h * p.ay,
+          grid.origin.z + grid.h * p.az};
+}
+
+// Triangles of a convex polygon whose corners may include points where the
+// boundary runs straight on (corners of neighbouring polygons). Every
+// triangle has an edge on the boundary and its third corner strictly off
+// that edge's line, so none is flat: a fan from a strict corner c over the
+// edges not on c's two runs, and each of those runs fanned instead from the
+// corner just beyond its far end (which no line of the run passes through).
+void triangulate_convex(const PlaneMesh& m, const std::uint32_t* v, const std::uint32_t* e,
+                        std::size_t n, std::vector<Triangle>& out) {
+  // strict[i]: the boundary turns at corner i (the next corner is off the
+  // line of the edge coming in).
+  std::vector<char> strict(n);
+  std::size_t first = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    strict[i] = side(m.points[v[(i + 1) % n]], m.planes[e[(i + n - 1) % n]]) != 0;
+    if (strict[i] && first == n) first = i;
+  }
+  if (first == n) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
+  auto V = [&](std::size_t j) { return v[(first + j) % n]; };
+  auto turns = [&](std::size_t j) { return strict[(first + j) % n] != 0; };
+  std::size_t ia = 1;  // the next strict corner after V(0)
+  while (!turns(ia)) ++ia;
+  std::size_t ib = n - 1;  // the strict corner before V(0), going back
+  while (!turns(ib)) --ib;
+  if (ia >= ib) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
+  // The fan's triangles j = ia .. ib - 1; the first and the last may be
+  // replaced by the fans of V(0)'s runs.
+  const bool run_a = ia > 1, run_b = ib < n - 1;
+  const bool single = ia + 1 == ib;
+  for (std::size_t j = ia; j < ib; ++j) {
+    if ((j == ia && run_a) || (j == ib - 1 && run_b && !(single && run_a))) continue;
+    out.push_back({V(0), V(j), V(j + 1)});
+  }
+  if (run_a) {
+    // V(0) .. V(ia) lie on one line: fan them from V(ia + 1).
+    const std::uint32_t x = V(ia + 1);
+    // With a single fan triangle and a run at both ends, the first of these,
+    // V(0) V(1) x, has the other run as an edge: left to that run's fan.
+    for (std::size_t j = (single && run_b) ? 1 : 0; j < ia; ++j) out.push_back({V(j), V(j + 1), x});
+  }
+  if (run_b) {
+    // V(ib) .. V(n) = V(0) lie on one line: fan them from V(ib - 1), or
+    // from V(1) when that triangle went to the other run.
+    const std::uint32_t y = (single && run_a) ? V(1) : V(ib - 1);
+    for (std::size_t j = ib; j < n; ++j) out.push_back({V(j), V(j + 1), y});
+  }
+}
+
+Mesh to_mesh(const PlaneMesh& m) {
+  Mesh out;
+  out.vertices.reserve(m.points.size());
+  for (const Point& p : m.points) out.vertices.push_back(m.world(p));
+  for (std::size_t f = 0; f < m.faces(); ++f) {
+    const std::uint32_t b = m.begin[f];
+    triangulate_convex(m, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, out.triangles);
+  }
+  return out;
+}
+
+std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
+                                          const Expression& expression) {
+  stats = {};
+  auto t0 = Clock::now();
+  Engine en;
+  en.tree = make_tree(expression, operands.size());
+  Scene& sc = en.sc;
+  sc.grid = choose_grid(operands);
+  // Scene operands in expression order.
+  std::vector<std::uint32_t> by_position(operands.size());
+  for (std::uint32_t i = 0; i < operands.size(); ++i) by_position[en.tree.order[i]] = i;
+  std::vector<Mesh> resnapped(operands.size());
+  for (const std::uint32_t i : by_position) {
+    const Operand& op = operands[i];
+    if (op.mesh) {
+      add_mesh(sc, *op.mesh);
+    } else if (op.solid && op.solid->grid.h < sc.grid.h) {
+      // A result on a finer grid than this model allows: rounded to it.
+      resnapped[i] = to_mesh(*op.solid);
+      add_mesh(sc, resnapped[i]);
+    } else if (op.solid) {
+      add_solid(sc, *op.solid);
+    }
+    sc.op_begin.push_back(sc.faces());  // scene operand k is expression position k
+  }
+  const std::uint32_t faces = sc.faces();
+  stats.faces = faces;
+  stats.snap_ms = ms_since(t0);
+
+  // Candidates.
+  t0 = Clock::now();
+  en.bvh.build(sc.box);
+  std::vector<std::vector<Cand>> cands(faces);
+  parallel_for((faces + 255) / 256, [&](std::size_t chunk) {
+    const std::uint32_t lo = static_cast<std::uint32_t>(chunk * 256);
+    const std::uint32_t hi = std::min(faces, lo + 256);
+    for (std::uint32_t f = lo; f < hi; ++f) {
+      en.bvh.query(sc.box[f], [&](std::uint32_t g) {
+        if (sc.op[g] == sc.op[f]) return;
+        Cand c{};
+        if (classify_pair(sc, f, g, c)) cands[f].push_back(c);
+      });
+      std::sort(cands[f].begin(), cands[f].end(),
+                [](const Cand& a, const Cand& b) { return a.g < b.g; });
+    }
+    poll();
+  });
+  std::vector<std::uint32_t> split_faces;
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (!cands[f].empty()) split_faces.push_back(f);
+    stats.candidate_pairs += cands[f].size();
+  }
+  stats.split_faces = split_faces.size();
+  stats.candidates_ms = ms_since(t0);
+
+  // Split and classify the faces that meet others.
+  t0 = Clock::now();
+  std::vector<Sub> subs(split_faces.size());
+  std::vector<std::uint32_t> sub_of(faces, kNone);
+  for (std::size_t i = 0; i < split_faces.size(); ++i) {
+    subs[i].face = split_faces[i];
+    subs[i].cands = std::move(cands[split_faces[i]]);
+    sub_of[split_faces[i]] = static_cast<std::uint32_t>(i);
+  }
+  parallel_for(subs.size(), [&](std::size_t i) {
+    subdivide(sc, subs[i]);
+    classify(en, subs[i]);
+    for (Cell& c : subs[i].cells) c.keep = decide(en.tree, sc.op[subs[i].face], c.front, c.cover);
+  });
+  for (const Sub& s : subs) stats.cells += s.cells.size();
+  stats.split_ms = ms_since(t0);
+
+  // Faces that meet nothing: by connected regions of their operand, each
+  // taking the windings of a split neighbour's cell on the shared edge, or
+  // of one ray.
+  t0 = Clock::now();
+  std::vector<std::uint32_t> region(faces);
+  std::iota(region.begin(), region.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (region[x] != x) x = region[x] = region[region[x]];
+    return x;
+  };
+  std::vector<std::uint32_t> slot_face(sc.corner.size());
+  for (std::uint32_t f = 0; f < faces; ++f)
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) slot_face[s] = f;
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (sub_of[f] != kNone) continue;
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+      const std::uint32_t t = sc.across[s];
+      if (t != kNone && sub_of[slot_face[t]] == kNone) region[find(f)] = find(slot_face[t]);
+    }
+  }
+  std::vector<Tree::Winding> region_front(faces);
+  std::vector<char> region_known(faces, 0);
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (sub_of[f] != kNone) continue;
+    const std::uint32_t r = find(f);
+    if (region_known[r]) continue;
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1] && !region_known[r]; ++s) {
+      const std::uint32_t t = sc.across[s];
+      if (t == kNone || sub_of[slot_face[t]] == kNone) continue;
+      const Sub& nb = subs[sub_of[slot_face[t]]];
+      const std::uint32_t k = t - sc.begin[slot_face[t]];
+      for (const HalfEdge& e : nb.he) {
+        if (e.alive && e.slot == k && e.twin == kNone) {
+          region_front[r] = nb.cells[e.cell].front;
+          region_known[r] = 1;
+          break;
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> lonely;
+  for (std::uint32_t f = 0; f < faces; ++f)
+    if (sub_of[f] == kNone && find(f) == f && !region_known[f]) lonely.push_back(f);
+  parallel_for(lonely.size(), [&](std::size_t i) {
+    region_front[lonely[i]] = en.ray(en.corner_point(lonely[i]));
+  });
+  for (const std::uint32_t f : lonely) region_known[f] = 1;
+  stats.rays = en.rays;
+  stats.classify_ms = ms_since(t0);
+
+  // Output.
+  t0 = Clock::now();
+  std::vector<std::uint32_t> base(subs.size());
+  std::uint32_t total = static_cast<std::uint32_t>(sc.points.size());
+  for (std::size_t i = 0; i < subs.size(); ++i) {
+    base[i] = total;
+    total += static_cast<std::uint32_t>(subs[i].local.size());
+  }
+  std::vector<Poly> polys;
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (sub_of[f] != kNone) {
+      emit_cells(sc, subs[sub_of[f]], base[sub_of[f]], polys);
+      continue;
+    }
+    const std::int8_t keep = decide(en.tree, sc.op[f], region_front[find(f)], {});
+    if (!keep) continue;
+    Poly p;
+    p.support = 2 * sc.support[f];
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+      p.v.push_back(sc.corner[s]);
+      p.plane.push_back(2 * sc.edge[s]);
+    }
+    if (keep < 0) {
+      std::reverse(p.v.begin(), p.v.end());
+      std::reverse(p.plane.begin(), p.plane.end());
+      std::rotate(p.plane.begin(), p.plane.begin() + 1, p.plane.end());
+      p.support ^= 1u;
+    }
+    polys.push_back(std::move(p));
+  }
+  auto point = [&](std::uint32_t g) -> const Point& {
+    if (g < sc.points.size()) return sc.points[g];
+    const std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), g) - base.begin()) - 1;
+    return subs[i].local[g - base[i]];
+  };
+
+  // Weld equal points (exactly), by a hash of their approximations.
+  std::vector<std::uint32_t> weld(total, kNone);
+  std::vector<std::uint32_t> rep;  // welded id -> global ref
+  {
+    const double q = 1.0 / 1024;
+    std::unordered_map<Grid3, std::vector<std::uint32_t>, GridHash> cells;
+    auto key = [&](const Point& p, const double off[3]) {
+      return Grid3{static_cast<std::int64_t>(std::floor(p.ax / q + off[0])),
+                   static_cast<std::int64_t>(std::floor(p.ay / q + off[1])),
+                   static_cast<std::int64_t>(std::floor(p.az / q + off[2]))};
+    };
+    const double zero[3] = {0, 0, 0};
+    for (Poly& p : polys) {
+      for (std::uint32_t& v : p.v) {
+        if (weld[v] == kNone) {
+          const Point& pt = point(v);
+          std::uint32_t found = kNone;
+          // The cells the point could be in, given its approximation's error.
+          for (int corner = 0; corner < 8 && found == kNone; ++corner) {
+            double off[3];
+            for (int k = 0; k < 3; ++k) off[k] = (corner >> k & 1) ? 1e-3 : -1e-3;
+            const Grid3 kk = key(pt, off);
+            bool repeat = false;
+            for (int c2 = 0; c2 < corner && !repeat; ++c2) {
+              double o2[3];
+              for (int k = 0; k < 3; ++k) o2[k] = (c2 >> k & 1) ? 1e-3 : -1e-3;
+              repeat = key(pt, o2) == kk;
+            }
+            if (repeat) continue;
+            const auto it = cells.find(kk);
+            if (it == cells.end()) continue;
+            for (const std::uint32_t id : it->second) {
+              if (same_point(point(rep[id]), pt)) {
+                found = id;
+                break;
+              }
+            }
+          }
+          if (found == kNone) {
+            found = static_cast<std::uint32_t>(rep.size());
+            rep.push_back(v);
+            cells[key(pt, zero)].push_back(found);
+          }
+          weld[v] = found;
+        }
+        v = weld[v];
+      }
+    }
+  }
+
+  // T-junctions: a corner of one polygon inside an edge of another.
+  {
+    std::unordered_map<std::uint64_t, std::uint32_t> directed;
+    auto edge_key = [](std::uint32_t a, std::uint32_t b) {
+      return static_cast<std::uint64_t>(a) << 32 | b;
+    };
+    for (const Poly& p : polys)
+      for (std::size_t i = 0; i < p.v.size(); ++i)
+        ++directed[edge_key(p.v[i], p.v[(i + 1) % p.v.size()])];
+    // Candidates: every corner of a polygon cut from a split face (where
+    // operands touch, two sheets may meet along an edge whose vertices only
+    // one of them has), and both ends of every unmatched edge.
+    std::vector<char> candidate(rep.size(), 0);
+    for (const Poly& p : polys) {
+      for (std::size_t i = 0; i < p.v.size(); ++i) {
+        const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
+        if (p.split || !directed.count(edge_key(b, a))) candidate[a] = candidate[b] = 1;
+      }
+    }
+    std::vector<std::uint32_t> loose;
+    std::vector<Box3> loose_box;
+    for (std::uint32_t v = 0; v < rep.size(); ++v) {
+      if (!candidate[v]) continue;
+      loose.push_back(v);
+      loose_box.push_back(Box3::around(&point(rep[v]).ax));
+    }
+    Bvh index;
+    index.build(loose_box);
+    for (Poly& p : polys) {
+      std::vector<std::uint32_t> nv, np;
+      bool changed = false;
+      for (std::size_t i = 0; i < p.v.size(); ++i) {
+        const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
+        nv.push_back(a);
+        np.push_back(p.plane[i]);
+        if (!p.split && directed.count(edge_key(b, a))) continue;
+        const Point &pa = point(rep[a]), &pb = point(rep[b]);
+        int axis = 0;
+        double best = -1;
+        for (int k = 0; k < 3; ++k) {
+          const double d = std::fabs(pa.approx(k) - pb.approx(k));
+          if (d > best) best = d, axis = k;
+        }
+        Box3 eb = Box3::around(&pa.ax);
+        eb.add(&pb.ax);
+        eb = eb.grown(margin_for(eb));
+        std::vector<std::uint32_t> on;
+        index.query(eb, [&](std::uint32_t j) {
+          const std::uint32_t c = loose[j];
+          if (c == a || c == b) return;
+          const Point& pc = point(rep[c]);
+          if (side_ref(pc, sc, p.support) != 0 || side_ref(pc, sc, p.plane[i]) != 0) return;
+          const int sa = compare_coord(pc, pa, axis), sb = compare_coord(pc, pb, axis);
+          if (sa == 0 || sb == 0 || sa == sb) return;
+          on.push_back(c);
+        });
+        if (on.empty()) continue;
+        const int dir = compare_coord(pb, pa, axis);
+        std::sort(on.begin(), on.end(), [&](std::uint32_t x, std::uint32_t y) {
+          return compare_coord(point(rep[x]), point(rep[y]), axis) * dir < 0;
+        });
+        for (const std::uint32_t c : on) {
+          nv.push_back(c);
+          np.push_back(p.plane[i]);
+        }
+        stats.t_junctions += on.size();
+        changed = true;
+      }
+      if (changed) {
+        p.v = std::move(nv);
+        p.plane = std::move(np);
+      }
+    }
+    // Every edge must now be run once each way.
+    directed.clear();
+    for (const Poly& p : polys)
+      for (std::size_t i = 0; i < p.v.size(); ++i)
+        ++directed[edge_key(p.v[i], p.v[(i + 1) % p.v.size()])];
+    for (const auto& [k, n] : directed) {
+      const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k);
+      const auto back = directed.find(edge_key(b, a));
+      if (n > 1 || (back != directed.end() && back->second > 1)) {
+        fail(ErrorCode::Geometry,
+             "the result has no valid form: it would not be a closed 2-manifold (operands that "
+             "touch only along an edge, near " +
+                 to_string(PlaneMesh{sc.grid}.world(point(rep[a]))) + ")");
+      }
+      if (back == directed.end())
+        throw Unsupported("an edge of the result has no partner (near " +
+                          to_string(PlaneMesh{sc.grid}.world(point(rep[a]))) + ")");
+    }
+  }
+
+  // Assemble.
+  auto out = std::make_shared<PlaneMesh>();
+  out->grid = sc.grid;
+  out->points.reserve(rep.size());
+  for (const std::uint32_t g : rep) out->points.push_back(point(g));
+  std::unordered_map<std::uint32_t, std::uint32_t> plane_index;
+  auto plane_id = [&](std::uint32_t ref) {
+    const auto [it, fresh] =
+        plane_index.try_emplace(ref, static_cast<std::uint32_t>(out->planes.size()));
+    if (fresh) {
+      const Plane& p = sc.planes[ref >> 1];
+      out->planes.push_back(ref & 1 ? p.flipped() : p);
+    }
+    return it->second;
+  };
+  for (const Poly& p : polys) {
+    out->support.push_back(plane_id(p.support));
+    for (std::size_t i = 0; i < p.v.size(); ++i) {
+      out->corner.push_back(p.v[i]);
+      out->edge.push_back(plane_id(p.plane[i]));
+    }
+    out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
+  }
+  for (const Point& p : out->points) out->box.add(out->world(p));
+  stats.output_faces = out->faces();
+  stats.output_ms = ms_since(t0);
+  return out;
+}
+
+}  // namespace versor::plane

@@ -1,0 +1,133 @@
+#include "csg/plane_geom.h"
+
+namespace versor::plane {
+namespace {
+
+Int<2> wide2(i128 v) {
+  return Int<2>::from(v);
+}
+
+// n·X + d·W exactly (|value| <= 2^244, see the header).
+Int<4> value(const Point& p, const Plane& q) {
+  return exact::mul<4>(Int<1>(q.n[0]), p.x) + exact::mul<4>(Int<1>(q.n[1]), p.y) +
+         exact::mul<4>(Int<1>(q.n[2]), p.z) + exact::mul<4>(wide2(q.d), p.w);
+}
+
+// q at p in double, with a bound on its error.
+struct Approx {
+  double v, err;
+};
+Approx approx_value(const Point& p, const Plane& q) {
+  if (p.grid) {
+    // Exact in i128; the double of it is within half an ulp.
+    const i128 s = static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
+                   static_cast<i128>(q.n[2]) * p.g[2] + q.d;
+    const double v = static_cast<double>(s);
+    return {v, std::fabs(v) * 0x1p-52};
+  }
+  const double t0 = q.dn[0] * p.fx, t1 = q.dn[1] * p.fy, t2 = q.dn[2] * p.fz, t3 = q.dd * p.fw;
+  return {(t0 + t1) + (t2 + t3),
+          kFilter * ((std::fabs(t0) + std::fabs(t1)) + (std::fabs(t2) + std::fabs(t3)))};
+}
+
+// g = nx·L - lx·S at p, exactly (|g| <= 2·2^53·2^244 = 2^298).
+Int<5> crossing_value(const Point& p, const Plane& s, const Plane& l) {
+  if (p.grid) {
+    const Int<3> lv =
+        Int<3>::from(static_cast<i128>(l.n[0]) * p.g[0] + static_cast<i128>(l.n[1]) * p.g[1] +
+                     static_cast<i128>(l.n[2]) * p.g[2] + l.d);
+    const Int<3> sv =
+        Int<3>::from(static_cast<i128>(s.n[0]) * p.g[0] + static_cast<i128>(s.n[1]) * p.g[1] +
+                     static_cast<i128>(s.n[2]) * p.g[2] + s.d);
+    return exact::mul<5>(Int<1>(s.n[0]), lv) - exact::mul<5>(Int<1>(l.n[0]), sv);
+  }
+  return exact::mul<5>(Int<1>(s.n[0]), value(p, l)) - exact::mul<5>(Int<1>(l.n[0]), value(p, s));
+}
+
+int crossing_sign(const Point& p, const Plane& s, const Plane& l) {
+  const Approx lv = approx_value(p, l), sv = approx_value(p, s);
+  const double a = s.dn[0] * lv.v, b = l.dn[0] * sv.v;
+  const double g = a - b;
+  const double bound = std::fabs(s.dn[0]) * lv.err + std::fabs(l.dn[0]) * sv.err +
+                       (std::fabs(a) + std::fabs(b)) * 0x1p-51;
+  if (g > bound) return 1;
+  if (g < -bound) return -1;
+  return crossing_value(p, s, l).sign();
+}
+
+// The sign of g = nx·L - lx·S at the perturbed point.
+int crossing_sign(const Perturbed& o, const Plane& s, const Plane& l) {
+  if (const int c = crossing_sign(*o.v, s, l)) return c;
+  if (const int c = crossing_sign(*o.v1, s, l)) return c;
+  if (const int c = crossing_sign(*o.v2, s, l)) return c;
+  // n_g · m, n_g = nx·n_L - lx·n_S (|n_g| <= 2^107, so the dot fits 2^162).
+  Int<3> dot;
+  for (int k = 0; k < 3; ++k) {
+    const i128 ng = static_cast<i128>(s.n[0]) * l.n[k] - static_cast<i128>(l.n[0]) * s.n[k];
+    dot += exact::mul<3>(Int<2>::from(ng), Int<1>(o.m[k]));
+  }
+  return dot.sign();
+}
+
+}  // namespace
+
+std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c) {
+  auto cross = [](const Plane& p, const Plane& q, int k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    return static_cast<i128>(p.n[i]) * q.n[j] - static_cast<i128>(p.n[j]) * q.n[i];
+  };
+  i128 bc[3], ca[3], ab[3];
+  for (int k = 0; k < 3; ++k) {
+    bc[k] = cross(b, c, k);
+    ca[k] = cross(c, a, k);
+    ab[k] = cross(a, b, k);
+  }
+  Int<3> w;
+  for (int k = 0; k < 3; ++k) w += exact::mul<3>(Int<1>(a.n[k]), Int<2>::from(bc[k]));
+  if (w.zero()) return std::nullopt;
+  Int<3> x[3];
+  for (int k = 0; k < 3; ++k) {
+    x[k] = -(exact::mul<3>(wide2(a.d), wide2(bc[k])) + exact::mul<3>(wide2(b.d), wide2(ca[k])) +
+             exact::mul<3>(wide2(c.d), wide2(ab[k])));
+  }
+  return Point::homogeneous(x[0], x[1], x[2], w);
+}
+
+int side_exact(const Point& p, const Plane& q) {
+  return value(p, q).sign();
+}
+
+int ray_crossing(const Perturbed& o, const Plane& s, const Plane* const* edges, int count) {
+  const int nx = sgn(static_cast<i128>(s.n[0]));
+  if (nx == 0) return 0;  // parallel to the ray: a generic ray never meets it
+  // Ahead: S(o) has the sign opposite to n_x.
+  if (side(o, s) != -nx) return 0;
+  for (int e = 0; e < count; ++e) {
+    // L at the point where the ray meets S has the sign of g·n_x.
+    if (crossing_sign(o, s, *edges[e]) * nx <= 0) return 0;
+  }
+  return nx;
+}
+
+int compare_coord(const Point& a, const Point& b, int axis) {
+  if (a.grid && b.grid) {
+    const std::int64_t u = a.g[axis], v = b.g[axis];
+    return (u > v) - (u < v);
+  }
+  // a_k/a_w - b_k/b_w has the sign of a_k·b_w - b_k·a_w (both w > 0).
+  const double l = a.approx(axis), r = b.approx(axis);
+  const double scale = std::fabs(l) + std::fabs(r);
+  if (l - r > scale * 1e-14) return 1;
+  if (r - l > scale * 1e-14) return -1;
+  const Int<6> u = exact::mul<6>(a.coord(axis), b.w), v = exact::mul<6>(b.coord(axis), a.w);
+  return compare(u, v);
+}
+
+bool same_point(const Point& a, const Point& b) {
+  if (a.grid && b.grid) return a.g == b.g;
+  for (int k = 0; k < 3; ++k)
+    if (compare_coord(a, b, k) != 0) return false;
+  return true;
+}
+
+}  // namespace versor::plane

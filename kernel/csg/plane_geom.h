@@ -1,0 +1,217 @@
+// Plane-based integer geometry: the exact predicates of the boolean engine
+// (private to the kernel; see docs/engine.md for the whole engine).
+//
+// Every input vertex lies on one integer grid with |coordinate| < 2^kBits.
+// Every plane the engine uses is a plane of three grid points or a plane
+// through a grid edge perpendicular to a coordinate plane, so that
+//   |n_k| <= 2^53      (exact in a double)            n = (b - a) × (c - a)
+//   |d|   <= 3·2^78    (it passes through the box)    d = -n·a
+// and every vertex the engine makes is where three such planes meet, in
+// homogeneous integer coordinates (X, Y, Z, W), W > 0:
+//   |W| <= 6·2^159 < 2^162                  det[n1 n2 n3]            Int<3>
+//   |X| <= 6·2^80·2^106 < 2^189             d1 (n2 × n3) + ...       Int<3>
+//   side of (X:W) to (n, d): n·X + d·W  <= 3·2^242 + 2^242 = 2^244    Int<4>
+// A plane keeps these bounds as long as it passes through some point of the
+// box, whatever grid it was first made on (see plane_mesh.h, rescaling).
+// Each predicate first evaluates in double with an error bound and falls
+// back to the integers only when the sign is uncertain.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+#include "csg/exact_int.h"
+
+namespace versor::plane {
+
+using exact::i128;
+using exact::Int;
+
+inline constexpr int kBits = 25;                          // |grid coordinate| < 2^kBits
+inline constexpr std::int64_t kLimit = (1 << kBits) - 2;  // largest coordinate snapped to
+
+// Relative error bound of the double filters (a few units in the last place
+// of the sum of absolute terms; see side()).
+inline constexpr double kFilter = 4e-15;
+
+inline int sgn(i128 v) {
+  return (v > 0) - (v < 0);
+}
+inline int sgn(double v) {
+  return (v > 0) - (v < 0);
+}
+
+struct Plane {
+  // n·p + d = 0; the positive side is where n points.
+  std::int64_t n[3] = {0, 0, 0};
+  i128 d = 0;
+  double dn[3] = {0, 0, 0};  // exact (|n_k| <= 2^53)
+  double dd = 0;
+
+  Plane() = default;
+  Plane(std::int64_t nx, std::int64_t ny, std::int64_t nz, i128 d_) : n{nx, ny, nz}, d(d_) {
+    dn[0] = static_cast<double>(nx);
+    dn[1] = static_cast<double>(ny);
+    dn[2] = static_cast<double>(nz);
+    dd = static_cast<double>(d_);
+  }
+  Plane flipped() const { return Plane(-n[0], -n[1], -n[2], -d); }
+  bool degenerate() const { return n[0] == 0 && n[1] == 0 && n[2] == 0; }
+  // The axis of the largest normal component (the plane projects best
+  // along it).
+  int dominant_axis() const {
+    const auto a = [](std::int64_t v) { return v < 0 ? -v : v; };
+    int k = 0;
+    if (a(n[1]) > a(n[k])) k = 1;
+    if (a(n[2]) > a(n[k])) k = 2;
+    return k;
+  }
+};
+
+using Grid3 = std::array<std::int64_t, 3>;
+
+// The plane through grid points a, b, c (counter-clockwise seen from the
+// positive side); degenerate() when they are collinear.
+inline Plane plane_through(const Grid3& a, const Grid3& b, const Grid3& c) {
+  const std::int64_t u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const std::int64_t v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const std::int64_t n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                             u[0] * v[1] - u[1] * v[0]};
+  const i128 d = -(static_cast<i128>(n[0]) * a[0] + static_cast<i128>(n[1]) * a[1] +
+                   static_cast<i128>(n[2]) * a[2]);
+  return Plane(n[0], n[1], n[2], d);
+}
+
+// The plane through grid edge a -> b and perpendicular to the coordinate
+// plane of `axis` (its normal is (b - a) × e_axis), oriented so that grid
+// point c is on its positive side (c must not lie on it).
+inline Plane edge_plane(const Grid3& a, const Grid3& b, int axis, const Grid3& c) {
+  const std::int64_t u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  std::int64_t e[3] = {0, 0, 0};
+  e[axis] = 1;
+  std::int64_t n[3] = {u[1] * e[2] - u[2] * e[1], u[2] * e[0] - u[0] * e[2],
+                       u[0] * e[1] - u[1] * e[0]};
+  auto at = [&](const Grid3& p) {
+    return static_cast<i128>(n[0]) * (p[0] - a[0]) + static_cast<i128>(n[1]) * (p[1] - a[1]) +
+           static_cast<i128>(n[2]) * (p[2] - a[2]);
+  };
+  if (at(c) < 0)
+    for (std::int64_t& k : n) k = -k;
+  const i128 d = -(static_cast<i128>(n[0]) * a[0] + static_cast<i128>(n[1]) * a[1] +
+                   static_cast<i128>(n[2]) * a[2]);
+  return Plane(n[0], n[1], n[2], d);
+}
+
+// A point in homogeneous integer coordinates (X/W, Y/W, Z/W), W > 0. Grid
+// points (W = 1) keep their coordinates as plain integers too, so their
+// predicates need no filter.
+struct Point {
+  Int<3> x, y, z, w;
+  double fx = 0, fy = 0, fz = 0, fw = 1;  // double(X), ..., double(W): for filters
+  double ax = 0, ay = 0, az = 0;          // X/W, ... in grid units (approximately)
+  Grid3 g{};                              // the coordinates, when grid
+  bool grid = false;
+
+  static Point on_grid(const Grid3& c) {
+    Point p;
+    p.grid = true;
+    p.g = c;
+    p.x = Int<3>(c[0]);
+    p.y = Int<3>(c[1]);
+    p.z = Int<3>(c[2]);
+    p.w = Int<3>(1);
+    p.fx = p.ax = static_cast<double>(c[0]);
+    p.fy = p.ay = static_cast<double>(c[1]);
+    p.fz = p.az = static_cast<double>(c[2]);
+    p.fw = 1;
+    return p;
+  }
+  // From exact homogeneous coordinates (any sign of W, W != 0).
+  static Point homogeneous(Int<3> x, Int<3> y, Int<3> z, Int<3> w) {
+    if (w.negative()) {
+      x = -x;
+      y = -y;
+      z = -z;
+      w = -w;
+    }
+    if (w == Int<3>(1)) {
+      // A grid point after all (kept exact: |X| < 2^63 here).
+      return on_grid({static_cast<std::int64_t>(x.limb[0]), static_cast<std::int64_t>(y.limb[0]),
+                      static_cast<std::int64_t>(z.limb[0])});
+    }
+    Point p;
+    p.x = x;
+    p.y = y;
+    p.z = z;
+    p.w = w;
+    p.fx = x.to_double();
+    p.fy = y.to_double();
+    p.fz = z.to_double();
+    p.fw = w.to_double();
+    p.ax = p.fx / p.fw;
+    p.ay = p.fy / p.fw;
+    p.az = p.fz / p.fw;
+    return p;
+  }
+  double approx(int axis) const { return axis == 0 ? ax : axis == 1 ? ay : az; }
+  const Int<3>& coord(int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
+};
+
+// Where three planes meet; none when their normals are linearly dependent.
+std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c);
+
+// The side of p relative to q: +1 (where n points), 0 (on it), -1.
+int side_exact(const Point& p, const Plane& q);
+inline int side(const Point& p, const Plane& q) {
+  if (p.grid) {
+    return sgn(static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
+               static_cast<i128>(q.n[2]) * p.g[2] + q.d);
+  }
+  const double t0 = q.dn[0] * p.fx, t1 = q.dn[1] * p.fy, t2 = q.dn[2] * p.fz, t3 = q.dd * p.fw;
+  const double s = (t0 + t1) + (t2 + t3);
+  const double bound =
+      kFilter * ((std::fabs(t0) + std::fabs(t1)) + (std::fabs(t2) + std::fabs(t3)));
+  if (s > bound) return 1;
+  if (s < -bound) return -1;
+  return side_exact(p, q);
+}
+
+// n_q · m for a direction m (|m_k| <= 2^53): the derivative of q along m.
+inline int dot_sign(const Plane& q, const std::int64_t m[3]) {
+  return sgn(static_cast<i128>(q.n[0]) * m[0] + static_cast<i128>(q.n[1]) * m[1] +
+             static_cast<i128>(q.n[2]) * m[2]);
+}
+
+// A point moved by symbolic infinitesimals, ε > 0 tending to 0:
+//   v + ε (v1 - v) + ε² (v2 - v) + ε³ m.
+// With v1 and v2 the neighbours of a convex corner v of a polygon and m its
+// normal, this is a point inside the polygon and just in front of it: the
+// signs of affine functions there are decided lexicographically, so no
+// predicate on it is ever zero (unless the function vanishes on v, v1, v2
+// and along m, which for the planes used never happens).
+struct Perturbed {
+  const Point* v;
+  const Point* v1;
+  const Point* v2;
+  std::int64_t m[3];
+};
+inline int side(const Perturbed& p, const Plane& q) {
+  if (const int s = side(*p.v, q)) return s;
+  if (const int s = side(*p.v1, q)) return s;
+  if (const int s = side(*p.v2, q)) return s;
+  return dot_sign(q, p.m);
+}
+
+// Winding contribution of a convex polygon (supporting plane `s`, edge
+// planes `edges` with the inside positive) to a ray from `o` along +x:
+// +1 when the ray leaves through it (n_x > 0), -1 when it enters, 0 when it
+// misses. Exact for the perturbed origin, so every ray is generic.
+int ray_crossing(const Perturbed& o, const Plane& s, const Plane* const* edges, int count);
+
+// Exact comparison of the coordinate `axis` of two points: sign(a - b).
+int compare_coord(const Point& a, const Point& b, int axis);
+bool same_point(const Point& a, const Point& b);
+
+}  // namespace versor::plane

@@ -1,0 +1,104 @@
+// The plane-based boolean engine's solids and its entry point (private to
+// the kernel; docs/engine.md describes the method).
+//
+// A PlaneMesh is a closed, outward-oriented surface made of convex polygons.
+// Each polygon lies on a plane of its operand's input and is bounded by
+// planes of the inputs; each corner is a grid point or where three such
+// planes meet (plane_geom.h). Nothing in it was ever rounded, so it can be
+// an operand again, exactly, on its own grid or any finer one (a grid a
+// power of two finer, with an origin on both grids).
+#pragma once
+
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <versor/csg.h>
+#include <versor/mesh.h>
+
+#include "csg/plane_geom.h"
+
+namespace versor::plane {
+
+// World coordinates are origin + h · (grid coordinates); h is a power of two
+// and each origin coordinate a multiple of 2^23 h.
+struct Grid {
+  double h = 1;
+  Vec3 origin{};
+};
+
+struct PlaneMesh {
+  Grid grid;
+  std::vector<Point> points;
+  std::vector<Plane> planes;
+  // Face f: plane `support[f]`, corners corner[begin[f] .. begin[f + 1]),
+  // counter-clockwise seen from the positive side of its plane; the edge from
+  // corner k to corner k + 1 lies on plane edge[k] (the polygon on its
+  // positive side). Every edge is shared with exactly one other face, which
+  // runs it the other way.
+  std::vector<std::uint32_t> support;
+  std::vector<std::uint32_t> begin{0};
+  std::vector<std::uint32_t> corner;
+  std::vector<std::uint32_t> edge;
+  Box box;  // world coordinates, of the rounded points
+
+  std::size_t faces() const { return support.size(); }
+  bool empty() const { return support.empty(); }
+  Vec3 world(const Point& p) const;
+};
+
+// A triangle mesh in world coordinates (doubles, the nearest to the exact
+// points up to a few units in the last place): each convex face cut into
+// triangles at its corners, so the mesh is closed and 2-manifold wherever
+// the PlaneMesh is.
+Mesh to_mesh(const PlaneMesh& m);
+
+// An operand of an evaluation: a closed, outward-oriented triangle mesh in
+// world coordinates (snapped to the evaluation's grid), or an earlier result.
+struct Operand {
+  const Mesh* mesh = nullptr;
+  const PlaneMesh* solid = nullptr;
+};
+
+// A boolean expression over operands: node 0 is the root; a leaf names an
+// operand, an inner node applies op to its children (difference: the first
+// minus all the others).
+struct Expression {
+  struct Node {
+    bool leaf = true;
+    std::uint32_t operand = 0;
+    BoolOp op = BoolOp::Union;
+    std::vector<std::uint32_t> children;
+  };
+  std::vector<Node> nodes;
+};
+
+// What the engine cannot do exactly; the caller falls back to the other
+// engine (csg.h) and says so.
+class Unsupported : public std::exception {
+ public:
+  explicit Unsupported(std::string why) : why_(std::move(why)) {}
+  const char* what() const noexcept override { return why_.c_str(); }
+
+ private:
+  std::string why_;
+};
+
+// Per-stage figures of the last evaluation on this thread (for bench/).
+struct Stats {
+  std::size_t faces = 0, candidate_pairs = 0, split_faces = 0, cells = 0, rays = 0;
+  std::size_t output_faces = 0, t_junctions = 0;
+  double snap_ms = 0, candidates_ms = 0, split_ms = 0, classify_ms = 0, output_ms = 0;
+};
+const Stats& last_stats();
+
+// The solid the expression describes, in one pass over all operands. Throws
+// Error(Geometry) when the result is not a closed 2-manifold (operands that
+// touch along an edge), Unsupported when the operands do not fit the grid.
+std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
+                                          const Expression& expression);
+
+}  // namespace versor::plane

@@ -1,0 +1,233 @@
+// The plane-based engine against CGAL's corefinement (the oracle) on random
+// cases from engine_cases.h: boxes at whole coordinates (volumes must agree
+// exactly), turned cubes, spheres, cylinders and cones, touching and
+// identical operands, coplanar stacks, nested chains and n-ary sets. Both
+// engines take the same double meshes; the plane engine snaps them to its
+// grid, so on other inputs the volumes may differ by what snapping moves
+// (under 2^-25 of the model's extent per coordinate).
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <gmpxx.h>
+#include <gtest/gtest.h>
+
+#include <versor/csg.h>
+#include <versor/error.h>
+#include <versor/eval.h>
+#include <versor/io.h>
+#include <versor/regress.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "csg/plane_mesh.h"
+#include "engine_cases.h"
+#include "model/validate.h"
+
+namespace versor {
+namespace {
+
+using test::EngineCase;
+
+struct Outcome {
+  std::optional<Mesh> mesh;
+  std::string error;
+  std::shared_ptr<const plane::PlaneMesh> exact;  // the plane engine's own result
+};
+
+mpz_class to_mpz(const exact::Int<3>& v) {
+  const exact::Int<3> m = v.negative() ? -v : v;
+  mpz_class r;
+  mpz_import(r.get_mpz_t(), 3, -1, sizeof(std::uint64_t), 0, 0, m.limb.data());
+  return v.negative() ? mpz_class(-r) : r;
+}
+
+// Pairs of triangles of the engine's result that cross, in exact rational
+// coordinates (grid units): what the engine made, before any rounding.
+std::size_t exact_self_intersections(const plane::PlaneMesh& pm, const Mesh& triangles) {
+  using K = CGAL::Exact_predicates_exact_constructions_kernel;
+  using SM = CGAL::Surface_mesh<K::Point_3>;
+  SM sm;
+  std::vector<SM::Vertex_index> v;
+  for (const plane::Point& p : pm.points) {
+    mpq_class c[3] = {
+        {to_mpz(p.x), to_mpz(p.w)}, {to_mpz(p.y), to_mpz(p.w)}, {to_mpz(p.z), to_mpz(p.w)}};
+    for (mpq_class& q : c) q.canonicalize();
+    v.push_back(sm.add_vertex(K::Point_3(K::FT(c[0]), K::FT(c[1]), K::FT(c[2]))));
+  }
+  for (const Triangle& t : triangles.triangles) sm.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  std::vector<std::pair<SM::Face_index, SM::Face_index>> out;
+  CGAL::Polygon_mesh_processing::self_intersections(sm, std::back_inserter(out));
+  return out.size();
+}
+
+void write_off(const std::string& path, const Mesh& m) {
+  std::ofstream f(path);
+  versor::write_off(f, m);
+}
+
+Outcome plane_engine(const EngineCase& c, const std::vector<Mesh>& meshes) {
+  std::vector<plane::Operand> ops;
+  for (const Mesh& m : meshes) ops.push_back({&m, nullptr});
+  plane::Expression ex;
+  for (const EngineCase::Node& n : c.nodes)
+    ex.nodes.push_back({n.leaf, n.operand, n.op, n.children});
+  try {
+    auto r = plane::evaluate(ops, ex);
+    return {to_mesh(*r), "", r};
+  } catch (const plane::Unsupported& e) {
+    return {std::nullopt, std::string("unsupported: ") + e.what()};
+  } catch (const Error& e) {
+    return {std::nullopt, e.what()};
+  }
+}
+
+Outcome cgal_engine(const EngineCase& c, const std::vector<Mesh>& meshes) {
+  try {
+    std::vector<std::optional<Solid>> value(c.nodes.size());
+    // Children before parents (a node's children have larger indices in
+    // the random trees, except for chains: evaluate on demand).
+    std::function<Solid(std::uint32_t)> eval = [&](std::uint32_t n) -> Solid {
+      if (value[n]) return *value[n];
+      const EngineCase::Node& node = c.nodes[n];
+      Solid r;
+      if (node.leaf) {
+        r = Solid::from_mesh(meshes[node.operand]);
+      } else {
+        std::vector<Solid> parts;
+        for (std::uint32_t ch : node.children) parts.push_back(eval(ch));
+        if (node.op == BoolOp::Union) {
+          r = unite_all(parts);
+        } else if (node.op == BoolOp::Intersection) {
+          r = intersect_all(parts);
+        } else {
+          const Solid first = parts.front();
+          parts.erase(parts.begin());
+          r = subtract_all(first, parts);
+        }
+      }
+      value[n] = r;
+      return r;
+    };
+    return {eval(0).to_mesh(), ""};
+  } catch (const Error& e) {
+    return {std::nullopt, e.what()};
+  }
+}
+
+double extent_of(const std::vector<Mesh>& meshes) {
+  Box b;
+  for (const Mesh& m : meshes) b.add(bounds(m));
+  double e = 0;
+  for (int k = 0; k < 3; ++k) e = std::max(e, b.max[k] - b.min[k]);
+  return e;
+}
+
+// "" when the plane engine's result agrees with the oracle's.
+std::string disagreement(const EngineCase& c, bool* skipped) {
+  std::vector<Mesh> meshes;
+  double leaf_area = 0;
+  for (const Shape& s : c.leaves) {
+    meshes.push_back(to_mesh(s));
+    leaf_area += area(meshes.back());
+  }
+  const Outcome oracle = cgal_engine(c, meshes);
+  const Outcome ours = plane_engine(c, meshes);
+  if (const char* one = std::getenv("VERSOR_ENGINE_CASE")) {
+    const std::string base = std::string("/tmp/case-") + one;
+    if (ours.mesh) write_off(base + "-plane.off", *ours.mesh);
+    if (oracle.mesh) write_off(base + "-cgal.off", *oracle.mesh);
+    for (std::size_t k = 0; k < meshes.size(); ++k)
+      write_off(base + "-in" + std::to_string(k) + ".off", meshes[k]);
+  }
+  *skipped = false;
+  if (!ours.mesh) {
+    if (!oracle.mesh) {
+      *skipped = true;  // neither has a result (a non-manifold answer)
+      if (std::getenv("VERSOR_ENGINE_SKIPS"))
+        std::fprintf(stderr, "skip (both failed): %s | %s\n", ours.error.c_str(),
+                     oracle.error.c_str());
+      return "";
+    }
+    return "plane engine failed: " + ours.error + " (CGAL: volume " +
+           format_number(volume(*oracle.mesh)) + ")";
+  }
+  const Mesh& m = *ours.mesh;
+  const ManifoldReport topo = check_manifold(m);
+  if (!topo.ok()) return "plane result is not a closed 2-manifold: " + topo.describe();
+  if (!m.triangles.empty()) {
+    const double v = volume(m);
+    if (!(v > 0)) return "plane result has volume " + format_number(v);
+    // Rounded to doubles a sliver may fold; only what crosses exactly counts.
+    if (find_self_intersections(m).pairs > 0) {
+      if (const std::size_t n = exact_self_intersections(*ours.exact, m))
+        return "plane result intersects itself (exactly): " + std::to_string(n) + " pairs";
+    }
+  }
+  // CGAL found no result, or one that is not valid once rounded (parts
+  // touching at a point left apart): ours is a valid solid, nothing to compare.
+  if (!oracle.mesh || !check_manifold(*oracle.mesh).ok() ||
+      find_self_intersections(*oracle.mesh).pairs > 0) {
+    if (std::getenv("VERSOR_ENGINE_SKIPS"))
+      std::fprintf(stderr, "skip (oracle %s): %s\n", oracle.mesh ? "invalid" : "failed",
+                   oracle.error.c_str());
+    *skipped = true;
+    return "";
+  }
+  const Mesh& r = *oracle.mesh;
+  const double vo = volume(r), vp = volume(m);
+  const double snap = extent_of(meshes) * 0x1p-25;
+  const double tol = c.integer ? 1e-12 * std::max(1.0, std::fabs(vo))
+                               : 4 * leaf_area * snap + 1e-9 * std::max(1.0, std::fabs(vo));
+  std::string out;
+  if (!(std::fabs(vo - vp) <= tol)) {
+    out += "volume " + format_number(vp) + " vs CGAL " + format_number(vo) + " (difference " +
+           format_number(vp - vo) + ", tolerance " + format_number(tol) + "); ";
+  }
+  if (r.triangles.empty() != m.triangles.empty()) out += "one result is empty; ";
+  if (!r.triangles.empty() && !m.triangles.empty()) {
+    if (genus(r) != genus(m))
+      out += "genus " + std::to_string(genus(m)) + " vs CGAL " + std::to_string(genus(r)) + "; ";
+    if (components(r) != components(m))
+      out += "components " + std::to_string(components(m)) + " vs CGAL " +
+             std::to_string(components(r)) + "; ";
+  }
+  return out;
+}
+
+TEST(EngineDiff, AgreesWithCgalOnRandomCases) {
+  const int cases = 2000;
+  int skipped = 0, failed = 0;
+  // VERSOR_ENGINE_CASE=N runs case N alone and writes both results to
+  // /tmp/case-N-{plane,cgal}.off (for debugging).
+  const char* one = std::getenv("VERSOR_ENGINE_CASE");
+  for (int i = one ? std::atoi(one) : 0; i < (one ? std::atoi(one) + 1 : cases); ++i) {
+    test::CaseMaker maker(1000 + static_cast<std::uint64_t>(i));
+    const EngineCase c = maker.make();
+    bool skip = false;
+    const std::string d = disagreement(c, &skip);
+    skipped += skip;
+    if (!d.empty()) {
+      ++failed;
+      ADD_FAILURE() << "case " << i << " (" << c.family << "): " << d << "\n" << c.lua();
+      if (failed > 10) break;
+    }
+  }
+  // Random boxes at whole coordinates often touch along edges, where no
+  // closed 2-manifold exists (both engines refuse); CGAL also fails on some
+  // that the plane engine solves (an order of pairwise unions through a
+  // non-manifold state). Most cases still compare.
+  if (!one) {
+    EXPECT_LT(skipped, cases / 5);
+  }
+  RecordProperty("skipped", skipped);
+}
+
+}  // namespace
+}  // namespace versor

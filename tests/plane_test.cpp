@@ -1,0 +1,208 @@
+// The plane-based boolean engine's parts: fixed-width integers against GMP,
+// constructed points and predicates against exact rationals (GMP), and small
+// booleans against closed forms. The engine against CGAL on random cases is
+// in engine_diff_test.cpp.
+#include <gmp.h>
+#include <gtest/gtest.h>
+
+#include <versor/geometry.h>
+#include <versor/mesh.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "csg/exact_int.h"
+#include "csg/plane_geom.h"
+#include "csg/plane_mesh.h"
+#include "support.h"
+
+namespace versor::plane {
+namespace {
+
+// GMP's value of a fixed-width integer (two's complement, 64-bit limbs).
+template <int N>
+void to_mpz(mpz_t out, const exact::Int<N>& v) {
+  const exact::Int<N> m = v.negative() ? -v : v;
+  mpz_import(out, N, -1, sizeof(std::uint64_t), 0, 0, m.limb.data());
+  if (v.negative()) mpz_neg(out, out);
+}
+
+class Mpz {
+ public:
+  Mpz() { mpz_init(v); }
+  ~Mpz() { mpz_clear(v); }
+  Mpz(const Mpz&) = delete;
+  Mpz& operator=(const Mpz&) = delete;
+  mpz_t v;
+};
+
+exact::Int<2> random_int2(std::mt19937_64& g, int bits) {
+  exact::u128 u = (static_cast<exact::u128>(g()) << 64) | g();
+  if (bits < 127) u &= (static_cast<exact::u128>(1) << bits) - 1;
+  auto v = static_cast<exact::i128>(u >> 1);
+  if (g() & 1) v = -v;
+  return exact::Int<2>::from(v);
+}
+
+TEST(PlaneEngine, FixedWidthIntegersAgreeWithGmp) {
+  std::mt19937_64 g(7);
+  for (int i = 0; i < 2000; ++i) {
+    const exact::Int<2> a = random_int2(g, 1 + static_cast<int>(g() % 127));
+    const exact::Int<2> b = random_int2(g, 1 + static_cast<int>(g() % 127));
+    const exact::Int<3> c = exact::mul<3>(a, exact::Int<1>(static_cast<std::int64_t>(g()) >> 3));
+    const exact::Int<4> p = exact::mul<4>(a, b);
+    const exact::Int<8> q = exact::mul<8>(p, c);
+    const exact::Int<8> s = q - exact::mul<6>(c, c).as<8>() + p.as<8>();
+    Mpz ma, mb, mc, mp, mq, ms, t;
+    to_mpz(ma.v, a);
+    to_mpz(mb.v, b);
+    to_mpz(mc.v, c);
+    to_mpz(mp.v, p);
+    to_mpz(mq.v, q);
+    to_mpz(ms.v, s);
+    mpz_mul(t.v, ma.v, mb.v);
+    ASSERT_EQ(mpz_cmp(t.v, mp.v), 0);
+    mpz_mul(t.v, mp.v, mc.v);
+    ASSERT_EQ(mpz_cmp(t.v, mq.v), 0);
+    mpz_mul(t.v, mc.v, mc.v);
+    mpz_sub(t.v, mq.v, t.v);
+    mpz_add(t.v, t.v, mp.v);
+    ASSERT_EQ(mpz_cmp(t.v, ms.v), 0);
+    ASSERT_EQ(s.sign(), mpz_sgn(ms.v));
+    // to_double within 2^-52 relative.
+    const double d = s.to_double();
+    const double ref = mpz_get_d(ms.v);
+    ASSERT_LE(std::fabs(d - ref), std::fabs(ref) * 0x1p-51);
+  }
+  // Shifts wrap like the ring they live in.
+  const exact::Int<3> one(1);
+  EXPECT_EQ(exact::shifted_left(one, 130).limb[2], std::uint64_t{4});
+  EXPECT_EQ(exact::shifted_left(exact::Int<3>(-3), 65), -exact::shifted_left(exact::Int<3>(3), 65));
+}
+
+Grid3 random_grid(std::mt19937_64& g, std::int64_t range) {
+  auto r = [&] { return static_cast<std::int64_t>(g() % (2 * range + 1)) - range; };
+  return {r(), r(), r()};
+}
+
+// The exact value of plane q at the rational point p (GMP rationals).
+int rational_side(const Point& p, const Plane& q) {
+  Mpz x[3], w, acc, t, n;
+  to_mpz(x[0].v, p.x);
+  to_mpz(x[1].v, p.y);
+  to_mpz(x[2].v, p.z);
+  to_mpz(w.v, p.w);
+  for (int k = 0; k < 3; ++k) {
+    mpz_set_si(n.v, q.n[k]);
+    mpz_mul(t.v, n.v, x[k].v);
+    mpz_add(acc.v, acc.v, t.v);
+  }
+  mpz_set_si(t.v, static_cast<long>(q.d >> 64));
+  mpz_mul_2exp(t.v, t.v, 64);
+  mpz_add_ui(t.v, t.v, static_cast<unsigned long>(static_cast<std::uint64_t>(q.d)));
+  mpz_mul(t.v, t.v, w.v);
+  mpz_add(acc.v, acc.v, t.v);
+  return mpz_sgn(acc.v) * mpz_sgn(w.v);
+}
+
+TEST(PlaneEngine, PointsWherePlanesMeetLieOnThemExactly) {
+  // Planes of random grid triangles at the full bit budget; their meeting
+  // points lie on all three, and sides against a fourth agree with GMP.
+  std::mt19937_64 g(11);
+  const std::int64_t range = kLimit;
+  int filtered_out = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Plane p[4];
+    for (Plane& q : p) {
+      do {
+        q = plane_through(random_grid(g, range), random_grid(g, range), random_grid(g, range));
+      } while (q.degenerate());
+    }
+    const std::optional<Point> m = meet(p[0], p[1], p[2]);
+    if (!m) continue;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(side(*m, p[k]), 0);
+      ASSERT_EQ(rational_side(*m, p[k]), 0);
+    }
+    ASSERT_EQ(side(*m, p[3]), rational_side(*m, p[3]));
+    // A plane through the point (the fourth's normal, offset to pass through
+    // a grid point near it) is decided exactly too.
+    filtered_out += side(*m, p[3]) != 0;
+  }
+  EXPECT_GT(filtered_out, 2000);
+}
+
+TEST(PlaneEngine, GridFromBoundsAndExactCoordinates) {
+  // Whole millimetres snap to themselves: a cube minus a cube at integer
+  // coordinates has the exact volume.
+  const Mesh a = cube_mesh({10, 10, 10}, false);
+  Mesh b = transformed(cube_mesh({4, 4, 20}, false), Mat4::translation({3, 3, -5}));
+  const Operand ops[] = {{&a, nullptr}, {&b, nullptr}};
+  Expression ex;
+  ex.nodes.push_back({false, 0, BoolOp::Difference, {1, 2}});
+  ex.nodes.push_back({true, 0, BoolOp::Union, {}});
+  ex.nodes.push_back({true, 1, BoolOp::Union, {}});
+  const auto r = evaluate({ops[0], ops[1]}, ex);
+  const Mesh m = to_mesh(*r);
+  EXPECT_TRUE(check_manifold(m).ok()) << check_manifold(m).describe();
+  EXPECT_DOUBLE_EQ(volume(m), 1000 - 160);
+  EXPECT_EQ(genus(m), 1);
+}
+
+Expression pair(BoolOp op) {
+  Expression ex;
+  ex.nodes.push_back({false, 0, op, {1, 2}});
+  ex.nodes.push_back({true, 0, BoolOp::Union, {}});
+  ex.nodes.push_back({true, 1, BoolOp::Union, {}});
+  return ex;
+}
+
+Mesh run(const Mesh& a, const Mesh& b, BoolOp op) {
+  return to_mesh(*evaluate({{&a, nullptr}, {&b, nullptr}}, pair(op)));
+}
+
+TEST(PlaneEngine, OverlappingBoxesFollowInclusionExclusion) {
+  const Mesh a = cube_mesh({10, 10, 10}, false);
+  const Mesh b = transformed(cube_mesh({10, 10, 10}, false), Mat4::translation({5, 5, 5}));
+  for (const BoolOp op : {BoolOp::Union, BoolOp::Intersection, BoolOp::Difference}) {
+    const Mesh m = run(a, b, op);
+    SCOPED_TRACE(name_of(op));
+    EXPECT_TRUE(check_manifold(m).ok()) << check_manifold(m).describe();
+    const double expect = op == BoolOp::Union ? 2000 - 125 : op == BoolOp::Intersection ? 125 : 875;
+    EXPECT_DOUBLE_EQ(volume(m), expect);
+    EXPECT_EQ(genus(m), 0);
+  }
+}
+
+TEST(PlaneEngine, TouchingAndIdenticalBoxes) {
+  const Mesh a = cube_mesh({1, 1, 1}, false);
+  const Mesh twin = cube_mesh({1, 1, 1}, false);
+  const Mesh side_by_side = transformed(cube_mesh({1, 1, 1}, false), Mat4::translation({1, 0, 0}));
+  EXPECT_DOUBLE_EQ(volume(run(a, side_by_side, BoolOp::Union)), 2);
+  EXPECT_TRUE(check_manifold(run(a, side_by_side, BoolOp::Union)).ok());
+  EXPECT_TRUE(run(a, side_by_side, BoolOp::Intersection).triangles.empty());
+  EXPECT_DOUBLE_EQ(volume(run(a, side_by_side, BoolOp::Difference)), 1);
+  EXPECT_DOUBLE_EQ(volume(run(a, twin, BoolOp::Union)), 1);
+  EXPECT_DOUBLE_EQ(volume(run(a, twin, BoolOp::Intersection)), 1);
+  EXPECT_TRUE(run(a, twin, BoolOp::Difference).triangles.empty());
+  EXPECT_EQ(run(a, twin, BoolOp::Union).triangles.size(), 12u);
+}
+
+TEST(PlaneEngine, SpheresUnite) {
+  const Mesh a = sphere_mesh(10, 32);
+  const Mesh b = transformed(sphere_mesh(10, 32), Mat4::translation({15, 0, 0}));
+  const Mesh u = run(a, b, BoolOp::Union);
+  const Mesh i = run(a, b, BoolOp::Intersection);
+  const Mesh d = run(a, b, BoolOp::Difference);
+  for (const Mesh* m : {&u, &i, &d}) {
+    EXPECT_TRUE(check_manifold(*m).ok()) << check_manifold(*m).describe();
+    EXPECT_EQ(genus(*m), 0);
+  }
+  const double va = volume(a);
+  EXPECT_NEAR(volume(u) + volume(i), 2 * va, 1e-6 * va);
+  EXPECT_NEAR(volume(d) + volume(i), va, 1e-6 * va);
+}
+
+}  // namespace
+}  // namespace versor::plane
