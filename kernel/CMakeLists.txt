@@ -13,10 +13,13 @@ add_library(versor_kernel
   geometry/polygon.cpp
   geometry/primitives.cpp
   geometry/extrude.cpp
+  model/node.cpp
   model/shape.cpp
+  model/eval.cpp
   model/context.cpp
   model/color.cpp
   csg/plan.cpp
+  csg/minkowski.cpp
   csg/clip_clipper.cpp
   model/export.cpp
   io/atomic_file.cpp

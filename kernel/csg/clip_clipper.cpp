@@ -545,7 +545,7 @@ Polygon2 boolean2d(const std::vector<Polygon2>& operands, BoolOp op) {
 
 // A ⊕ B = ⋃ (a_j + B) ∪ ⋃ (A + b_k) ∪ (∂A ⊕ ∂B), with a corner a_j of each
 // ring of A and b_k of each ring of B (the argument is the one for solids,
-// beside sum_of_nonconvex in model/shape.cpp). Clipper's MinkowskiSum of a
+// beside sum_with_convex in csg/minkowski.cpp). Clipper's MinkowskiSum of a
 // ring of B along the rings of A is the parallelograms of every pair of
 // their edges, united with A moved by the ring's first corner.
 Polygon2 minkowski2d(const Polygon2& a, const Polygon2& b) {

@@ -1,7 +1,8 @@
 // The shape tree's nodes (private to the kernel). A node holds geometry in
-// its own frame; the Shape holding it adds the record. Primitives and
-// extrusions are built when the node is made, so a bad parameter is reported
-// by the call that made it; only MatrixNode works at evaluation.
+// its own frame; the Shape holding it adds the record. Primitives,
+// extrusions, hulls, 2D operations and minkowski sums are built when the
+// node is made, so a bad parameter is reported by the call that made it;
+// BooleanNode and MatrixNode work at evaluation (model/node.cpp).
 #pragma once
 
 #include <atomic>

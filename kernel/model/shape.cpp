@@ -1,18 +1,16 @@
-#include <versor/context.h>
+// Shapes (versor/shape.h): the factories that make nodes, record steps and
+// attributes, descriptions.
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/shape.h>
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <new>
 
 #include <versor/clip.h>
 
-#include "csg/parallel.h"
+#include "csg/minkowski.h"
 #include "model/node.h"
-#include "model/validate.h"
 
 namespace versor {
 namespace {
@@ -38,123 +36,6 @@ std::string res_text(int segments) {
 }
 
 }  // namespace
-
-// ---- nodes ------------------------------------------------------------------
-
-Solid MeshNode::solid() const {
-  std::call_once(once_, [this] {
-    Solid s = Solid::from_mesh(*mesh_);
-    const SelfIntersections si = find_self_intersections(*mesh_);
-    if (si.pairs > 0) {
-      fail(ErrorCode::Geometry,
-           kind_ + " intersects itself (" + std::to_string(si.pairs) +
-               " pairs of triangles cross, first near " + to_string(si.sample) +
-               "), so it has no inside a boolean could use; untangle it in a mesh tool "
-               "(repair() welds and orients, it does not remove crossings)");
-    }
-    solid_ = std::move(s);
-  });
-  return *solid_;
-}
-
-BooleanNode::BooleanNode(BoolOp op, std::vector<Shape> operands)
-    : op_(op), operands_(std::move(operands)) {
-  if (operands_.empty()) fail(ErrorCode::InvalidArgument, "a boolean needs at least one shape");
-  for (const Shape& s : operands_) {
-    if (s.dim() != Dim::Three) {
-      fail(ErrorCode::InvalidArgument,
-           "cannot mix 2D and 3D shapes in one boolean (" + s.kind() + ")");
-    }
-  }
-}
-
-std::string BooleanNode::kind() const {
-  return std::string(name_of(op_)) + " of " + std::to_string(operands_.size());
-}
-
-// A script's `a + b + c + d` is ((a + b) + c) + d: evaluated as written it
-// is the left-to-right chain the plan exists to avoid. An operand that is an
-// unplaced, not yet evaluated boolean of the same kind contributes its
-// operands instead (a union's to a union, an intersection's to an
-// intersection; a difference's first operand leads, and its subtrahends
-// join ours, as do the operands of a union we subtract). Explicitly, without
-// recursion, as chains can be thousands long.
-std::vector<Shape> BooleanNode::flattened() const {
-  std::vector<Shape> out;
-  // (shape, whether it is this difference's leading operand)
-  std::vector<std::pair<Shape, bool>> todo;
-  for (std::size_t i = operands_.size(); i-- > 0;)
-    todo.emplace_back(operands_[i], op_ == BoolOp::Difference && i == 0);
-  while (!todo.empty()) {
-    auto [s, lead] = std::move(todo.back());
-    todo.pop_back();
-    const auto* inner = dynamic_cast<const BooleanNode*>(&s.node());
-    // (An evaluated one is kept whole, unless it has parts meeting at a
-    // point only, which no later boolean takes.)
-    const bool open = inner && s.transform().is_identity() && !s.color() && s.name().empty() &&
-                      (!inner->evaluated_.load() || inner->result_->pinch());
-    BoolOp want = op_;
-    if (op_ == BoolOp::Difference) want = lead ? BoolOp::Difference : BoolOp::Union;
-    if (!open || inner->op_ != want) {
-      out.push_back(std::move(s));
-      continue;
-    }
-    const auto& ops = inner->operands_;
-    for (std::size_t i = ops.size(); i-- > 0;) todo.emplace_back(ops[i], lead && i == 0);
-  }
-  return out;
-}
-
-Solid BooleanNode::solid() const {
-  std::call_once(once_, [this] {
-    // An operand that repeats an earlier one (the same node with the same
-    // record) is evaluated once and, as union and intersection are
-    // idempotent, used once; a difference subtracting its first operand
-    // again is empty.
-    const std::vector<Shape> operands = flattened();
-    std::vector<Shape> distinct;
-    for (const Shape& s : operands) {
-      const bool repeat = std::any_of(distinct.begin(), distinct.end(), [&](const Shape& d) {
-        return &d.node() == &s.node() && d.transform() == s.transform();
-      });
-      if (!repeat) {
-        distinct.push_back(s);
-      } else if (op_ == BoolOp::Difference && &s.node() == &operands.front().node() &&
-                 s.transform() == operands.front().transform()) {
-        result_ = Solid();
-        return;
-      }
-    }
-    // Operands (exact placements, nested booleans) are independent.
-    std::vector<Solid> parts(distinct.size());
-    parallel_for(parts.size(), [&](std::size_t i) { parts[i] = to_solid(distinct[i]); });
-    switch (op_) {
-      case BoolOp::Union:
-        result_ = unite_all(std::move(parts));
-        break;
-      case BoolOp::Intersection:
-        result_ = intersect_all(std::move(parts));
-        break;
-      case BoolOp::Difference: {
-        const Solid first = parts.front();
-        parts.erase(parts.begin());
-        result_ = subtract_all(first, std::move(parts));
-        break;
-      }
-    }
-    evaluated_ = true;
-  });
-  return *result_;
-}
-
-Mesh MatrixNode::mesh() const {
-  return transformed(to_mesh(child_), m_);
-}
-Polygon2 MatrixNode::polygon() const {
-  return transformed(to_polygon(child_), m_);
-}
-
-// ---- Shape ------------------------------------------------------------------
 
 Shape::Shape(std::shared_ptr<const Node> node, const Transform& record)
     : node_(std::move(node)), record_(record) {}
@@ -277,46 +158,6 @@ Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
           {}};
 }
 
-namespace {
-
-// The sums of every point of `a` with every point of `b`.
-std::vector<Vec3> pairwise_sums(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  std::vector<Vec3> out;
-  out.reserve(a.size() * b.size());
-  for (const Vec3& p : a)
-    for (const Vec3& q : b) out.push_back(p + q);
-  return out;
-}
-
-// Convex exactly when the hull adds no volume (to 1e-9 relative).
-bool is_convex(const Mesh& m, const Mesh& hull) {
-  const double v = volume(m), hv = volume(hull);
-  return std::fabs(hv - v) <= 1e-9 * std::max(1.0, std::fabs(hv));
-}
-
-std::vector<Vec3> corners_of(const Mesh& m, const Triangle& t) {
-  return {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
-}
-
-// A ⊕ C for a closed A and a convex C is (A + c) ∪ ⋃ hull(f ⊕ C) over the
-// triangles f of A, for any point c of C: a point a + b of the sum either
-// lies in A + c, or the segment from a + b - c to a crosses the boundary of
-// A in some face f at a', and a + b = a' + (a point of the segment from c
-// to b, which is in C). The union is exact (unite_all).
-Mesh sum_with_convex(const Mesh& a, const std::vector<Vec3>& convex) {
-  const Vec3 c = convex.front();
-  std::vector<Solid> pieces;
-  pieces.reserve(a.triangles.size() + 1);
-  pieces.push_back(Solid::from_mesh(transformed(a, Mat4::translation(c))));
-  for (const Triangle& t : a.triangles) {
-    poll();
-    pieces.push_back(Solid::from_mesh(convex_hull(pairwise_sums(corners_of(a, t), convex))));
-  }
-  return unite_all(std::move(pieces)).to_mesh();
-}
-
-}  // namespace
-
 Shape Shape::minkowski(const std::vector<Shape>& shapes) {
   if (shapes.empty()) fail(ErrorCode::InvalidArgument, "minkowski needs at least one shape");
   if (shapes.front().dim() == Dim::Two) {
@@ -332,38 +173,19 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes) {
                 "minkowski of " + std::to_string(shapes.size()) + " shapes (2D)", std::move(sum)),
             {}};
   }
-  // Convex operands sum to one convex set (the hull of the vertex sums); at
-  // most one operand may be non-convex.
-  std::vector<Vec3> convex{{0, 0, 0}};
-  std::optional<Mesh> other;
-  std::string other_kind;
-  for (std::size_t k = 0; k < shapes.size(); ++k) {
-    const Shape& s = shapes[k];
+  std::vector<Mesh> meshes;
+  std::vector<std::string> names;
+  for (const Shape& s : shapes) {
     if (s.dim() != Dim::Three) {
       fail(ErrorCode::InvalidArgument,
            "cannot mix 2D and 3D shapes in one minkowski (" + s.kind() + ")");
     }
-    Mesh m = to_mesh(s);
-    const Mesh h = convex_hull(m.vertices);
-    if (is_convex(m, h)) {
-      convex = convex_hull(pairwise_sums(convex, h.vertices)).vertices;
-    } else if (!other) {
-      other = std::move(m);
-      other_kind = s.kind();
-    } else {
-      // Summing two non-convex solids means uniting thousands of pieces that
-      // touch each other along edges and at points, where CGAL's
-      // corefinement can loop forever (seen in append_patches_to_triangle_
-      // mesh): refused until the sum avoids such contacts.
-      fail(ErrorCode::Geometry, "minkowski: operands " + other_kind + " and " + s.kind() +
-                                    " (operand " + std::to_string(k + 1) +
-                                    ") are both non-convex; at most one operand may be");
-    }
+    meshes.push_back(to_mesh(s));
+    names.push_back(s.kind());
   }
-  const std::string kind = "minkowski of " + std::to_string(shapes.size()) + " shapes";
-  if (!other) return {std::make_shared<MeshNode>(kind, convex_hull(convex)), {}};
-  if (convex.size() == 1) return {std::make_shared<MeshNode>(kind, *other), {}};  // A ⊕ {0}
-  return {std::make_shared<MeshNode>(kind, sum_with_convex(*other, convex)), {}};
+  return {std::make_shared<MeshNode>("minkowski of " + std::to_string(shapes.size()) + " shapes",
+                                     versor::minkowski(meshes, names)),
+          {}};
 }
 
 Shape Shape::offset(const Offset& o) const {
@@ -478,112 +300,6 @@ std::string Shape::describe() const {
   if (color_) s += " color " + to_hex(*color_);
   if (!name_.empty()) s += " name \"" + name_ + "\"";
   return s;
-}
-
-// ---- evaluation ---------------------------------------------------------------
-
-namespace {
-
-// Runs f; an Error without a site gets the site of the node that failed, so
-// that a failure found at export names the script line that made the shape.
-template <class F>
-auto at_site(const Node& n, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    if (!e.site().empty() || n.site().empty()) throw;
-    throw Error(e.code(), e.what(), n.site());
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
-    // A library's own exception (CGAL's preconditions, ...): still one Error.
-    throw Error(ErrorCode::Geometry, n.kind() + " failed: " + e.what(), n.site());
-  }
-}
-
-}  // namespace
-
-Mesh to_mesh(const Shape& s) {
-  if (s.dim() != Dim::Three)
-    fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
-  return transformed(at_site(s.node(), [&] { return s.node().mesh(); }), s.transform().matrix());
-}
-
-namespace {
-
-// Whether each coordinate of the image depends on one coordinate only.
-bool axis_aligned(const Mat4& m) {
-  for (int i = 0; i < 3; ++i) {
-    int terms = 0;
-    for (int j = 0; j < 3; ++j) terms += m.m[i][j] != 0;
-    if (terms != 1) return false;
-  }
-  return true;
-}
-
-// Whether every patch of `exact` covering more than 1/16 of the surface lies
-// in one patch of `rounded` (both per face of `m`, in its triangle order).
-bool keeps_large_faces_flat(const Mesh& m, const std::vector<std::uint32_t>& exact,
-                            const std::vector<std::uint32_t>& rounded) {
-  if (exact.size() != m.triangles.size() || rounded.size() != exact.size()) return false;
-  std::uint32_t count = 0;
-  for (const std::uint32_t id : exact) count = std::max(count, id + 1);
-  std::vector<double> patch_area(count, 0);
-  constexpr std::uint32_t kNone = UINT32_MAX;
-  std::vector<std::uint32_t> image(count, kNone);
-  std::vector<char> bent(count, 0);
-  double total = 0;
-  for (std::size_t f = 0; f < exact.size(); ++f) {
-    const Triangle& t = m.triangles[f];
-    const double a =
-        norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]])) / 2;
-    total += a;
-    patch_area[exact[f]] += a;
-    std::uint32_t& to = image[exact[f]];
-    if (to == kNone) to = rounded[f];
-    if (to != rounded[f]) bent[exact[f]] = 1;
-  }
-  for (std::uint32_t p = 0; p < count; ++p)
-    if (bent[p] && patch_area[p] > total / 16) return false;
-  return true;
-}
-
-}  // namespace
-
-Solid to_solid(const Shape& s) {
-  if (s.dim() != Dim::Three)
-    fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
-  const Solid own = at_site(s.node(), [&] { return s.node().solid(); });
-  if (s.transform().is_identity()) return own;
-  const Mat4 m = s.transform().matrix();
-  const auto* leaf = dynamic_cast<const MeshNode*>(&s.node());
-  if (leaf && axis_aligned(m)) {
-    // A primitive moved, scaled or turned by quarter turns is placed at the
-    // nearest doubles, as it would be exported on its own, unless that bends
-    // one of its large flat faces or makes it self-intersect (or a face
-    // degenerate). Booleans on 53-bit coordinates cost about half as much as
-    // on the longer exact images (bench/run plate_holes, sphere_grid).
-    // Other maps keep the exact image: a turned box's faces stay flat, and
-    // slivers between slightly turned solids keep the shapes the float
-    // rounding at export is known to repair.
-    try {
-      Mesh placed = transformed(leaf->mesh(), m);
-      Solid rounded = Solid::from_mesh(placed);
-      if (keeps_large_faces_flat(placed, own.face_patches(), rounded.face_patches()) &&
-          find_self_intersections(placed).pairs == 0)
-        return rounded;
-    } catch (const Error&) {
-      // rounding broke it: the exact image below
-    }
-  }
-  // The record of a boolean result is applied exactly, so nested booleans
-  // never round in between.
-  return own.transformed(m);
-}
-
-Polygon2 to_polygon(const Shape& s) {
-  if (s.dim() != Dim::Two) fail(ErrorCode::InvalidArgument, s.kind() + " is 3D, not 2D");
-  return transformed(at_site(s.node(), [&] { return s.node().polygon(); }), s.transform().matrix());
 }
 
 }  // namespace versor
