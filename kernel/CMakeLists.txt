@@ -23,6 +23,7 @@ add_library(versor_kernel
   csg/clip_clipper.cpp
   model/export.cpp
   io/atomic_file.cpp
+  io/io_util.cpp
   io/paths.cpp
   io/stl.cpp
   io/stl_read.cpp

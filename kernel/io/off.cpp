@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/cursor.h"
 #include "io/io_util.h"
 
 namespace versor {

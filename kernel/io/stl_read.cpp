@@ -11,6 +11,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "io/cursor.h"
 #include "io/io_util.h"
 
 namespace versor {
