@@ -21,6 +21,7 @@ add_library(versor_kernel
   csg/plan.cpp
   csg/minkowski.cpp
   csg/clip_clipper.cpp
+  csg/rings.cpp
   model/export.cpp
   io/atomic_file.cpp
   io/io_util.cpp
