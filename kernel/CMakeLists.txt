@@ -4,6 +4,8 @@
 # as possible and never reach a user of the kernel; lib3mf and libzip stay in
 # io/threemf.cpp.
 add_library(versor_kernel
+  core/budget.cpp
+  core/parallel.cpp
   math/vec.cpp
   math/quaternion.cpp
   math/matrix.cpp
@@ -16,7 +18,6 @@ add_library(versor_kernel
   model/node.cpp
   model/shape.cpp
   model/eval.cpp
-  model/context.cpp
   model/color.cpp
   csg/plan.cpp
   csg/minkowski.cpp

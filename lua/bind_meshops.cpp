@@ -70,7 +70,7 @@ int shape_subdivide(lua_State* L) {  // s:subdivide{method = "loop", iterations 
                         method.c_str()));
   }
   o.iterations = whole(L, t, "iterations", o.iterations, 0, 8);
-  return ret(L, subdivide(to_mesh(s), o), method + " subdivision", s);
+  return ret(L, subdivide(to_mesh(s, budget(L)), o), method + " subdivision", s);
 }
 
 int shape_decimate(lua_State* L) {  // s:decimate{faces = n | ratio = r, max_error = e}
@@ -81,7 +81,7 @@ int shape_decimate(lua_State* L) {  // s:decimate{faces = n | ratio = r, max_err
   o.ratio = t.number("ratio").value_or(o.ratio);
   o.max_error = t.number("max_error").value_or(o.max_error);
   o.max_normal_deviation = t.number("max_normal_deviation").value_or(o.max_normal_deviation);
-  return ret(L, decimate(to_mesh(s), o), "decimation", s);
+  return ret(L, decimate(to_mesh(s, budget(L)), o), "decimation", s);
 }
 
 int shape_smooth(lua_State* L) {  // s:smooth{iterations = 1, lambda =, mu =, keep_volume = true}
@@ -92,7 +92,7 @@ int shape_smooth(lua_State* L) {  // s:smooth{iterations = 1, lambda =, mu =, ke
   o.lambda = t.number("lambda").value_or(o.lambda);
   o.mu = t.number("mu").value_or(o.mu);
   o.keep_volume = t.boolean("keep_volume").value_or(o.keep_volume);
-  return ret(L, smooth(to_mesh(s), o), "smoothing", s);
+  return ret(L, smooth(to_mesh(s, budget(L)), o), "smoothing", s);
 }
 
 void set_count(lua_State* L, const char* key, std::size_t n) {
@@ -134,7 +134,7 @@ int push_repaired(lua_State* L, Repaired r, const std::string& kind, const Shape
 int shape_repair(lua_State* L) {
   const Shape& s = check<Shape>(L, 1);
   const Repair o = repair_options(L, options_index(L));
-  return push_repaired(L, repair(to_mesh(s), o), "repair of " + s.kind(), &s);
+  return push_repaired(L, repair(to_mesh(s, budget(L)), o), "repair of " + s.kind(), &s);
 }
 
 // local part, report = repair_import("scan.stl", {max_hole_edges = 200}):

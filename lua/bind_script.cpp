@@ -148,7 +148,7 @@ int export_shape(lua_State* L) {
   if (!s.options || s.options->dry_run) return 0;
   if (s.options->output_dir.empty()) {
     if (s.out) {
-      *s.out << "export " << request << ": " << summary(to_mesh(shape))
+      *s.out << "export " << request << ": " << summary(to_mesh(shape, budget(L)))
              << " (not written: give -o FILE or -o DIR/)\n";
     }
     return 0;
@@ -159,6 +159,7 @@ int export_shape(lua_State* L) {
   WriteOptions w;
   w.ascii_stl = s.options->ascii_stl;
   w.triangle_limit = s.options->limits.triangles;
+  w.budget = s.budget;
   const std::string what = write_shapes(path, {{"", shape}}, w, s.result->triangles_written);
   s.result->exported.push_back(path);
   if (s.out) *s.out << "wrote " << path.string() << ": " << what << '\n';

@@ -332,25 +332,25 @@ template <BoolOp op>
 int nary(lua_State* L) {
   std::vector<Shape> shapes;
   operand_list(L, shapes, nullptr);
-  return ret(L, Shape::boolean(op, shapes));
+  return ret(L, Shape::boolean(op, shapes, budget(L)));
 }
 
 template <BoolOp op>
 int binary(lua_State* L) {  // a + b, a - b, a * b
-  return ret(L, Shape::boolean(op, {check<Shape>(L, 1), check<Shape>(L, 2)}));
+  return ret(L, Shape::boolean(op, {check<Shape>(L, 1), check<Shape>(L, 2)}, budget(L)));
 }
 
 int minkowski(lua_State* L) {  // minkowski{a, b, ...}
   std::vector<Shape> shapes;
   operand_list(L, shapes, nullptr);
-  return ret(L, Shape::minkowski(shapes));
+  return ret(L, Shape::minkowski(shapes, budget(L)));
 }
 
 int hull(lua_State* L) {  // hull{a, b, {x, y, z}, ...}
   std::vector<Shape> shapes;
   std::vector<Vec3> points;
   operand_list(L, shapes, &points);
-  return ret(L, Shape::hull(shapes, points));
+  return ret(L, Shape::hull(shapes, points, budget(L)));
 }
 
 // offset{s, r = 2, fn = 32} (round), offset{s, delta = 1, chamfer = false}
@@ -377,7 +377,7 @@ int offset(lua_State* L) {
     o.delta = *delta;
     o.join = t.boolean("chamfer").value_or(false) ? Join::Square : Join::Miter;
   }
-  return ret(L, s.offset(o));
+  return ret(L, s.offset(o, budget(L)));
 }
 
 int defaults(lua_State* L) {  // defaults{fn =, fa =, fs =, tol =}
@@ -493,7 +493,7 @@ int shape_linear_extrude(lua_State* L) {  // (h) or {height =, twist =, slices =
   o.resolution = resolution(L, nullptr);
   if (!lua_istable(L, 2)) {
     o.height = luaL_checknumber(L, 2);
-    return ret(L, self(L).linear_extrude(o));
+    return ret(L, self(L).linear_extrude(o, budget(L)));
   }
   const ArgTable t(L, 2, {"height", "center", "twist", "slices", "scale", "fn", "fa", "fs", "tol"},
                    1);
@@ -518,7 +518,7 @@ int shape_linear_extrude(lua_State* L) {  // (h) or {height =, twist =, slices =
   }
   lua_pop(L, 1);
   o.resolution = resolution(L, &t);
-  return ret(L, self(L).linear_extrude(o));
+  return ret(L, self(L).linear_extrude(o, budget(L)));
 }
 
 int shape_rotate_extrude(lua_State* L) {  // () or {angle = 360, fn =, fa =, fs =, tol =}
@@ -531,17 +531,18 @@ int shape_rotate_extrude(lua_State* L) {  // () or {angle = 360, fn =, fa =, fs 
   } else if (!lua_isnoneornil(L, 2)) {
     o.angle = luaL_checknumber(L, 2);
   }
-  return ret(L, self(L).rotate_extrude(o));
+  return ret(L, self(L).rotate_extrude(o, budget(L)));
 }
 
 int shape_volume(lua_State* L) {
-  lua_pushnumber(L, volume(to_mesh(self(L))));
+  lua_pushnumber(L, volume(to_mesh(self(L), budget(L))));
   return 1;
 }
 
 int shape_area(lua_State* L) {
   const Shape& s = self(L);
-  lua_pushnumber(L, s.dim() == Dim::Two ? area(to_polygon(s)) : area(to_mesh(s)));
+  lua_pushnumber(
+      L, s.dim() == Dim::Two ? area(to_polygon(s, budget(L))) : area(to_mesh(s, budget(L))));
   return 1;
 }
 
@@ -549,10 +550,10 @@ int shape_bounds(lua_State* L) {
   const Shape& s = self(L);
   Box b;
   if (s.dim() == Dim::Two) {
-    const Box2 p = bounds(to_polygon(s));
+    const Box2 p = bounds(to_polygon(s, budget(L)));
     b = {{p.min.x, p.min.y, 0}, {p.max.x, p.max.y, 0}, p.empty};
   } else {
-    b = bounds(to_mesh(s));
+    b = bounds(to_mesh(s, budget(L)));
   }
   lua_createtable(L, 0, 2);
   push_vec3(L, b.min);
@@ -563,17 +564,17 @@ int shape_bounds(lua_State* L) {
 }
 
 int shape_triangles(lua_State* L) {
-  lua_pushinteger(L, static_cast<lua_Integer>(to_mesh(self(L)).triangles.size()));
+  lua_pushinteger(L, static_cast<lua_Integer>(to_mesh(self(L), budget(L)).triangles.size()));
   return 1;
 }
 
 int shape_is_manifold(lua_State* L) {
-  lua_pushboolean(L, check_manifold(to_mesh(self(L))).ok());
+  lua_pushboolean(L, check_manifold(to_mesh(self(L), budget(L))).ok());
   return 1;
 }
 
 int shape_genus(lua_State* L) {
-  const Mesh m = to_mesh(self(L));
+  const Mesh m = to_mesh(self(L), budget(L));
   const ManifoldReport r = check_manifold(m);
   if (!r.ok()) throw Error(ErrorCode::Geometry, "genus needs a closed 2-manifold: " + r.describe());
   lua_pushinteger(L, genus(m));

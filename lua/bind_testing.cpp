@@ -42,7 +42,7 @@ const MeshMeasures& solid(lua_State* L, const char* what) {
   if (e.shape.dim() == Dim::Two) {
     luaL_error(L, "expect: %s of a 2D shape (extrude it, or check its area or bounds)", what);
   }
-  if (!e.solid) e.solid = measure(to_mesh(e.shape));
+  if (!e.solid) e.solid = measure(to_mesh(e.shape, budget(L)));
   return *e.solid;
 }
 
@@ -63,7 +63,7 @@ int expect_volume(lua_State* L) {  // :volume(v[, tol])
 int expect_area(lua_State* L) {  // :area(a[, tol]); 2D shapes too
   const double want = luaL_checknumber(L, 2), tol = tolerance_arg(L, 3, want);
   const Shape& s = self(L).shape;
-  const double got = s.dim() == Dim::Two ? area(to_polygon(s)) : solid(L, "area").area;
+  const double got = s.dim() == Dim::Two ? area(to_polygon(s, budget(L))) : solid(L, "area").area;
   return verdict(L, expect_near("area", got, want, tol));
 }
 
@@ -73,7 +73,7 @@ int expect_bounds(lua_State* L) {  // :bounds({x, y, z}, {x, y, z}[, tol]); 2D: 
   const Shape& s = self(L).shape;
   Box got;
   if (s.dim() == Dim::Two) {
-    const Box2 b = bounds(to_polygon(s));
+    const Box2 b = bounds(to_polygon(s, budget(L)));
     got = {{b.min.x, b.min.y, 0}, {b.max.x, b.max.y, 0}, b.empty};
   } else {
     got = solid(L, "bounds").bounds;
@@ -83,7 +83,7 @@ int expect_bounds(lua_State* L) {  // :bounds({x, y, z}, {x, y, z}[, tol]); 2D: 
 
 int expect_manifold(lua_State* L) {  // :manifold()
   if (solid(L, "manifold").manifold) return verdict(L, {});
-  return verdict(L, versor::expect_manifold(to_mesh(self(L).shape)));
+  return verdict(L, versor::expect_manifold(to_mesh(self(L).shape, budget(L))));
 }
 
 int expect_genus(lua_State* L) {  // :genus(g)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <versor/affine.h>
+#include <versor/budget.h>
 #include <versor/geometry.h>
 
 #include "script.h"
@@ -16,8 +17,8 @@
 namespace versor::lua {
 
 // What one script run keeps beside the Lua state: the implicit matrix stack
-// (with where each push() happened, for the end-of-script check) and where
-// print() writes.
+// (with where each push() happened, for the end-of-script check), where
+// print() writes, and the budget kernel calls run under.
 struct Session {
   MatrixStack stack;
   std::vector<std::string> push_sites;  // "file.lua:12:"
@@ -31,9 +32,14 @@ struct Session {
   const ScriptOptions* options = nullptr;
   ScriptResult* result = nullptr;
   std::vector<bool> define_used;
+  Budget budget;  // the script's time limit and triangle limit (run_script); none by default
 };
 
 Session& session(lua_State* L);
+// session(L).budget: what every binding passes to a kernel call that evaluates.
+inline const Budget& budget(lua_State* L) {
+  return session(L).budget;
+}
 
 // A rotation at idx: a quat value, Euler angles {x =, y =, z =} (or {x, y, z};
 // OpenSCAD's order: about x, then y, then z), or angle[, axis] (axis
@@ -44,9 +50,9 @@ Quat check_rotation(lua_State* L, int idx);
 Mat4 check_matrix(lua_State* L, int idx);
 Affine check_affine(lua_State* L, int idx);
 
-void open_math(lua_State* L);    // quat, matrix, Transform, push/pop/translate/rotate/scale
-void open_shapes(lua_State* L);  // cube, circle, place, shape methods
-void open_script(lua_State* L);  // param, export
+void open_math(lua_State* L);     // quat, matrix, Transform, push/pop/translate/rotate/scale
+void open_shapes(lua_State* L);   // cube, circle, place, shape methods
+void open_script(lua_State* L);   // param, export
 void open_testing(lua_State* L);  // expect, tolerance (bind_testing.cpp)
 // A whitelisted state's globals: the session, print to `out`, and the API.
 void open_versor(lua_State* L, std::ostream& out);

@@ -40,6 +40,20 @@ bool read_vec3(lua_State* L, int idx, Vec3& v) {
 
 }  // namespace
 
+std::string call_site(lua_State* L) {
+  lua_Debug ar;
+  for (int level = 0; lua_getstack(L, level, &ar); ++level) {
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0)
+      return std::string(ar.short_src) + ":" + std::to_string(ar.currentline);
+  }
+  return {};
+}
+
+void push(lua_State* L, Shape s) {
+  if (s.site().empty()) s = s.with_site(call_site(L));
+  push<Shape>(L, std::move(s));
+}
+
 Vec3 check_vec3(lua_State* L, int idx) {
   Vec3 v;
   if (!read_vec3(L, idx, v)) luaL_argerror(L, lua_absindex(L, idx), lua_tostring(L, -1));

@@ -93,6 +93,15 @@ void push(lua_State* L, T value) {
   lua_setmetatable(L, -2);
 }
 
+// "file.lua:12" of the innermost running Lua function that has a line, or ""
+// (the line a script called the current C function from).
+std::string call_site(lua_State* L);
+
+// Shapes enter Lua here: one without a site was made by the current call,
+// and gets the calling line as its site (Shape::with_site), so that errors
+// found later name it; a shape that has a site keeps it.
+void push(lua_State* L, Shape s);
+
 // The slot at idx when it is a userdata of type T, else nullptr (as
 // luaL_testudata, without the string lookup).
 template <class T>

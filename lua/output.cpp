@@ -21,9 +21,9 @@ bool is_3mf(const std::filesystem::path& path) {
 
 // The shape's solid rounded to the file's precision and checked; a failure
 // names the script line that made the shape.
-Part prepared(const NamedShape& s, Precision precision) {
+Part prepared(const NamedShape& s, Precision precision, const Budget& budget) {
   try {
-    Mesh m = round_for_export(to_mesh(s.shape), precision);
+    Mesh m = round_for_export(to_mesh(s.shape, budget), precision);
     check_printable(m, precision);
     return {s.name.empty() ? s.shape.name() : s.name, s.shape.color(), std::move(m)};
   } catch (const Error& e) {
@@ -70,7 +70,7 @@ std::string write_shapes(const std::filesystem::path& path, const std::vector<Na
   std::vector<Part> parts;
   std::size_t triangles = 0;
   for (const NamedShape& s : shapes) {
-    parts.push_back(prepared(s, precision));
+    parts.push_back(prepared(s, precision, o.budget));
     triangles += parts.back().mesh.triangles.size();
   }
   if (o.triangle_limit && triangles > o.triangle_limit - std::min(written, o.triangle_limit)) {

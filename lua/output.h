@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/shape.h>
 
 #include "script.h"
@@ -18,6 +19,7 @@ namespace versor::lua {
 struct WriteOptions {
   bool ascii_stl = false;
   std::size_t triangle_limit = 0;  // all files together; 0: no limit
+  Budget budget;                   // the shapes are evaluated under it
 };
 
 // True for the extensions write_shapes takes: .stl .off .obj .3mf.

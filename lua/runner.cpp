@@ -99,7 +99,7 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
   try {
     if (o.output.empty()) {
       for (const NamedShape& s : r.shapes) {
-        out << (s.name.empty() ? "result" : s.name) << ": " << summary(to_mesh(s.shape))
+        out << (s.name.empty() ? "result" : s.name) << ": " << summary(to_mesh(s.shape, r.budget))
             << " (not written: give -o FILE.stl)\n";
       }
       return 0;
@@ -114,6 +114,7 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
     WriteOptions w;
     w.ascii_stl = o.script.ascii_stl;
     w.triangle_limit = o.script.limits.triangles;
+    w.budget = r.budget;
     std::size_t written = r.triangles_written;
     if (!is_directory_target(o.output) && holds_parts(o.output)) {  // one 3MF, every shape
       const std::string what = write_shapes(o.output, r.shapes, w, written);

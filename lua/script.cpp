@@ -8,7 +8,6 @@
 #include <ostream>
 #include <string>
 
-#include <versor/context.h>
 #include <versor/vec.h>
 
 #include "bindings.h"
@@ -35,12 +34,8 @@ struct Guard {
 
 // "file.lua:12: " of the innermost Lua function running, or "".
 std::string lua_where(lua_State* L) {
-  lua_Debug ar;
-  for (int level = 0; lua_getstack(L, level, &ar); ++level) {
-    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0)
-      return std::string(ar.short_src) + ":" + std::to_string(ar.currentline) + ": ";
-  }
-  return {};
+  std::string site = call_site(L);
+  return site.empty() ? site : site + ": ";
 }
 
 std::string limit_text(const char* what, const std::string& amount, const char* flag) {
@@ -97,13 +92,6 @@ void hook(lua_State* L, lua_Debug*) {
   lua_Debug ar;
   if (lua_getstack(L, g.limits.depth, &ar))
     raise_limit(L, g, limit_text("call depth", std::to_string(g.limits.depth), "--max-depth"));
-}
-
-// The kernel asks where a node is being made: the calling Lua line.
-std::string site_of(void* L) {
-  std::string w = lua_where(static_cast<lua_State*>(L));
-  while (!w.empty() && (w.back() == ' ' || w.back() == ':')) w.pop_back();
-  return w;  // "file.lua:12"
 }
 
 // Lua's print, writing to the session's stream.
@@ -227,10 +215,16 @@ void open_versor(lua_State* L, std::ostream& out) {
 
 ScriptResult run_script(const ScriptOptions& o) {
   ScriptResult result;
+  // One budget for the run: the hook stops Lua at its deadline, kernel calls
+  // stop there too, and the runner evaluates the returned shapes under it.
+  result.budget = Budget::seconds_from_now(
+      o.limits.seconds,
+      limit_text("time", format_number(o.limits.seconds) + " s", "--max-seconds"));
+  if (o.limits.triangles) result.budget.max_triangles = o.limits.triangles;
+  result.budget.triangles_hint = "raise it with --max-triangles";
   Guard guard;
   guard.limits = o.limits;
-  const auto budget = std::chrono::duration<double>(o.limits.seconds);
-  guard.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(budget);
+  guard.deadline = result.budget.deadline;
 
   std::unique_ptr<lua_State, StateCloser> state(lua_newstate(allocate, &guard));
   lua_State* L = state.get();
@@ -241,16 +235,10 @@ ScriptResult run_script(const ScriptOptions& o) {
   guard.L = L;
   lua_sethook(L, hook, LUA_MASKCOUNT, kHookEvery);
 
-  EvalContext ctx;
-  ctx.site_fn = site_of;
-  ctx.site_arg = L;
-  ctx.deadline = guard.deadline;
-  ctx.limit_message = limit_text("time", format_number(o.limits.seconds) + " s", "--max-seconds");
-  const ContextScope scope(ctx);
-
   static std::ostream null_stream(nullptr);
   open_versor(L, o.out ? *o.out : null_stream);
   Session& s = session(L);
+  s.budget = result.budget;
   namespace fs = std::filesystem;
   s.options = &o;
   s.result = &result;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/shape.h>
 
 #include "testing.h"
@@ -70,6 +71,9 @@ struct ScriptResult {
   std::vector<Param> params;                    // in the order of their first call
   std::vector<std::filesystem::path> exported;  // files export() wrote
   std::size_t triangles_written = 0;            // by export(), for the triangle limit
+  // What the run was limited by (its deadline, --max-triangles): the returned
+  // shapes are evaluated and written under it, so the time limit covers them.
+  Budget budget;
   ScriptTesting testing;  // what expect() and tolerance{} leave, for versor test (testing.h)
 };
 

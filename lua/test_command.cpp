@@ -5,10 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -17,13 +15,12 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include <versor/context.h>
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/io.h>
+#include <versor/parallel.h>
 #include <versor/regress.h>
 
 #include "limit_options.h"
@@ -74,7 +71,7 @@ std::string signed_percent(double from, double to) {
 
 // The meshes of all returned shapes, as one mesh (not united: several
 // returned parts are compared together, part by part in order).
-Mesh result_mesh(const std::vector<NamedShape>& shapes) {
+Mesh result_mesh(const std::vector<NamedShape>& shapes, const Budget& budget) {
   Mesh all;
   for (const NamedShape& s : shapes) {
     if (s.shape.dim() == Dim::Two) {
@@ -82,7 +79,7 @@ Mesh result_mesh(const std::vector<NamedShape>& shapes) {
                                            (s.name.empty() ? "" : " '" + s.name + "'") +
                                            "; extrude it (linear_extrude) to test it");
     }
-    const Mesh m = to_mesh(s.shape);
+    const Mesh m = to_mesh(s.shape, budget);
     const auto base = static_cast<std::uint32_t>(all.vertices.size());
     all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
     for (const Triangle& t : m.triangles)
@@ -125,7 +122,6 @@ Outcome check(const Job& job, bool update, const Limits& limits) {
   options.script = job.script;
   options.out = &printed;
   options.limits = limits;
-  const double seconds = limits.seconds;
   const ScriptResult r = run_script(options);
   const std::string shown = job.script.generic_string();
   if (!r.ok) {
@@ -140,16 +136,9 @@ Outcome check(const Job& job, bool update, const Limits& limits) {
                        "`return shape`");
   }
 
-  // The returned shapes are evaluated here, after the run: under the same
-  // time limit, so a runaway boolean stops too.
-  EvalContext limit;
-  limit.deadline = std::chrono::steady_clock::now() +
-                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                       std::chrono::duration<double>(seconds));
-  limit.limit_message = "time limit of " + format_number(seconds) +
-                        " s reached evaluating the result (raise it with --max-seconds)";
-  const ContextScope scope(limit);
-  const Mesh actual = result_mesh(r.shapes);
+  // The returned shapes are evaluated here, after the run, within the
+  // script's own budget, so the time limit covers a runaway boolean too.
+  const Mesh actual = result_mesh(r.shapes, r.budget);
   const Tolerance tolerance = r.testing.tolerance.value_or(Tolerance{});
   const std::string ref = job.reference.generic_string();
   std::optional<Mesh> reference;
@@ -324,7 +313,7 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
   app.add_flag("--update", s.update,
                "write the references of the scripts run that are missing or no longer pass");
   app.add_option("--junit", s.junit, "also write a JUnit XML report to this file");
-  app.add_option("-j,--jobs", s.jobs, "scripts run at once (default: the available cores)")
+  app.add_option("-j,--jobs", s.jobs, "scripts run at once (default and most: the available cores)")
       ->check(CLI::PositiveNumber);
   app.add_option("--root", s.root,
                  "the project folder, holding models/ (default: the current folder)")
@@ -381,48 +370,38 @@ int test_main(int argc, const char* const* argv, std::ostream& out, std::ostream
     }
   }
 
-  // Workers take scripts in order; the results are printed in order as soon
-  // as each one and all before it are done, so the output is deterministic.
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers = std::min<std::size_t>(s.jobs ? s.jobs : cores, jobs.size());
+  // Scripts run on the shared thread pool (versor/parallel.h), which the
+  // kernel's own parallel work inside them shares: never more threads than
+  // cores. Each line is printed, in script order, as soon as its script and
+  // all before it are done, so the output is deterministic.
   std::vector<Outcome> outcomes(jobs.size());
   std::vector<bool> done(jobs.size(), false);
   std::mutex mutex;
-  std::condition_variable ready;
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (std::size_t w = 0; w < workers; ++w) {
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < jobs.size();) {
-        Outcome o = check_guarded(jobs[i], s.update, s.limits);
-        const std::lock_guard lock(mutex);
-        outcomes[i] = std::move(o);
-        done[i] = true;
-        ready.notify_all();
+  std::size_t printed = 0, passed = 0, failed = 0, errors = 0, expectations = 0;
+  auto report = [&](std::size_t i, Outcome o) {
+    const std::lock_guard lock(mutex);
+    outcomes[i] = std::move(o);
+    done[i] = true;
+    for (; printed < jobs.size() && done[printed]; ++printed) {
+      const Outcome& r = outcomes[printed];
+      out << line_for(jobs[printed], r) << '\n' << std::flush;
+      expectations += r.expectations;
+      switch (r.verdict) {
+        case Verdict::Pass:
+          ++passed;
+          break;
+        case Verdict::Fail:
+          ++failed;
+          break;
+        case Verdict::Error:
+          ++errors;
+          break;
       }
-    });
-  }
-  std::size_t passed = 0, failed = 0, errors = 0, expectations = 0;
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    std::unique_lock lock(mutex);
-    ready.wait(lock, [&] { return done[i]; });
-    const Outcome& o = outcomes[i];
-    lock.unlock();
-    out << line_for(jobs[i], o) << '\n' << std::flush;
-    expectations += o.expectations;
-    switch (o.verdict) {
-      case Verdict::Pass:
-        ++passed;
-        break;
-      case Verdict::Fail:
-        ++failed;
-        break;
-      case Verdict::Error:
-        ++errors;
-        break;
     }
-  }
-  for (std::thread& t : pool) t.join();
+  };
+  parallel_for(
+      jobs.size(), [&](std::size_t i) { report(i, check_guarded(jobs[i], s.update, s.limits)); },
+      Budget{}, s.jobs);
 
   out << passed << " passed, " << failed << " failed, " << errors << " errors (" << expectations
       << (expectations == 1 ? " expectation" : " expectations") << " held)\n";

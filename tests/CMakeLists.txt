@@ -2,6 +2,8 @@
 # CTest test. Script-level checks (admesh on the bundled example) are added
 # below as plain CTest tests.
 add_executable(versor_tests
+  budget_test.cpp
+  parallel_test.cpp
   quaternion_test.cpp
   matrix_test.cpp
   transform_test.cpp

@@ -181,5 +181,17 @@ TEST(Shape, DescribeShowsKindAndRecord) {
             "cube 10×10×10 @ t=(1, 2, 3) rot 120° about (0.57735, -0.57735, 0.57735)");
 }
 
+TEST(Shape, SiteIsKeptByStepsAndAttributesNotByNewShapes) {
+  const Shape c = Shape::cube({1, 1, 1}).with_site("part.lua:3");
+  EXPECT_EQ(Shape::cube({1, 1, 1}).site(), "");
+  EXPECT_EQ(c.translated({1, 0, 0}).scaled({2, 2, 2}).with_color({1, 0, 0, 1}).site(),
+            "part.lua:3");
+  EXPECT_EQ(c.with_name("lid").rotated(Quat::from_axis_angle({0, 0, 1}, 30)).site(), "part.lua:3");
+  // Operations that make a new node leave its site to the front end.
+  EXPECT_EQ(Shape::boolean(BoolOp::Union, {c, c.translated({2, 0, 0})}).site(), "");
+  EXPECT_EQ(c.mirrored({1, 0, 0}).site(), "");
+  EXPECT_EQ(c.with_site("other.lua:1"), c);  // not part of equality
+}
+
 }  // namespace
 }  // namespace versor

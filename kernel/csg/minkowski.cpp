@@ -6,7 +6,6 @@
 #include <cmath>
 #include <optional>
 
-#include <versor/context.h>
 #include <versor/csg.h>
 #include <versor/error.h>
 
@@ -37,21 +36,22 @@ std::vector<Vec3> corners_of(const Mesh& m, const Triangle& t) {
 // lies in A + c, or the segment from a + b - c to a crosses the boundary of
 // A in some face f at a', and a + b = a' + (a point of the segment from c
 // to b, which is in C). The union is exact (unite_all).
-Mesh sum_with_convex(const Mesh& a, const std::vector<Vec3>& convex) {
+Mesh sum_with_convex(const Mesh& a, const std::vector<Vec3>& convex, const Budget& budget) {
   const Vec3 c = convex.front();
   std::vector<Solid> pieces;
   pieces.reserve(a.triangles.size() + 1);
   pieces.push_back(Solid::from_mesh(transformed(a, Mat4::translation(c))));
   for (const Triangle& t : a.triangles) {
-    poll();
+    budget.check();
     pieces.push_back(Solid::from_mesh(convex_hull(pairwise_sums(corners_of(a, t), convex))));
   }
-  return unite_all(std::move(pieces)).to_mesh();
+  return unite_all(std::move(pieces), budget).to_mesh();
 }
 
 }  // namespace
 
-Mesh minkowski(const std::vector<Mesh>& operands, const std::vector<std::string>& names) {
+Mesh minkowski(const std::vector<Mesh>& operands, const std::vector<std::string>& names,
+               const Budget& budget) {
   // Convex operands sum to one convex set (the hull of the vertex sums); at
   // most one operand may be non-convex.
   std::vector<Vec3> convex{{0, 0, 0}};
@@ -74,7 +74,7 @@ Mesh minkowski(const std::vector<Mesh>& operands, const std::vector<std::string>
   }
   if (!other) return convex_hull(convex);
   if (convex.size() == 1) return operands[*other];  // A ⊕ {0}
-  return sum_with_convex(operands[*other], convex);
+  return sum_with_convex(operands[*other], convex, budget);
 }
 
 }  // namespace versor

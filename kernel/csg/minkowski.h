@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 
 namespace versor {
@@ -14,7 +15,8 @@ namespace versor {
 // non-convex operand A with the convex rest C gives (A + c) ∪ ⋃ hull(f ⊕ C)
 // over A's triangles f, united exactly. Two non-convex operands are refused
 // with Error(Geometry) naming them by `names` (one per operand, as scripts
-// know them).
-Mesh minkowski(const std::vector<Mesh>& operands, const std::vector<std::string>& names);
+// know them). The union runs under `budget`.
+Mesh minkowski(const std::vector<Mesh>& operands, const std::vector<std::string>& names,
+               const Budget& budget);
 
 }  // namespace versor

@@ -7,10 +7,8 @@
 #include <numeric>
 #include <optional>
 
-#include <versor/context.h>
 #include <versor/error.h>
-
-#include "csg/parallel.h"
+#include <versor/parallel.h>
 
 namespace versor {
 namespace {
@@ -43,13 +41,13 @@ std::uint64_t morton(const Box& b, const Box& all) {
 
 // A union whose operands may touch each other only along edges or at
 // points: joins any two that can be joined, as long as some can.
-Solid patient_union(std::vector<Solid> s) {
+Solid patient_union(std::vector<Solid> s, const Budget& budget) {
   while (s.size() > 1) {
     bool joined = false;
     for (std::size_t i = 0; i < s.size(); ++i) {
       for (std::size_t j = i + 1; j < s.size();) {
-        poll();
-        if (std::optional<Solid> u = try_boolean(s[i], s[j], BoolOp::Union)) {
+        budget.check();
+        if (std::optional<Solid> u = try_boolean(s[i], s[j], BoolOp::Union, budget)) {
           s[i] = *std::move(u);
           s.erase(s.begin() + static_cast<std::ptrdiff_t>(j));
           joined = true;
@@ -60,7 +58,7 @@ Solid patient_union(std::vector<Solid> s) {
     }
     if (!joined) {
       // Two that meet at a point only may still be the whole result.
-      if (s.size() == 2) return boolean(s[0], s[1], BoolOp::Union);
+      if (s.size() == 2) return boolean(s[0], s[1], BoolOp::Union, budget);
       fail(ErrorCode::Geometry,
            "the union has no valid result: " + std::to_string(s.size()) +
                " of its parts touch each other only along edges or at points, and no "
@@ -76,7 +74,7 @@ Solid patient_union(std::vector<Solid> s) {
 // them), so such a pair goes up unjoined, and the next round pairs the other
 // neighbours, so it meets another partner. A round that joins nothing
 // leaves the rest to patient_union.
-Solid balanced(std::vector<Solid> s, BoolOp op) {
+Solid balanced(std::vector<Solid> s, BoolOp op, const Budget& budget) {
   if (s.empty()) return {};
   Box all;
   for (const Solid& x : s) all.add(x.bounds());
@@ -95,11 +93,15 @@ Solid balanced(std::vector<Solid> s, BoolOp op) {
     const std::size_t pairs = (level.size() - first) / 2;
     std::vector<std::optional<Solid>> joined(pairs);
     // The pairs of a level are independent: both cores take them.
-    parallel_for(pairs, [&](std::size_t i) {
-      const Solid& a = level[first + 2 * i];
-      const Solid& b = level[first + 2 * i + 1];
-      joined[i] = op == BoolOp::Union ? try_boolean(a, b, op) : boolean(a, b, op);
-    });
+    parallel_for(
+        pairs,
+        [&](std::size_t i) {
+          const Solid& a = level[first + 2 * i];
+          const Solid& b = level[first + 2 * i + 1];
+          joined[i] =
+              op == BoolOp::Union ? try_boolean(a, b, op, budget) : boolean(a, b, op, budget);
+        },
+        budget);
     std::vector<Solid> next;
     next.reserve(level.size());
     if (first) next.push_back(level.front());
@@ -112,7 +114,7 @@ Solid balanced(std::vector<Solid> s, BoolOp op) {
       }
     }
     for (std::size_t i = first + 2 * pairs; i < level.size(); ++i) next.push_back(level[i]);
-    if (next.size() == level.size()) return patient_union(std::move(next));
+    if (next.size() == level.size()) return patient_union(std::move(next), budget);
     // After a refused pair the next round pairs the other neighbours.
     const bool refused = next.size() > level.size() - pairs;
     first = refused && first == 0 && next.size() > 2 ? 1 : 0;
@@ -163,43 +165,43 @@ std::vector<Solid> non_empty(std::vector<Solid> s) {
 
 }  // namespace
 
-Solid unite_all(std::vector<Solid> operands) {
+Solid unite_all(std::vector<Solid> operands, const Budget& budget) {
   operands = non_empty(std::move(operands));
   if (operands.empty()) return {};
   if (operands.size() == 1) return operands.front();
   std::vector<Solid> parts;
   for (auto& group : overlap_groups(operands))
-    parts.push_back(balanced(std::move(group), BoolOp::Union));
+    parts.push_back(balanced(std::move(group), BoolOp::Union, budget));
   return parts.size() == 1 ? parts.front() : Solid::disjoint_union(parts);
 }
 
-Solid intersect_all(std::vector<Solid> operands) {
+Solid intersect_all(std::vector<Solid> operands, const Budget& budget) {
   if (operands.empty()) return {};
   for (const Solid& s : operands)
     if (s.empty()) return {};
   for (std::size_t i = 0; i < operands.size(); ++i)
     for (std::size_t j = i + 1; j < operands.size(); ++j)
       if (apart(operands[i].bounds(), operands[j].bounds())) return {};
-  return balanced(std::move(operands), BoolOp::Intersection);
+  return balanced(std::move(operands), BoolOp::Intersection, budget);
 }
 
-Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends) {
+Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends, const Budget& budget) {
   if (from.empty()) return from;
   std::erase_if(subtrahends,
                 [&](const Solid& s) { return s.empty() || apart(s.bounds(), from.bounds()); });
   if (subtrahends.empty()) return from;
   std::optional<Solid> cut;
   try {
-    cut = unite_all(subtrahends);
+    cut = unite_all(subtrahends, budget);
   } catch (const Error& e) {
     if (e.code() != ErrorCode::Geometry) throw;
   }
-  if (cut && !cut->pinch()) return boolean(from, *cut, BoolOp::Difference);
+  if (cut && !cut->pinch()) return boolean(from, *cut, BoolOp::Difference, budget);
   // Subtrahends that touch along an edge or meet at a corner only have no
   // union to subtract: one by one instead (and if the result itself is not
   // a 2-manifold, the difference says so).
   Solid rest = from;
-  for (const Solid& s : subtrahends) rest = boolean(rest, s, BoolOp::Difference);
+  for (const Solid& s : subtrahends) rest = boolean(rest, s, BoolOp::Difference, budget);
   return rest;
 }
 

@@ -1,6 +1,6 @@
 // Exact solids on CGAL Surface_mesh with Epeck, and their corefinement
 // booleans. The only translation unit of csg/ with the corefinement headers.
-#include <versor/context.h>
+#include <versor/budget.h>
 #include <versor/csg.h>
 #include <versor/error.h>
 
@@ -69,11 +69,12 @@ struct FaceOrigins {
 struct OriginVisitor : PMP::Corefinement::Default_visitor<ExactMesh> {
   using Face = ExactMesh::Face_index;
   FaceOrigins* o;
-  explicit OriginVisitor(FaceOrigins* origins) : o(origins) {}
+  const Budget* budget;
+  OriginVisitor(FaceOrigins* origins, const Budget* b) : o(origins), budget(b) {}
   void before_subface_creations(Face f, ExactMesh& tm) {
     // Splitting faces is the long part of one corefinement: a time limit
     // stops it here, not only between operations.
-    if ((++calls & 255) == 0) poll();
+    if ((++calls & 255) == 0) budget->check();
     o->current = o->get(o->of(tm), f);
   }
   std::uint32_t calls = 0;
@@ -242,7 +243,8 @@ Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
 
 namespace {
 
-std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok) {
+std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok,
+                              const Budget& budget) {
   if (a.empty() || b.empty()) {
     switch (op) {
       case BoolOp::Union:
@@ -267,7 +269,7 @@ std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pi
   ExactMesh x = a.impl().mesh, y = b.impl().mesh, out;
   bool ok = false;
   FaceOrigins origins(x, a.impl().planes, b.impl().planes);
-  const auto np = CGAL::parameters::visitor(OriginVisitor{&origins});
+  const auto np = CGAL::parameters::visitor(OriginVisitor{&origins, &budget});
   switch (op) {
     case BoolOp::Union:
       ok = PMP::corefine_and_compute_union(x, y, out, np);
@@ -288,16 +290,16 @@ std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pi
 
 }  // namespace
 
-Solid boolean(const Solid& a, const Solid& b, BoolOp op) {
-  if (std::optional<Solid> r = corefine(a, b, op, true)) return *std::move(r);
+Solid boolean(const Solid& a, const Solid& b, BoolOp op, const Budget& budget) {
+  if (std::optional<Solid> r = corefine(a, b, op, true, budget)) return *std::move(r);
   fail(ErrorCode::Geometry, std::string("the ") + name_of(op) +
                                 " has no valid result: it would not be a closed 2-manifold "
                                 "(operands that touch only along an edge or at a point, or "
                                 "an operand that intersects itself)");
 }
 
-std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op) {
-  return corefine(a, b, op, false);
+std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op, const Budget& budget) {
+  return corefine(a, b, op, false, budget);
 }
 
 }  // namespace versor

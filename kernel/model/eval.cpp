@@ -5,38 +5,16 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <exception>
-#include <new>
 
 #include "model/node.h"
+#include "model/site.h"
 #include "model/validate.h"
 
 namespace versor {
-namespace {
-
-// Runs f; an Error without a site gets the site of the node that failed, so
-// that a failure found at export names the script line that made the shape.
-template <class F>
-auto at_site(const Node& n, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    if (!e.site().empty() || n.site().empty()) throw;
-    throw Error(e.code(), e.what(), n.site());
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
-    // A library's own exception (CGAL's preconditions, ...): still one Error.
-    throw Error(ErrorCode::Geometry, n.kind() + " failed: " + e.what(), n.site());
-  }
-}
-
-}  // namespace
-
-Mesh to_mesh(const Shape& s) {
+Mesh to_mesh(const Shape& s, const Budget& budget) {
   if (s.dim() != Dim::Three)
     fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
-  return transformed(at_site(s.node(), [&] { return s.node().mesh(); }), s.transform().matrix());
+  return transformed(at_site(s, [&] { return s.node().mesh(budget); }), s.transform().matrix());
 }
 
 namespace {
@@ -80,10 +58,10 @@ bool keeps_large_faces_flat(const Mesh& m, const std::vector<std::uint32_t>& exa
 
 }  // namespace
 
-Solid to_solid(const Shape& s) {
+Solid to_solid(const Shape& s, const Budget& budget) {
   if (s.dim() != Dim::Three)
     fail(ErrorCode::InvalidArgument, s.kind() + " is 2D; extrude it to get a solid");
-  const Solid own = at_site(s.node(), [&] { return s.node().solid(); });
+  const Solid own = at_site(s, [&] { return s.node().solid(budget); });
   if (s.transform().is_identity()) return own;
   const Mat4 m = s.transform().matrix();
   const auto* leaf = dynamic_cast<const MeshNode*>(&s.node());
@@ -97,7 +75,7 @@ Solid to_solid(const Shape& s) {
     // slivers between slightly turned solids keep the shapes the float
     // rounding at export is known to repair.
     try {
-      Mesh placed = transformed(leaf->mesh(), m);
+      Mesh placed = transformed(leaf->mesh(budget), m);
       Solid rounded = Solid::from_mesh(placed);
       if (keeps_large_faces_flat(placed, own.face_patches(), rounded.face_patches()) &&
           find_self_intersections(placed).pairs == 0)
@@ -111,9 +89,9 @@ Solid to_solid(const Shape& s) {
   return own.transformed(m);
 }
 
-Polygon2 to_polygon(const Shape& s) {
+Polygon2 to_polygon(const Shape& s, const Budget& budget) {
   if (s.dim() != Dim::Two) fail(ErrorCode::InvalidArgument, s.kind() + " is 3D, not 2D");
-  return transformed(at_site(s.node(), [&] { return s.node().polygon(); }), s.transform().matrix());
+  return transformed(at_site(s, [&] { return s.node().polygon(budget); }), s.transform().matrix());
 }
 
 }  // namespace versor

@@ -5,13 +5,13 @@
 #include <algorithm>
 
 #include <versor/eval.h>
+#include <versor/parallel.h>
 
-#include "csg/parallel.h"
 #include "model/validate.h"
 
 namespace versor {
 
-Solid MeshNode::solid() const {
+Solid MeshNode::solid(const Budget&) const {
   std::call_once(once_, [this] {
     Solid s = Solid::from_mesh(*mesh_);
     const SelfIntersections si = find_self_intersections(*mesh_);
@@ -75,8 +75,8 @@ std::vector<Shape> BooleanNode::flattened() const {
   return out;
 }
 
-Solid BooleanNode::solid() const {
-  std::call_once(once_, [this] {
+Solid BooleanNode::solid(const Budget& budget) const {
+  std::call_once(once_, [&] {
     // An operand that repeats an earlier one (the same node with the same
     // record) is evaluated once and, as union and intersection are
     // idempotent, used once; a difference subtracting its first operand
@@ -97,31 +97,33 @@ Solid BooleanNode::solid() const {
     }
     // Operands (exact placements, nested booleans) are independent.
     std::vector<Solid> parts(distinct.size());
-    parallel_for(parts.size(), [&](std::size_t i) { parts[i] = to_solid(distinct[i]); });
+    parallel_for(
+        parts.size(), [&](std::size_t i) { parts[i] = to_solid(distinct[i], budget); }, budget);
     switch (op_) {
       case BoolOp::Union:
-        result_ = unite_all(std::move(parts));
+        result_ = unite_all(std::move(parts), budget);
         break;
       case BoolOp::Intersection:
-        result_ = intersect_all(std::move(parts));
+        result_ = intersect_all(std::move(parts), budget);
         break;
       case BoolOp::Difference: {
         const Solid first = parts.front();
         parts.erase(parts.begin());
-        result_ = subtract_all(first, std::move(parts));
+        result_ = subtract_all(first, std::move(parts), budget);
         break;
       }
     }
     evaluated_ = true;
   });
+  budget.check_triangles(result_->triangles(), "the " + kind());
   return *result_;
 }
 
-Mesh MatrixNode::mesh() const {
-  return transformed(to_mesh(child_), m_);
+Mesh MatrixNode::mesh(const Budget& budget) const {
+  return transformed(to_mesh(child_, budget), m_);
 }
-Polygon2 MatrixNode::polygon() const {
-  return transformed(to_polygon(child_), m_);
+Polygon2 MatrixNode::polygon(const Budget& budget) const {
+  return transformed(to_polygon(child_, budget), m_);
 }
 
 }  // namespace versor

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <versor/context.h>
+#include <versor/budget.h>
 #include <versor/csg.h>
 #include <versor/error.h>
 #include <versor/geometry.h>
@@ -20,23 +20,21 @@
 
 namespace versor {
 
+// Geometry is asked for under the evaluation's budget (versor/budget.h),
+// which a node hands on to everything it evaluates.
 class Node {
  public:
-  Node() : site_(current_site()) {}
   virtual ~Node() = default;
-  // Where the script made this node ("file.lua:7"), for errors found later.
-  const std::string& site() const { return site_; }
   virtual Dim dim() const = 0;
   virtual std::string kind() const = 0;
-  virtual Mesh mesh() const {
+  virtual Mesh mesh(const Budget&) const {
     fail(ErrorCode::InvalidArgument, kind() + " is 2D; extrude it to get a solid");
   }
-  virtual Polygon2 polygon() const { fail(ErrorCode::InvalidArgument, kind() + " is 3D, not 2D"); }
+  virtual Polygon2 polygon(const Budget&) const {
+    fail(ErrorCode::InvalidArgument, kind() + " is 3D, not 2D");
+  }
   // The exact solid in the node's frame; booleans compute it, others convert mesh().
-  virtual Solid solid() const { return Solid::from_mesh(mesh()); }
-
- private:
-  std::string site_;
+  virtual Solid solid(const Budget& budget) const { return Solid::from_mesh(mesh(budget)); }
 };
 
 // A solid: primitives, extrusions, polyhedra, imported meshes.
@@ -46,10 +44,10 @@ class MeshNode final : public Node {
       : kind_(std::move(kind)), mesh_(std::make_shared<const Mesh>(std::move(mesh))) {}
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override { return kind_; }
-  Mesh mesh() const override { return *mesh_; }
+  Mesh mesh(const Budget&) const override { return *mesh_; }
   // Converted (and its plane patches found) once, however often it is
   // placed; a mesh that intersects itself has no inside to combine.
-  Solid solid() const override;
+  Solid solid(const Budget&) const override;
 
  private:
   std::string kind_;
@@ -65,7 +63,7 @@ class PolygonNode final : public Node {
       : kind_(std::move(kind)), polygon_(std::move(polygon)) {}
   Dim dim() const override { return Dim::Two; }
   std::string kind() const override { return kind_; }
-  Polygon2 polygon() const override { return polygon_; }
+  Polygon2 polygon(const Budget&) const override { return polygon_; }
 
  private:
   std::string kind_;
@@ -78,8 +76,10 @@ class BooleanNode final : public Node {
   BooleanNode(BoolOp op, std::vector<Shape> operands);
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override;
-  Mesh mesh() const override { return solid().to_mesh(); }
-  Solid solid() const override;
+  Mesh mesh(const Budget& budget) const override { return solid(budget).to_mesh(); }
+  // Computed once, under the budget of the first evaluation that asks (a
+  // limit that stops it leaves it to be computed again).
+  Solid solid(const Budget& budget) const override;
 
  private:
   std::vector<Shape> flattened() const;
@@ -97,8 +97,8 @@ class MatrixNode final : public Node {
   MatrixNode(Shape child, const Mat4& m) : child_(std::move(child)), m_(m) {}
   Dim dim() const override { return child_.dim(); }
   std::string kind() const override { return "matrix of (" + child_.describe() + ")"; }
-  Mesh mesh() const override;
-  Polygon2 polygon() const override;
+  Mesh mesh(const Budget& budget) const override;
+  Polygon2 polygon(const Budget& budget) const override;
 
  private:
   Shape child_;

@@ -116,7 +116,7 @@ Shape Shape::polygon(const Polygon2& p) {
   return {std::make_shared<PolygonNode>(std::move(kind), std::move(n)), {}};
 }
 
-Shape Shape::linear_extrude(const LinearExtrude& o) const {
+Shape Shape::linear_extrude(const LinearExtrude& o, const Budget& budget) const {
   if (dim() != Dim::Two)
     fail(ErrorCode::InvalidArgument, "linear_extrude needs a 2D shape, got " + kind());
   std::string kind = "linear_extrude h=" + format_number(o.height);
@@ -125,21 +125,23 @@ Shape Shape::linear_extrude(const LinearExtrude& o) const {
     kind += " scale=(" + format_number(o.scale.x) + ", " + format_number(o.scale.y) + ")";
   }
   kind += " of (" + describe() + ")";
-  return {std::make_shared<MeshNode>(std::move(kind), versor::linear_extrude(to_polygon(*this), o)),
+  return {std::make_shared<MeshNode>(std::move(kind),
+                                     versor::linear_extrude(to_polygon(*this, budget), o)),
           {}};
 }
 
-Shape Shape::rotate_extrude(const RotateExtrude& o) const {
+Shape Shape::rotate_extrude(const RotateExtrude& o, const Budget& budget) const {
   if (dim() != Dim::Two)
     fail(ErrorCode::InvalidArgument, "rotate_extrude needs a 2D shape, got " + kind());
   std::string kind = "rotate_extrude";
   if (o.angle != 360) kind += " angle=" + format_number(o.angle);
   kind += " of (" + describe() + ")";
-  return {std::make_shared<MeshNode>(std::move(kind), versor::rotate_extrude(to_polygon(*this), o)),
+  return {std::make_shared<MeshNode>(std::move(kind),
+                                     versor::rotate_extrude(to_polygon(*this, budget), o)),
           {}};
 }
 
-Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
+Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands, const Budget& budget) {
   if (operands.size() == 1) return operands.front();
   const bool flat = !operands.empty() && operands.front().dim() == Dim::Two;
   if (!flat) return {std::make_shared<BooleanNode>(op, operands), {}};
@@ -150,7 +152,7 @@ Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
       fail(ErrorCode::InvalidArgument,
            "cannot mix 2D and 3D shapes in one boolean (" + s.kind() + ")");
     }
-    regions.push_back(to_polygon(s));
+    regions.push_back(to_polygon(s, budget));
   }
   return {std::make_shared<PolygonNode>(
               std::string(name_of(op)) + " of " + std::to_string(operands.size()) + " (2D)",
@@ -158,16 +160,16 @@ Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands) {
           {}};
 }
 
-Shape Shape::minkowski(const std::vector<Shape>& shapes) {
+Shape Shape::minkowski(const std::vector<Shape>& shapes, const Budget& budget) {
   if (shapes.empty()) fail(ErrorCode::InvalidArgument, "minkowski needs at least one shape");
   if (shapes.front().dim() == Dim::Two) {
-    Polygon2 sum = to_polygon(shapes.front());
+    Polygon2 sum = to_polygon(shapes.front(), budget);
     for (std::size_t k = 1; k < shapes.size(); ++k) {
       if (shapes[k].dim() != Dim::Two) {
         fail(ErrorCode::InvalidArgument,
              "cannot mix 2D and 3D shapes in one minkowski (" + shapes[k].kind() + ")");
       }
-      sum = minkowski2d(sum, to_polygon(shapes[k]));
+      sum = minkowski2d(sum, to_polygon(shapes[k], budget));
     }
     return {std::make_shared<PolygonNode>(
                 "minkowski of " + std::to_string(shapes.size()) + " shapes (2D)", std::move(sum)),
@@ -180,31 +182,32 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes) {
       fail(ErrorCode::InvalidArgument,
            "cannot mix 2D and 3D shapes in one minkowski (" + s.kind() + ")");
     }
-    meshes.push_back(to_mesh(s));
+    meshes.push_back(to_mesh(s, budget));
     names.push_back(s.kind());
   }
   return {std::make_shared<MeshNode>("minkowski of " + std::to_string(shapes.size()) + " shapes",
-                                     versor::minkowski(meshes, names)),
+                                     versor::minkowski(meshes, names, budget)),
           {}};
 }
 
-Shape Shape::offset(const Offset& o) const {
+Shape Shape::offset(const Offset& o, const Budget& budget) const {
   if (dim() != Dim::Two) fail(ErrorCode::InvalidArgument, "offset needs a 2D shape, got " + kind());
   const char* join = o.join == Join::Round ? "r" : o.join == Join::Miter ? "delta" : "chamfer";
   return {std::make_shared<PolygonNode>("offset " + std::string(join) + "=" +
                                             format_number(o.delta) + " of (" + describe() + ")",
-                                        offset2d(to_polygon(*this), o)),
+                                        offset2d(to_polygon(*this, budget), o)),
           {}};
 }
 
-Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points) {
+Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points,
+                  const Budget& budget) {
   std::vector<Vec3> all = points;
   for (const Shape& s : shapes) {
     if (s.dim() == Dim::Two) {
-      for (const auto& ring : to_polygon(s).rings)
+      for (const auto& ring : to_polygon(s, budget).rings)
         for (Vec2 v : ring) all.push_back({v.x, v.y, 0});
     } else {
-      const Mesh m = to_mesh(s);
+      const Mesh m = to_mesh(s, budget);
       all.insert(all.end(), m.vertices.begin(), m.vertices.end());
     }
   }
@@ -243,6 +246,7 @@ Shape Shape::then(const Step& step) const {
   if (auto r = record_.then(step)) return with_record(*r);
   const Mat4 m = step.to_matrix();
   if (dim() == Dim::Two) require_planar(m, "this step");
+  // A new node: its site is the step's (the front end sets it), not this one's.
   Shape wrapped{std::make_shared<MatrixNode>(*this, m), {}};
   wrapped.color_ = color_;
   wrapped.name_ = name_;
@@ -280,8 +284,10 @@ Shape Shape::placed(const Affine& a) const {
   return s;
 }
 
-const std::string& Shape::site() const {
-  return node_->site();
+Shape Shape::with_site(std::string site) const {
+  Shape s = *this;
+  s.site_ = std::move(site);
+  return s;
 }
 
 Dim Shape::dim() const {

@@ -4,7 +4,10 @@
 // A Solid is a closed, outward-oriented triangle mesh whose coordinates are
 // exact numbers. Booleans on Solids are exact, so chains of them stay valid;
 // rounding happens once, in to_mesh(). Solids are immutable values that share
-// their data.
+// their data, and may be shared between threads (Epeck objects may be since
+// CGAL 5.4 when the rational type is GMPXX's mpq_class, as the build defines
+// CGAL_USE_GMPXX: reference counts are atomic and a lazy value is made exact
+// under std::call_once). Operations run under a Budget (versor/budget.h).
 #pragma once
 
 #include <cstddef>
@@ -13,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/matrix.h>
 #include <versor/mesh.h>
 
@@ -59,22 +63,23 @@ class Solid {
 
 // One exact boolean operation. Throws Error(Geometry) when CGAL cannot
 // produce a closed 2-manifold result (e.g. an operand intersects itself).
-Solid boolean(const Solid& a, const Solid& b, BoolOp op);
+Solid boolean(const Solid& a, const Solid& b, BoolOp op, const Budget& budget = {});
 // The same, but none when the result would not be a 2-manifold or would
 // have parts meeting at a point only (operands that touch along an edge or
 // at a point): in an n-ary union another order may still get there. Both
 // refuse an operand with parts meeting at a point (Error(Geometry)): only a
 // final result may have them.
-std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op);
+std::optional<Solid> try_boolean(const Solid& a, const Solid& b, BoolOp op,
+                                 const Budget& budget = {});
 
 // N-ary operations, never evaluated left to right: operands whose bounding
 // boxes touch no other are joined without corefinement; the rest are
 // combined in a balanced tree ordered along a space-filling curve, so that
 // near operands meet first. difference(first, rest) subtracts the union of
 // the rest.
-Solid unite_all(std::vector<Solid> operands);
-Solid intersect_all(std::vector<Solid> operands);
-Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends);
+Solid unite_all(std::vector<Solid> operands, const Budget& budget = {});
+Solid intersect_all(std::vector<Solid> operands, const Budget& budget = {});
+Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends, const Budget& budget = {});
 
 // Convex hull of points (CGAL convex_hull_3); Error(Geometry) when the points
 // are all coplanar (no volume).

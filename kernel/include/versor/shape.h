@@ -1,8 +1,10 @@
 // Shapes: immutable values, a node of the shape tree plus a transform record.
 //
 // Copying a Shape is cheap (shared structure). Every operation returns a new
-// Shape and leaves the old one unchanged. Geometry is built lazily, when a
-// mesh is asked for (eval.h).
+// Shape and leaves the old one unchanged. Booleans are evaluated lazily, when
+// a mesh is asked for (eval.h); operations that need their operands' geometry
+// at once (2D booleans, hulls, minkowski sums, offsets, extrusions) take the
+// budget to evaluate them under (versor/budget.h; the default limits nothing).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include <versor/affine.h>
+#include <versor/budget.h>
 #include <versor/clip.h>
 #include <versor/color.h>
 #include <versor/csg.h>
@@ -51,23 +54,24 @@ class Shape {
 
   // @name 2D -> 3D. The 2D shape's record is applied first; the solid's own
   // record starts fresh.
-  Shape linear_extrude(const LinearExtrude& options) const;
-  Shape rotate_extrude(const RotateExtrude& options) const;
+  Shape linear_extrude(const LinearExtrude& options, const Budget& budget = {}) const;
+  Shape rotate_extrude(const RotateExtrude& options, const Budget& budget = {}) const;
 
   // @name Booleans, hulls, offsets
   // Union and intersection of all operands; difference: the first minus the
   // rest. All operands 3D (evaluated exactly, when a mesh is asked for:
   // csg.h) or all 2D (Clipper, at once: clip.h).
-  static Shape boolean(BoolOp op, const std::vector<Shape>& operands);
+  static Shape boolean(BoolOp op, const std::vector<Shape>& operands, const Budget& budget = {});
   // Convex hull of shapes (their vertices) and extra points.
-  static Shape hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points = {});
+  static Shape hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points = {},
+                    const Budget& budget = {});
   // Minkowski sum of 3D shapes: convex operands through the hull of their
   // vertex sums; one non-convex operand A with the convex rest C as
   // (A + c) ∪ ⋃ hull(f ⊕ C) over A's triangles, united exactly. Two
   // non-convex operands are an error naming them.
-  static Shape minkowski(const std::vector<Shape>& shapes);
+  static Shape minkowski(const std::vector<Shape>& shapes, const Budget& budget = {});
   // A 2D shape grown (delta > 0) or shrunk by |delta| (clip.h).
-  Shape offset(const Offset& o) const;
+  Shape offset(const Offset& o, const Budget& budget = {}) const;
 
   // @name Record steps (see transform.h for the rules)
   Shape translated(Vec3 d) const;
@@ -92,6 +96,12 @@ class Shape {
   Shape with_name(std::string name) const;
   const std::optional<Color>& color() const { return color_; }
   const std::string& name() const { return name_; }
+  // Where a script made the shape ("file.lua:7"), for messages about it
+  // found later (evaluation, export: eval.h). A front end sets it on each
+  // shape an operation makes (one without a site); record steps and
+  // attributes keep it, and it takes no part in ==.
+  Shape with_site(std::string site) const;
+  const std::string& site() const { return site_; }
 
   // @name Inspection
   Dim dim() const;
@@ -99,8 +109,6 @@ class Shape {
   std::string kind() const;      // "cube 10×20×30", "circle r=5 fn=64", ...
   std::string describe() const;  // kind plus the record, for people
   const Node& node() const { return *node_; }
-  // The script line that made the shape's node ("file.lua:7"), or "".
-  const std::string& site() const;
   // The same node under the same record and attributes (not geometric
   // equality: two separately made cubes differ).
   friend bool operator==(const Shape& a, const Shape& b) {
@@ -116,6 +124,7 @@ class Shape {
   Transform record_;
   std::optional<Color> color_;
   std::string name_;
+  std::string site_;
 };
 
 }  // namespace versor

@@ -1,0 +1,49 @@
+// The limits one evaluation runs under, passed explicitly into every kernel
+// call that may work long (evaluation, booleans, minkowski sums, export):
+// a deadline, a stop request from another thread, and a geometry limit.
+//
+// A plain value, cheap to copy; the default budget limits nothing. Kernel
+// code calls check() in its long loops and hands the budget on to what it
+// calls, including tasks on other threads (versor/parallel.h). The messages
+// are the front end's to choose, so that they can name its own flags.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <limits>
+#include <stop_token>
+#include <string>
+
+namespace versor {
+
+struct Budget {
+  using Clock = std::chrono::steady_clock;
+
+  // @name Time: check() throws Error(Limit, deadline_message) once the clock
+  // passes the deadline ("" says "time limit reached").
+  Clock::time_point deadline = Clock::time_point::max();
+  std::string deadline_message;
+
+  // @name Cancellation: a stop requested through the token's source stops
+  // the work the same way (stop_message; "" says "stopped").
+  std::stop_token stop;
+  std::string stop_message;
+
+  // @name Geometry: the most triangles one solid made during evaluation (a
+  // boolean's result) may have; check_triangles() throws Error(Limit) past
+  // it, appending triangles_hint ("raise it with --max-triangles") if given.
+  std::size_t max_triangles = std::numeric_limits<std::size_t>::max();
+  std::string triangles_hint;
+
+  // A budget whose deadline is `seconds` from now.
+  static Budget seconds_from_now(double seconds, std::string message = {});
+
+  // Throws Error(Limit) when a stop was requested or the deadline has
+  // passed. Cheap enough to call every few thousand elementary steps.
+  void check() const;
+  // Throws Error(Limit) "triangle limit of M reached: <what> has N
+  // triangles" when `triangles` is above max_triangles.
+  void check_triangles(std::size_t triangles, const std::string& what) const;
+};
+
+}  // namespace versor
