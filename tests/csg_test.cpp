@@ -380,6 +380,22 @@ TEST(Boolean, RecordsOnBooleanResultsAreExact) {
   EXPECT_TRUE(check_manifold(to_mesh(again)).ok());
 }
 
+// A mirror is no record: it wraps the shape in a matrix node, whose solid is
+// the child's exact solid under the exact map. Mirrored twice, a boolean of
+// turned cubes (vertices no double holds) is itself again, to the last bit:
+// the difference is empty. Rounded to doubles in between, it would leave
+// slivers.
+TEST(Boolean, MirroredBooleanResultsStayExact) {
+  const Shape turned = Shape::cube({2, 2, 2}, true).rotated(Quat::from_axis_angle({1, 2, 3}, 31));
+  const Shape u = Shape::boolean(BoolOp::Union, {box({2, 2, 2}, {0, 0, 0}), turned});
+  const Shape twice = u.mirrored({1, 0, 0}).mirrored({1, 0, 0});
+  EXPECT_TRUE(boolean(to_solid(twice), to_solid(u), BoolOp::Difference).empty());
+  EXPECT_TRUE(boolean(to_solid(u), to_solid(twice), BoolOp::Difference).empty());
+  const Mesh once = to_mesh(u.mirrored({1, 0, 0}));
+  EXPECT_NEAR(volume(once), volume(to_mesh(u)), 1e-12);
+  EXPECT_TRUE(check_manifold(once).ok());
+}
+
 TEST(Boolean, TwoDimensionalOperandsUseClipperAndMixingIsRefused) {
   const Shape u = Shape::boolean(
       BoolOp::Union, {Shape::square({2, 2}), Shape::square({2, 2}).translated({1, 1, 0})});

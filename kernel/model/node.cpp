@@ -126,4 +126,9 @@ Polygon2 MatrixNode::polygon(const Budget& budget) const {
   return transformed(to_polygon(child_, budget), m_);
 }
 
+Solid MatrixNode::solid(const Budget& budget) const {
+  std::call_once(once_, [&] { solid_ = to_solid(child_, budget).transformed(m_); });
+  return *solid_;
+}
+
 }  // namespace versor

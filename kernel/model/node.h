@@ -91,7 +91,9 @@ class BooleanNode final : public Node {
   mutable std::atomic<bool> evaluated_{false};  // result_ is set
 };
 
-// A general affine map the child's record could not hold.
+// A general affine map the child's record could not hold (a mirror, a
+// shear). Its solid is the child's exact solid under the exact map, made
+// once: a boolean below it stays exact.
 class MatrixNode final : public Node {
  public:
   MatrixNode(Shape child, const Mat4& m) : child_(std::move(child)), m_(m) {}
@@ -99,10 +101,13 @@ class MatrixNode final : public Node {
   std::string kind() const override { return "matrix of (" + child_.describe() + ")"; }
   Mesh mesh(const Budget& budget) const override;
   Polygon2 polygon(const Budget& budget) const override;
+  Solid solid(const Budget& budget) const override;
 
  private:
   Shape child_;
   Mat4 m_;
+  mutable std::once_flag once_;
+  mutable std::optional<Solid> solid_;
 };
 
 }  // namespace versor
