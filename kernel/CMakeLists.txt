@@ -4,6 +4,8 @@
 # as possible and never reach a user of the kernel; lib3mf and libzip stay in
 # io/threemf.cpp.
 add_library(versor_kernel
+  core/budget.cpp
+  core/parallel.cpp
   math/vec.cpp
   math/quaternion.cpp
   math/matrix.cpp
@@ -13,15 +15,19 @@ add_library(versor_kernel
   geometry/polygon.cpp
   geometry/primitives.cpp
   geometry/extrude.cpp
+  model/node.cpp
   model/shape.cpp
-  model/context.cpp
+  model/eval.cpp
   model/color.cpp
   csg/plan.cpp
   csg/plane_geom.cpp
   csg/plane_boolean.cpp
+  csg/minkowski.cpp
   csg/clip_clipper.cpp
+  csg/rings.cpp
   model/export.cpp
   io/atomic_file.cpp
+  io/io_util.cpp
   io/paths.cpp
   io/stl.cpp
   io/stl_read.cpp

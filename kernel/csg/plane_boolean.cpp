@@ -4,8 +4,9 @@
 // cell the winding numbers of all operands just in front of it (one exact
 // ray cast per face, then across the cells' edges), keep the cells where the
 // expression changes, and join what is kept into one closed surface.
-#include <versor/context.h>
+#include <versor/budget.h>
 #include <versor/error.h>
+#include <versor/parallel.h>
 
 #include <algorithm>
 #include <atomic>
@@ -19,7 +20,6 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "csg/parallel.h"
 #include "csg/plane_bvh.h"
 #include "csg/plane_mesh.h"
 
@@ -969,7 +969,7 @@ Mesh to_mesh(const PlaneMesh& m) {
 }
 
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
-                                          const Expression& expression) {
+                                          const Expression& expression, const Budget& budget) {
   stats = {};
   auto t0 = Clock::now();
   Engine en;
@@ -1001,20 +1001,21 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   t0 = Clock::now();
   en.bvh.build(sc.box);
   std::vector<std::vector<Cand>> cands(faces);
-  parallel_for((faces + 255) / 256, [&](std::size_t chunk) {
-    const std::uint32_t lo = static_cast<std::uint32_t>(chunk * 256);
-    const std::uint32_t hi = std::min(faces, lo + 256);
-    for (std::uint32_t f = lo; f < hi; ++f) {
-      en.bvh.query(sc.box[f], [&](std::uint32_t g) {
-        if (sc.op[g] == sc.op[f]) return;
-        Cand c{};
-        if (classify_pair(sc, f, g, c)) cands[f].push_back(c);
-      });
-      std::sort(cands[f].begin(), cands[f].end(),
-                [](const Cand& a, const Cand& b) { return a.g < b.g; });
-    }
-    poll();
-  });
+  parallel_for((faces + 255) / 256,
+               [&](std::size_t chunk) {
+                 const std::uint32_t lo = static_cast<std::uint32_t>(chunk * 256);
+                 const std::uint32_t hi = std::min(faces, lo + 256);
+                 for (std::uint32_t f = lo; f < hi; ++f) {
+                   en.bvh.query(sc.box[f], [&](std::uint32_t g) {
+                     if (sc.op[g] == sc.op[f]) return;
+                     Cand c{};
+                     if (classify_pair(sc, f, g, c)) cands[f].push_back(c);
+                   });
+                   std::sort(cands[f].begin(), cands[f].end(),
+                             [](const Cand& a, const Cand& b) { return a.g < b.g; });
+                 }
+               },
+               budget);
   std::vector<std::uint32_t> split_faces;
   for (std::uint32_t f = 0; f < faces; ++f) {
     if (!cands[f].empty()) split_faces.push_back(f);
@@ -1032,11 +1033,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     subs[i].cands = std::move(cands[split_faces[i]]);
     sub_of[split_faces[i]] = static_cast<std::uint32_t>(i);
   }
-  parallel_for(subs.size(), [&](std::size_t i) {
-    subdivide(sc, subs[i]);
-    classify(en, subs[i]);
-    for (Cell& c : subs[i].cells) c.keep = decide(en.tree, sc.op[subs[i].face], c.front, c.cover);
-  });
+  parallel_for(
+      subs.size(),
+      [&](std::size_t i) {
+        subdivide(sc, subs[i]);
+        classify(en, subs[i]);
+        for (Cell& c : subs[i].cells)
+          c.keep = decide(en.tree, sc.op[subs[i].face], c.front, c.cover);
+      },
+      budget);
   for (const Sub& s : subs) stats.cells += s.cells.size();
   stats.split_ms = ms_since(t0);
 
@@ -1083,9 +1088,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<std::uint32_t> lonely;
   for (std::uint32_t f = 0; f < faces; ++f)
     if (sub_of[f] == kNone && find(f) == f && !region_known[f]) lonely.push_back(f);
-  parallel_for(lonely.size(), [&](std::size_t i) {
-    region_front[lonely[i]] = en.ray(en.corner_point(lonely[i]));
-  });
+  parallel_for(
+      lonely.size(),
+      [&](std::size_t i) { region_front[lonely[i]] = en.ray(en.corner_point(lonely[i])); }, budget);
   for (const std::uint32_t f : lonely) region_known[f] = 1;
   stats.rays = en.rays;
   stats.classify_ms = ms_since(t0);

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/csg.h>
 #include <versor/mesh.h>
 
@@ -99,6 +100,6 @@ const Stats& last_stats();
 // Error(Geometry) when the result is not a closed 2-manifold (operands that
 // touch along an edge), Unsupported when the operands do not fit the grid.
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
-                                          const Expression& expression);
+                                          const Expression& expression, const Budget& budget = {});
 
 }  // namespace versor::plane
