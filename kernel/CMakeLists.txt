@@ -22,6 +22,8 @@ add_library(versor_kernel
   csg/plan.cpp
   csg/plane_geom.cpp
   csg/plane_boolean.cpp
+  csg/plane_output.cpp
+  csg/engine.cpp
   csg/minkowski.cpp
   csg/clip_clipper.cpp
   csg/rings.cpp

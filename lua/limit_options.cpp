@@ -20,10 +20,16 @@ LimitOptions::LimitOptions(CLI::App& app, Limits& limits)
   group->add_option("--max-depth", limits.depth, "Lua call depth")
       ->capture_default_str()
       ->check(CLI::Range(10, 1'000'000));
+  app.add_option("--engine", engine_,
+                 "exact boolean engine: plane (Versor's own) or cgal (CGAL's corefinement, the "
+                 "reference it is tested against)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"plane", "cgal"}));
 }
 
 void LimitOptions::apply() const {
   limits_.memory = static_cast<std::size_t>(memory_mib_ * 1024 * 1024);
+  limits_.engine = engine_ == "cgal" ? Budget::Engine::Cgal : Budget::Engine::Plane;
 }
 
 }  // namespace versor::lua

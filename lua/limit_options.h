@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 #include "script.h"
 
 namespace versor::lua {
@@ -12,17 +14,18 @@ class LimitOptions {
  public:
   // Adds the "limits" option group to `app`: --max-instructions,
   // --max-memory (MiB), --max-seconds, --max-triangles, --max-depth, each
-  // defaulting to the value in `limits`.
+  // defaulting to the value in `limits`; and --engine.
   LimitOptions(CLI::App& app, Limits& limits);
   LimitOptions(const LimitOptions&) = delete;  // CLI11 holds the address of memory_mib_
   LimitOptions& operator=(const LimitOptions&) = delete;
 
-  // After parsing: --max-memory from MiB into `limits`.
+  // After parsing: --max-memory from MiB, and --engine, into `limits`.
   void apply() const;
 
  private:
   Limits& limits_;
   double memory_mib_;
+  std::string engine_ = "plane";
 };
 
 }  // namespace versor::lua

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <iostream>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <ostream>
+#include <set>
 #include <string>
 
 #include <versor/vec.h>
@@ -213,6 +216,23 @@ void open_versor(lua_State* L, std::ostream& out) {
   open_testing(L);
 }
 
+namespace {
+
+// Notes already written this run, so a fallback repeated in a loop is said once.
+class NoteLog {
+ public:
+  void write(const std::string& line) {
+    const std::lock_guard lock(mutex_);
+    if (seen_.insert(line).second) std::cerr << line << '\n';
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace
+
 ScriptResult run_script(const ScriptOptions& o) {
   ScriptResult result;
   // One budget for the run: the hook stops Lua at its deadline, kernel calls
@@ -222,6 +242,11 @@ ScriptResult run_script(const ScriptOptions& o) {
       limit_text("time", format_number(o.limits.seconds) + " s", "--max-seconds"));
   if (o.limits.triangles) result.budget.max_triangles = o.limits.triangles;
   result.budget.triangles_hint = "raise it with --max-triangles";
+  result.budget.engine = o.limits.engine;
+  // Notes (an engine's fallback) go to standard error, each once a run.
+  result.budget.notes = [seen = std::make_shared<NoteLog>()](const std::string& line) {
+    seen->write(line);
+  };
   Guard guard;
   guard.limits = o.limits;
   guard.deadline = result.budget.deadline;

@@ -26,6 +26,9 @@ struct Limits {
   double seconds = 120;                         // wall time, kernel work included: --max-seconds
   std::size_t triangles = 50'000'000;           // all written meshes together: --max-triangles
   int depth = 10'000;                           // Lua call depth: --max-depth
+  // Not a limit, but set the same way for both commands: the exact boolean
+  // engine (--engine plane|cgal).
+  Budget::Engine engine = Budget::Engine::Plane;
 };
 
 // -D name=value. The value is converted to the type of the parameter's

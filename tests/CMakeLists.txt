@@ -85,6 +85,9 @@ set_tests_properties(api.params_listed PROPERTIES PASS_REGULAR_EXPRESSION
 # every script under scripts/regression/ (the bundled examples included, by
 # the link scripts/regression/examples) against its reference in models/.
 add_test(NAME regression.suite COMMAND versor test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The same references hold with the oracle engine (CGAL's corefinement).
+add_test(NAME regression.suite_cgal COMMAND versor test --engine cgal
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # ---- reader fuzz targets --------------------------------------------------------
 # One libFuzzer entry point per reader (fuzz/fuzz_{stl,off,obj}.cpp). By default

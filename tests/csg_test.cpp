@@ -30,6 +30,24 @@ void expect_exportable(const Shape& s) {
   EXPECT_NO_THROW(check_printable(m, Precision::Float));
 }
 
+// The CGAL engine (the oracle), for what only it promises; the default is
+// the plane engine, which snaps inputs to a grid finer than 2^-30 of the
+// model's extent (csg/plane_mesh.h).
+Budget cgal() {
+  Budget b;
+  b.engine = Budget::Engine::Cgal;
+  return b;
+}
+
+// How much snapping may move a volume: each coordinate by 2^-30 of the
+// model's extent, so the volume by about the area times that.
+double snap_bound(const Mesh& m) {
+  const Box b = bounds(m);
+  double extent = 0;
+  for (int k = 0; k < 3; ++k) extent = std::max(extent, b.max[k] - b.min[k]);
+  return 2 * area(m) * extent * 0x1p-30;
+}
+
 TEST(Boolean, OverlappingBoxesFollowInclusionExclusion) {
   const Shape a = box({10, 10, 10}, {0, 0, 0}), b = box({10, 10, 10}, {5, 5, 5});
   EXPECT_DOUBLE_EQ(volume(to_mesh(Shape::boolean(BoolOp::Union, {a, b}))), 2000 - 125);
@@ -181,9 +199,16 @@ TEST(Boolean, CornersWherePartsMeetAreJoinedAroundOrRefused) {
     EXPECT_NE(std::string(e.what()).find("the difference has no valid result"), std::string::npos)
         << e.what();
   }
-  // A placed pinched union is one operand, refused with the place.
+  // A placed pinched union is one operand: the plane engine takes it (the
+  // bridge cuts the corner away, leaving two parts), CGAL refuses it with
+  // the place.
+  const Mesh apart =
+      to_mesh(Shape::boolean(BoolOp::Difference, {corner.translated({0, 0, 0.25}), bridge}));
+  EXPECT_DOUBLE_EQ(volume(apart), 2 - 0.1875 - 0.0625);
+  EXPECT_EQ(components(apart), 2u);
   try {
-    to_mesh(Shape::boolean(BoolOp::Difference, {corner.translated({0, 0, 0.25}), bridge}));
+    const Shape again = Shape::boolean(BoolOp::Union, {a, b});
+    to_mesh(Shape::boolean(BoolOp::Difference, {again.translated({0, 0, 0.25}), bridge}), cgal());
     ADD_FAILURE() << "an operand pinched at a corner was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("has two parts meeting at (1, 1, 1.25) only"),
@@ -195,27 +220,35 @@ TEST(Boolean, CornersWherePartsMeetAreJoinedAroundOrRefused) {
 // Inclusion–exclusion on spheres (fn = 32, so the facets meet at odd
 // angles): |A ∪ B| = |A| + |B| - |A ∩ B|, and for three spheres with the
 // pairwise and triple intersections. Each side is computed exactly and
-// rounded once, so they agree to rounding.
+// rounded once, so with CGAL they agree to rounding; the plane engine snaps
+// each evaluation to its own grid, so they agree to the snap bound.
 TEST(Boolean, SphereUnionsFollowInclusionExclusion) {
-  const Shape s = Shape::sphere(10, {.fn = 32});
-  const Shape a = s, b = s.translated({7, 3, 1}), c = s.translated({2, 8, -3});
-  auto vol = [](const Shape& x) { return volume(to_mesh(x)); };
-  auto both = [](const Shape& x, const Shape& y) {
-    return Shape::boolean(BoolOp::Intersection, {x, y});
-  };
-  const double va = vol(a);
-  const double ab = vol(both(a, b)), ac = vol(both(a, c)), bc = vol(both(b, c));
-  const double abc = vol(Shape::boolean(BoolOp::Intersection, {a, b, c}));
-  EXPECT_GT(ab, 0);
-  EXPECT_GT(abc, 0);
-  const double two = vol(Shape::boolean(BoolOp::Union, {a, b}));
-  EXPECT_NEAR(two, 2 * va - ab, 1e-9 * two);
-  const Shape three = Shape::boolean(BoolOp::Union, {a, b, c});
-  const double v3 = vol(three);
-  EXPECT_NEAR(v3, 3 * va - ab - ac - bc + abc, 1e-9 * v3);
-  EXPECT_TRUE(check_manifold(to_mesh(three)).ok());
-  EXPECT_EQ(genus(to_mesh(three)), 0);
-  expect_exportable(three);
+  for (const Budget& engine : {cgal(), Budget{}}) {
+    const bool exact = engine.engine == Budget::Engine::Cgal;
+    SCOPED_TRACE(exact ? "cgal" : "plane");
+    const Shape s = Shape::sphere(10, {.fn = 32});
+    const Shape a = s, b = s.translated({7, 3, 1}), c = s.translated({2, 8, -3});
+    auto vol = [&](const Shape& x) { return volume(to_mesh(x, engine)); };
+    auto both = [](const Shape& x, const Shape& y) {
+      return Shape::boolean(BoolOp::Intersection, {x, y});
+    };
+    const double va = vol(a);
+    const double ab = vol(both(a, b)), ac = vol(both(a, c)), bc = vol(both(b, c));
+    const double abc = vol(Shape::boolean(BoolOp::Intersection, {a, b, c}));
+    EXPECT_GT(ab, 0);
+    EXPECT_GT(abc, 0);
+    const Shape ab_union = Shape::boolean(BoolOp::Union, {a, b});
+    const double two = vol(ab_union);
+    const double tol2 = exact ? 1e-9 * two : 4 * snap_bound(to_mesh(ab_union, engine));
+    EXPECT_NEAR(two, 2 * va - ab, tol2);
+    const Shape three = Shape::boolean(BoolOp::Union, {a, b, c});
+    const double v3 = vol(three);
+    const double tol3 = exact ? 1e-9 * v3 : 8 * snap_bound(to_mesh(three, engine));
+    EXPECT_NEAR(v3, 3 * va - ab - ac - bc + abc, tol3);
+    EXPECT_TRUE(check_manifold(to_mesh(three, engine)).ok());
+    EXPECT_EQ(genus(to_mesh(three, engine)), 0);
+    expect_exportable(three);
+  }
 }
 
 TEST(Boolean, PlateWithHundredHolesIsExact) {
@@ -227,7 +260,11 @@ TEST(Boolean, PlateWithHundredHolesIsExact) {
   const Shape plate = Shape::boolean(BoolOp::Difference, parts);
   const double expected = 50000 - 100 * 5 * ngon_area(3, 32);
   const Mesh m = to_mesh(plate);
-  EXPECT_LT(std::fabs(volume(m) - expected) / expected, 1e-9);
+  // Exact on the snapped cylinders (their corners are not on any grid).
+  EXPECT_LT(std::fabs(volume(m) - expected), snap_bound(m));
+  // (A boolean keeps the result of its first evaluation: a new one for CGAL.)
+  const Mesh exact = to_mesh(Shape::boolean(BoolOp::Difference, parts), cgal());
+  EXPECT_LT(std::fabs(volume(exact) - expected) / expected, 1e-9);
   EXPECT_TRUE(check_manifold(m).ok());
   EXPECT_EQ(genus(m), 100);
   // Coplanar pieces merged: each cap is one polygon with 4 + 100·32 corners
@@ -342,32 +379,43 @@ TEST(Boolean, RotatedCubeGridIsValidAndExportable) {
   expect_exportable(grid);
 }
 
-// A moved primitive enters a boolean at the coordinates it would be exported
-// with on its own (the nearest doubles), so the corners a union keeps are
-// those very points; a turned one keeps its exact image and its flat faces.
+// With CGAL, a moved primitive enters a boolean at the coordinates it would
+// be exported with on its own (the nearest doubles), so the corners a union
+// keeps are those very points; a turned one keeps its exact image and its
+// flat faces. The plane engine snaps both to its grid: the corners are
+// within the snap bound of those points.
 TEST(Boolean, MovedPrimitivesArePlacedAtTheirExportedPoints) {
-  const Shape post = Shape::cylinder(4, 1.1, 1.1, {.fn = 24}).translated({0.1, 0.2, 0.3});
-  const Shape slab = box({3, 3, 1}, {-1.4, -1.3, 4});  // overlaps the post's top
-  const Mesh alone = to_mesh(post);
-  const Mesh both = to_mesh(Shape::boolean(BoolOp::Union, {post, slab}));
-  std::size_t kept = 0;
-  for (const Vec3& v : alone.vertices) {
-    if (v.z > 4) continue;  // the top ring is inside the slab
-    ++kept;
-    EXPECT_NE(std::find(both.vertices.begin(), both.vertices.end(), v), both.vertices.end())
-        << to_string(v);
+  for (const Budget& engine : {cgal(), Budget{}}) {
+    const bool exact = engine.engine == Budget::Engine::Cgal;
+    SCOPED_TRACE(exact ? "cgal" : "plane");
+    const Shape post = Shape::cylinder(4, 1.1, 1.1, {.fn = 24}).translated({0.1, 0.2, 0.3});
+    const Shape slab = box({3, 3, 1}, {-1.4, -1.3, 4});  // overlaps the post's top
+    const Mesh alone = to_mesh(post);
+    const Mesh both = to_mesh(Shape::boolean(BoolOp::Union, {post, slab}), engine);
+    std::size_t kept = 0;
+    for (const Vec3& v : alone.vertices) {
+      if (v.z > 4) continue;  // the top ring is inside the slab
+      ++kept;
+      double nearest = 1e300;
+      for (const Vec3& w : both.vertices) nearest = std::min(nearest, norm(w - v));
+      EXPECT_LE(nearest, exact ? 0 : 5 * 0x1p-30) << to_string(v);  // the extent is 5.3
+    }
+    EXPECT_EQ(kept, 24u);
+    // A box turned 30° and one moved along its turned x axis (by exactly the
+    // rotation matrix's first column) by less than its size: they share four
+    // exactly coplanar faces, each merged into one polygon by CGAL, which
+    // rounded images would have bent apart (and snapped ones do, by less
+    // than the snap bound).
+    const Quat q = Quat::from_axis_angle({1, 2, 3}, 30);
+    const Shape a = Shape::cube({2, 2, 2}).rotated(q);
+    const Shape b = Shape::cube({2, 2, 2}).rotated(q).translated(q.rotate({1, 0, 0}));
+    const Mesh u = to_mesh(Shape::boolean(BoolOp::Union, {a, b}), engine);
+    EXPECT_NEAR(volume(u), 12, exact ? 1e-12 : snap_bound(u));
+    if (exact) {
+      EXPECT_EQ(u.triangles.size(), 12u);
+    }
+    EXPECT_TRUE(check_manifold(u).ok());
   }
-  EXPECT_EQ(kept, 24u);
-  // A box turned 30° and one moved along its turned x axis (by exactly the
-  // rotation matrix's first column) by less than its size: they share four
-  // exactly coplanar faces, each merged into one polygon, which rounded
-  // images would have bent apart.
-  const Quat q = Quat::from_axis_angle({1, 2, 3}, 30);
-  const Shape a = Shape::cube({2, 2, 2}).rotated(q);
-  const Shape b = Shape::cube({2, 2, 2}).rotated(q).translated(q.rotate({1, 0, 0}));
-  const Mesh u = to_mesh(Shape::boolean(BoolOp::Union, {a, b}));
-  EXPECT_NEAR(volume(u), 12, 1e-12);
-  EXPECT_EQ(u.triangles.size(), 12u);
 }
 
 TEST(Boolean, RecordsOnBooleanResultsAreExact) {

@@ -41,21 +41,24 @@ struct Outcome {
   std::shared_ptr<const plane::PlaneMesh> exact;  // the plane engine's own result
 };
 
-mpz_class to_mpz(const exact::Int<3>& v) {
-  const exact::Int<3> m = v.negative() ? -v : v;
+mpz_class to_mpz(const plane::Coord& v) {
+  const plane::Coord m = v.negative() ? -v : v;
   mpz_class r;
-  mpz_import(r.get_mpz_t(), 3, -1, sizeof(std::uint64_t), 0, 0, m.limb.data());
+  mpz_import(r.get_mpz_t(), m.limb.size(), -1, sizeof(std::uint64_t), 0, 0, m.limb.data());
   return v.negative() ? mpz_class(-r) : r;
 }
 
 // Pairs of triangles of the engine's result that cross, in exact rational
 // coordinates (grid units): what the engine made, before any rounding.
-std::size_t exact_self_intersections(const plane::PlaneMesh& pm, const Mesh& triangles) {
+std::size_t exact_self_intersections(const plane::PlaneMesh& pm) {
+  std::vector<std::uint32_t> which;
+  const Mesh triangles = plane::to_mesh(pm, &which);
   using K = CGAL::Exact_predicates_exact_constructions_kernel;
   using SM = CGAL::Surface_mesh<K::Point_3>;
   SM sm;
   std::vector<SM::Vertex_index> v;
-  for (const plane::Point& p : pm.points) {
+  for (const std::uint32_t i : which) {
+    const plane::Point& p = pm.points[i];
     mpq_class c[3] = {
         {to_mpz(p.x), to_mpz(p.w)}, {to_mpz(p.y), to_mpz(p.w)}, {to_mpz(p.z), to_mpz(p.w)}};
     for (mpq_class& q : c) q.canonicalize();
@@ -166,7 +169,7 @@ std::string disagreement(const EngineCase& c, bool* skipped) {
     if (!(v > 0)) return "plane result has volume " + format_number(v);
     // Rounded to doubles a sliver may fold; only what crosses exactly counts.
     if (find_self_intersections(m).pairs > 0) {
-      if (const std::size_t n = exact_self_intersections(*ours.exact, m))
+      if (const std::size_t n = exact_self_intersections(*ours.exact))
         return "plane result intersects itself (exactly): " + std::to_string(n) + " pairs";
     }
   }

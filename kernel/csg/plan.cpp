@@ -2,6 +2,8 @@
 // corefinement, the rest in balanced trees ordered by spatial locality.
 #include <versor/csg.h>
 
+#include "csg/engine.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -165,6 +167,10 @@ std::vector<Solid> non_empty(std::vector<Solid> s) {
 
 }  // namespace
 
+// The CGAL engine's plans (the plane engine's n-ary operations are one pass:
+// csg/engine.cpp).
+namespace cgal {
+
 Solid unite_all(std::vector<Solid> operands, const Budget& budget) {
   operands = non_empty(std::move(operands));
   if (operands.empty()) return {};
@@ -192,7 +198,7 @@ Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends, const Budg
   if (subtrahends.empty()) return from;
   std::optional<Solid> cut;
   try {
-    cut = unite_all(subtrahends, budget);
+    cut = cgal::unite_all(subtrahends, budget);
   } catch (const Error& e) {
     if (e.code() != ErrorCode::Geometry) throw;
   }
@@ -204,5 +210,7 @@ Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends, const Budg
   for (const Solid& s : subtrahends) rest = boolean(rest, s, BoolOp::Difference, budget);
   return rest;
 }
+
+}  // namespace cgal
 
 }  // namespace versor

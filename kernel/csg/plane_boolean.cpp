@@ -46,15 +46,17 @@ double pow2_dividing(double x) {
 }
 
 // The grid of one evaluation: fine enough that snapping moves a point by
-// less than 2^-25 of the model's largest extent, as coarse as the inputs
+// less than 2^-30 of the model's largest extent, as coarse as the inputs
 // allow exactly (a model in whole millimetres snaps to itself), and never
 // coarser than an earlier result's grid, so that result is used exactly.
-Grid choose_grid(const std::vector<Operand>& ops) {
+Grid choose_grid(const std::vector<Operand>& ops, const std::vector<Mesh>& converted) {
   Box world;
   double h_exact = std::numeric_limits<double>::infinity();
-  for (const Operand& op : ops) {
-    if (op.mesh) {
-      for (const Vec3& v : op.mesh->vertices) {
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const Operand& op = ops[i];
+    const Mesh* mesh = op.mesh ? op.mesh : op.other ? &converted[i] : nullptr;
+    if (mesh) {
+      for (const Vec3& v : mesh->vertices) {
         world.add(v);
         for (int k = 0; k < 3; ++k)
           if (v[k] != 0) h_exact = std::min(h_exact, pow2_dividing(v[k]));
@@ -73,13 +75,14 @@ Grid choose_grid(const std::vector<Operand>& ops) {
     e = std::max({e, world.max[k] - c[k], c[k] - world.min[k]});
   }
   e = e * (1 + 1e-9) + std::numeric_limits<double>::denorm_min();
-  // |x - origin| <= e + 2^22 h must stay below 2^25 - 2 grid units.
-  const double room = static_cast<double>((1 << kBits) - (1 << 22) - 8);
+  // |x - origin| <= e + 2^(B-3) h must stay below 2^B - 2 grid units.
+  const double room =
+      static_cast<double>((std::int64_t{1} << kBits) - (std::int64_t{1} << (kBits - 3)) - 8);
   double h = std::exp2(std::ceil(std::log2(e / room)));
   while (e > room * h) h *= 2;
   if (h_exact >= h && std::isfinite(h_exact)) h = h_exact;
   g.h = h;
-  const double unit = h * (1 << 23);
+  const double unit = h * static_cast<double>(std::int64_t{1} << (kBits - 2));
   for (int k = 0; k < 3; ++k) g.origin[k] = std::nearbyint(c[k] / unit) * unit;
   return g;
 }
@@ -111,6 +114,7 @@ struct Scene {
   std::vector<std::uint32_t> corner;  // point per slot
   std::vector<std::uint32_t> edge;    // plane per slot: the edge from this corner to the next
   std::vector<std::uint32_t> across;  // per slot: the slot running the same edge back, or kNone
+  std::vector<char> flat;             // per slot: the face across lies in the same plane
   std::vector<Box3> box;
   std::vector<std::uint32_t> op_begin{0};  // faces of operand k: [op_begin[k], op_begin[k + 1])
   std::vector<Box3> op_box;
@@ -160,6 +164,22 @@ struct Scene {
         across[edges[i + 1].slot] = edges[i].slot;
       }
       i = j;
+    }
+    // An edge inside a flat patch (a square cut into two triangles) is no
+    // boundary of the surface.
+    flat.resize(corner.size(), 0);
+    std::vector<std::uint32_t> face_of(corner.size());
+    for (std::uint32_t f = first_face; f < faces(); ++f)
+      for (std::uint32_t s = begin[f]; s < begin[f + 1]; ++s) face_of[s] = f;
+    for (std::uint32_t f = first_face; f < faces(); ++f) {
+      for (std::uint32_t s = begin[f]; s < begin[f + 1]; ++s) {
+        if (across[s] == kNone) continue;
+        const std::uint32_t g = face_of[across[s]];
+        bool same = true;
+        for (std::uint32_t k = 0; k < count(g) && same; ++k)
+          same = side(points[corner[begin[g] + k]], planes[support[f]]) == 0;
+        flat[s] = same;
+      }
     }
   }
 };
@@ -222,9 +242,9 @@ void add_solid(Scene& sc, const PlaneMesh& pm) {
       for (int i = 0; i < 3; ++i) c[i] = static_cast<std::int64_t>(rescaled(p.g[i], k, shift[i]));
       sc.points.push_back(Point::on_grid(c));
     } else {
-      Int<3> x[3] = {p.x, p.y, p.z};
+      Coord x[3] = {p.x, p.y, p.z};
       for (int i = 0; i < 3; ++i)
-        x[i] = exact::shifted_left(x[i], k) + exact::mul<3>(Int<1>(shift[i]), p.w);
+        x[i] = exact::shifted_left(x[i], k) + exact::mul<4>(Int<1>(shift[i]), p.w);
       sc.points.push_back(Point::homogeneous(x[0], x[1], x[2], p.w));
     }
   }
@@ -353,7 +373,7 @@ Tree make_tree(const Expression& ex, std::size_t operands) {
       todo.push_back({d.node, true});
       for (std::size_t i = src.children.size(); i-- > 0;) todo.push_back({src.children[i], false});
     } else {
-      dst.lo = t.nodes[src.children.front()].lo;
+      dst.lo = src.children.empty() ? next : t.nodes[src.children.front()].lo;
       dst.hi = next;
     }
   }
@@ -398,9 +418,7 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
   if (gs.pos == 0 && gs.neg == 0) {
     c.coplanar = true;
     c.front = false;
-    c.same = static_cast<i128>(sf.n[0]) * sg.n[0] + static_cast<i128>(sf.n[1]) * sg.n[1] +
-                 static_cast<i128>(sf.n[2]) * sg.n[2] >
-             0;
+    c.same = dot_sign(sf.n, sg.n) > 0;
     return true;
   }
   return !gs.apart() && !sides_of(sc, f, sg).apart();
@@ -612,6 +630,7 @@ void subdivide(const Scene& sc, Sub& sub) {
     } else {
       const std::uint32_t n = sc.count(g);
       for (std::uint32_t k = 0; k < n; ++k) {
+        if (sc.flat[sc.begin[g] + k]) continue;  // inside g's operand's flat patch
         const Point &p = sc.at(g, k), &q = sc.at(g, (k + 1) % n);
         Box3 b = Box3::around(&p.ax);
         b.add(&q.ax);
@@ -727,6 +746,25 @@ void edge_delta(const Engine& en, const Sub& sub, std::uint32_t h, Tree::Winding
   }
 }
 
+// A point inside a cell: one of its convex corners, moved along its edges.
+Perturbed cell_point(const Scene& sc, const Sub& sub, const Cell& cell, const Plane& support) {
+  std::uint32_t prev = cell.edge;
+  while (sub.he[prev].next != cell.edge) prev = sub.he[prev].next;
+  for (std::uint32_t h = cell.edge;;) {
+    const std::uint32_t next = sub.he[h].next;
+    const Point& b = point_of(sc, sub, sub.he[next].v);
+    if (side_ref(b, sc, sub.he[prev].plane) > 0)
+      return {&point_of(sc, sub, sub.he[h].v),
+              &b,
+              &point_of(sc, sub, sub.he[prev].v),
+              {support.n[0], support.n[1], support.n[2]}};
+    prev = h;
+    h = next;
+    if (h == cell.edge) break;
+  }
+  throw Unsupported("a cell has no convex corner");
+}
+
 void classify(const Engine& en, Sub& sub) {
   const Scene& sc = en.sc;
   const std::uint32_t f = sub.face;
@@ -753,18 +791,21 @@ void classify(const Engine& en, Sub& sub) {
       if (h == sub.cells[c].edge) break;
     }
   }
-  // Coplanar covers.
+  // Coplanar covers: an operand's flat patch covers a cell when a point
+  // inside the cell (perturbed from a convex corner) lies in one of the
+  // patch's faces (the cell crosses no boundary of the patch).
+  const Plane& sf = sc.planes[sc.support[f]];
   for (Cell& cell : sub.cells) {
+    std::optional<Perturbed> inner;
     for (const Cand& c : sub.cands) {
       if (!c.coplanar || !sc.box[c.g].overlaps(cell.box)) continue;
+      if (std::any_of(cell.cover.begin(), cell.cover.end(),
+                      [&](const Tree::Entry& e) { return e.op == sc.op[c.g]; }))
+        continue;
+      if (!inner) inner = cell_point(sc, sub, cell, sf);
       bool inside = true;
-      for (std::uint32_t h = cell.edge; inside;) {
-        const Point& p = point_of(sc, sub, sub.he[h].v);
-        for (std::uint32_t k = 0; k < sc.count(c.g) && inside; ++k)
-          inside = side(p, sc.plane_of(c.g, k)) >= 0;
-        h = sub.he[h].next;
-        if (h == cell.edge) break;
-      }
+      for (std::uint32_t k = 0; k < sc.count(c.g) && inside; ++k)
+        inside = side(*inner, sc.plane_of(c.g, k)) > 0;
       if (inside) add_to(cell.cover, sc.op[c.g], c.same ? 1 : -1);
     }
   }
@@ -905,69 +946,6 @@ const Stats& last_stats() {
   return stats;
 }
 
-Vec3 PlaneMesh::world(const Point& p) const {
-  return {grid.origin.x + grid.h * p.ax, grid.origin.y + grid.h * p.ay,
-          grid.origin.z + grid.h * p.az};
-}
-
-// Triangles of a convex polygon whose corners may include points where the
-// boundary runs straight on (corners of neighbouring polygons). Every
-// triangle has an edge on the boundary and its third corner strictly off
-// that edge's line, so none is flat: a fan from a strict corner c over the
-// edges not on c's two runs, and each of those runs fanned instead from the
-// corner just beyond its far end (which no line of the run passes through).
-void triangulate_convex(const PlaneMesh& m, const std::uint32_t* v, const std::uint32_t* e,
-                        std::size_t n, std::vector<Triangle>& out) {
-  // strict[i]: the boundary turns at corner i (the next corner is off the
-  // line of the edge coming in).
-  std::vector<char> strict(n);
-  std::size_t first = n;
-  for (std::size_t i = 0; i < n; ++i) {
-    strict[i] = side(m.points[v[(i + 1) % n]], m.planes[e[(i + n - 1) % n]]) != 0;
-    if (strict[i] && first == n) first = i;
-  }
-  if (first == n) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
-  auto V = [&](std::size_t j) { return v[(first + j) % n]; };
-  auto turns = [&](std::size_t j) { return strict[(first + j) % n] != 0; };
-  std::size_t ia = 1;  // the next strict corner after V(0)
-  while (!turns(ia)) ++ia;
-  std::size_t ib = n - 1;  // the strict corner before V(0), going back
-  while (!turns(ib)) --ib;
-  if (ia >= ib) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
-  // The fan's triangles j = ia .. ib - 1; the first and the last may be
-  // replaced by the fans of V(0)'s runs.
-  const bool run_a = ia > 1, run_b = ib < n - 1;
-  const bool single = ia + 1 == ib;
-  for (std::size_t j = ia; j < ib; ++j) {
-    if ((j == ia && run_a) || (j == ib - 1 && run_b && !(single && run_a))) continue;
-    out.push_back({V(0), V(j), V(j + 1)});
-  }
-  if (run_a) {
-    // V(0) .. V(ia) lie on one line: fan them from V(ia + 1).
-    const std::uint32_t x = V(ia + 1);
-    // With a single fan triangle and a run at both ends, the first of these,
-    // V(0) V(1) x, has the other run as an edge: left to that run's fan.
-    for (std::size_t j = (single && run_b) ? 1 : 0; j < ia; ++j) out.push_back({V(j), V(j + 1), x});
-  }
-  if (run_b) {
-    // V(ib) .. V(n) = V(0) lie on one line: fan them from V(ib - 1), or
-    // from V(1) when that triangle went to the other run.
-    const std::uint32_t y = (single && run_a) ? V(1) : V(ib - 1);
-    for (std::size_t j = ib; j < n; ++j) out.push_back({V(j), V(j + 1), y});
-  }
-}
-
-Mesh to_mesh(const PlaneMesh& m) {
-  Mesh out;
-  out.vertices.reserve(m.points.size());
-  for (const Point& p : m.points) out.vertices.push_back(m.world(p));
-  for (std::size_t f = 0; f < m.faces(); ++f) {
-    const std::uint32_t b = m.begin[f];
-    triangulate_convex(m, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, out.triangles);
-  }
-  return out;
-}
-
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                                           const Expression& expression, const Budget& budget) {
   stats = {};
@@ -975,15 +953,19 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   Engine en;
   en.tree = make_tree(expression, operands.size());
   Scene& sc = en.sc;
-  sc.grid = choose_grid(operands);
+  // Solids of the other engine enter by their (exactly rounded) meshes.
+  std::vector<Mesh> converted(operands.size());
+  for (std::size_t i = 0; i < operands.size(); ++i)
+    if (operands[i].other) converted[i] = operands[i].other->to_mesh();
+  sc.grid = choose_grid(operands, converted);
   // Scene operands in expression order.
   std::vector<std::uint32_t> by_position(operands.size());
   for (std::uint32_t i = 0; i < operands.size(); ++i) by_position[en.tree.order[i]] = i;
   std::vector<Mesh> resnapped(operands.size());
   for (const std::uint32_t i : by_position) {
     const Operand& op = operands[i];
-    if (op.mesh) {
-      add_mesh(sc, *op.mesh);
+    if (op.mesh || op.other) {
+      add_mesh(sc, op.mesh ? *op.mesh : converted[i]);
     } else if (op.solid && op.solid->grid.h < sc.grid.h) {
       // A result on a finer grid than this model allows: rounded to it.
       resnapped[i] = to_mesh(*op.solid);
@@ -1264,9 +1246,11 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k);
       const auto back = directed.find(edge_key(b, a));
       if (n > 1 || (back != directed.end() && back->second > 1)) {
+        const Expression::Node& root = expression.nodes.front();
         fail(ErrorCode::Geometry,
-             "the result has no valid form: it would not be a closed 2-manifold (operands that "
-             "touch only along an edge, near " +
+             std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
+                 " has no valid result: it would not be a closed 2-manifold (operands that touch "
+                 "only along an edge or at a point, near " +
                  to_string(PlaneMesh{sc.grid}.world(point(rep[a]))) + ")");
       }
       if (back == directed.end())

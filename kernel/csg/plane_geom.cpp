@@ -7,10 +7,16 @@ Int<2> wide2(i128 v) {
   return Int<2>::from(v);
 }
 
-// n·X + d·W exactly (|value| <= 2^244, see the header).
-Int<4> value(const Point& p, const Plane& q) {
-  return exact::mul<4>(Int<1>(q.n[0]), p.x) + exact::mul<4>(Int<1>(q.n[1]), p.y) +
-         exact::mul<4>(Int<1>(q.n[2]), p.z) + exact::mul<4>(wide2(q.d), p.w);
+// n·X + d·W exactly (see the header for the bound).
+Side value(const Point& p, const Plane& q) {
+  return exact::mul<5>(Int<1>(q.n[0]), p.x) + exact::mul<5>(Int<1>(q.n[1]), p.y) +
+         exact::mul<5>(Int<1>(q.n[2]), p.z) + exact::mul<5>(wide2(q.d), p.w);
+}
+
+// n·p + d at a grid point, exactly (|n·p| < 3·2^93, |d| < 2^95).
+i128 grid_value(const Point& p, const Plane& q) {
+  return static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
+         static_cast<i128>(q.n[2]) * p.g[2] + q.d;
 }
 
 // q at p in double, with a bound on its error.
@@ -20,9 +26,7 @@ struct Approx {
 Approx approx_value(const Point& p, const Plane& q) {
   if (p.grid) {
     // Exact in i128; the double of it is within half an ulp.
-    const i128 s = static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
-                   static_cast<i128>(q.n[2]) * p.g[2] + q.d;
-    const double v = static_cast<double>(s);
+    const double v = static_cast<double>(grid_value(p, q));
     return {v, std::fabs(v) * 0x1p-52};
   }
   const double t0 = q.dn[0] * p.fx, t1 = q.dn[1] * p.fy, t2 = q.dn[2] * p.fz, t3 = q.dd * p.fw;
@@ -60,11 +64,11 @@ int crossing_sign(const Perturbed& o, const Plane& s, const Plane& l) {
   if (const int c = crossing_sign(*o.v, s, l)) return c;
   if (const int c = crossing_sign(*o.v1, s, l)) return c;
   if (const int c = crossing_sign(*o.v2, s, l)) return c;
-  // n_g · m, n_g = nx·n_L - lx·n_S (|n_g| <= 2^107, so the dot fits 2^162).
-  Int<3> dot;
+  // n_g · m, n_g = nx·n_L - lx·n_S (|n_g| < 2^127, so the dot is below 2^192).
+  Int<4> dot;
   for (int k = 0; k < 3; ++k) {
     const i128 ng = static_cast<i128>(s.n[0]) * l.n[k] - static_cast<i128>(l.n[0]) * s.n[k];
-    dot += exact::mul<3>(Int<2>::from(ng), Int<1>(o.m[k]));
+    dot += exact::mul<4>(Int<2>::from(ng), Int<1>(o.m[k]));
   }
   return dot.sign();
 }
@@ -82,19 +86,25 @@ std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c) {
     ca[k] = cross(c, a, k);
     ab[k] = cross(a, b, k);
   }
-  Int<3> w;
-  for (int k = 0; k < 3; ++k) w += exact::mul<3>(Int<1>(a.n[k]), Int<2>::from(bc[k]));
+  Coord w;
+  for (int k = 0; k < 3; ++k) w += exact::mul<4>(Int<1>(a.n[k]), Int<2>::from(bc[k]));
   if (w.zero()) return std::nullopt;
-  Int<3> x[3];
+  Coord x[3];
   for (int k = 0; k < 3; ++k) {
-    x[k] = -(exact::mul<3>(wide2(a.d), wide2(bc[k])) + exact::mul<3>(wide2(b.d), wide2(ca[k])) +
-             exact::mul<3>(wide2(c.d), wide2(ab[k])));
+    x[k] = -(exact::mul<4>(wide2(a.d), wide2(bc[k])) + exact::mul<4>(wide2(b.d), wide2(ca[k])) +
+             exact::mul<4>(wide2(c.d), wide2(ab[k])));
   }
   return Point::homogeneous(x[0], x[1], x[2], w);
 }
 
 int side_exact(const Point& p, const Plane& q) {
   return value(p, q).sign();
+}
+
+int dot_sign(const std::int64_t a[3], const std::int64_t b[3]) {
+  Int<3> sum;
+  for (int k = 0; k < 3; ++k) sum += Int<3>::from(static_cast<i128>(a[k]) * b[k]);
+  return sum.sign();
 }
 
 int ray_crossing(const Perturbed& o, const Plane& s, const Plane* const* edges, int count) {
@@ -119,7 +129,7 @@ int compare_coord(const Point& a, const Point& b, int axis) {
   const double scale = std::fabs(l) + std::fabs(r);
   if (l - r > scale * 1e-14) return 1;
   if (r - l > scale * 1e-14) return -1;
-  const Int<6> u = exact::mul<6>(a.coord(axis), b.w), v = exact::mul<6>(b.coord(axis), a.w);
+  const Order u = exact::mul<7>(a.coord(axis), b.w), v = exact::mul<7>(b.coord(axis), a.w);
   return compare(u, v);
 }
 

@@ -1,18 +1,23 @@
 // Plane-based integer geometry: the exact predicates of the boolean engine
-// (private to the kernel; see docs/engine.md for the whole engine).
+// (private to the kernel; docs/engine.md describes the whole engine).
 //
-// Every input vertex lies on one integer grid with |coordinate| < 2^kBits.
-// Every plane the engine uses is a plane of three grid points or a plane
-// through a grid edge perpendicular to a coordinate plane, so that
-//   |n_k| <= 2^53      (exact in a double)            n = (b - a) × (c - a)
-//   |d|   <= 3·2^78    (it passes through the box)    d = -n·a
+// Every input vertex lies on one integer grid with |coordinate| < 2^B,
+// B = kBits = 30. Every plane the engine uses is a plane of three grid
+// points or a plane through a grid edge perpendicular to a coordinate plane,
+// so that (differences of coordinates < 2^31)
+//   |n_k| < 2^63     n = (b - a) × (c - a)                 int64
+//   |d|   < 2^95     d = -n·a (it passes through the box)   int128
 // and every vertex the engine makes is where three such planes meet, in
-// homogeneous integer coordinates (X, Y, Z, W), W > 0:
-//   |W| <= 6·2^159 < 2^162                  det[n1 n2 n3]            Int<3>
-//   |X| <= 6·2^80·2^106 < 2^189             d1 (n2 × n3) + ...       Int<3>
-//   side of (X:W) to (n, d): n·X + d·W  <= 3·2^242 + 2^242 = 2^244    Int<4>
+// homogeneous integer coordinates (X, Y, Z, W), W > 0 (Cramer's rule; the
+// cross products of normals are below 2^127):
+//   |W|  <= 3·2^63·2^127 < 2^192        det[n1 n2 n3]              Coord (256)
+//   |X|  <= 3·2^95·2^127 < 2^224        d1 (n2 × n3) + ...         Coord
+// and the predicates are signs of
+//   side of (X:W) to (n, d):   n·X + d·W       < 3·2^287 + 2^287   Side  (320)
+//   ray crossing (see below):  nx·L - lx·S     < 2·2^63·2^289      Cross (384)
+//   coordinate order:          X1·W2 - X2·W1   < 2·2^416           Order (448)
 // A plane keeps these bounds as long as it passes through some point of the
-// box, whatever grid it was first made on (see plane_mesh.h, rescaling).
+// box, whatever grid it was first made on (see plane_boolean.cpp, rescaling).
 // Each predicate first evaluates in double with an error bound and falls
 // back to the integers only when the sign is uncertain.
 #pragma once
@@ -29,8 +34,13 @@ namespace versor::plane {
 using exact::i128;
 using exact::Int;
 
-inline constexpr int kBits = 25;                          // |grid coordinate| < 2^kBits
-inline constexpr std::int64_t kLimit = (1 << kBits) - 2;  // largest coordinate snapped to
+inline constexpr int kBits = 30;  // |grid coordinate| < 2^kBits
+inline constexpr std::int64_t kLimit = (std::int64_t{1} << kBits) - 2;  // the largest snapped to
+
+using Coord = Int<4>;  // homogeneous coordinates of a point
+using Side = Int<5>;   // the value of a plane at a point
+using Cross = Int<6>;  // a ray crossing's sign
+using Order = Int<7>;  // a comparison of two points' coordinates
 
 // Relative error bound of the double filters (a few units in the last place
 // of the sum of absolute terms; see side()).
@@ -47,7 +57,7 @@ struct Plane {
   // n·p + d = 0; the positive side is where n points.
   std::int64_t n[3] = {0, 0, 0};
   i128 d = 0;
-  double dn[3] = {0, 0, 0};  // exact (|n_k| <= 2^53)
+  double dn[3] = {0, 0, 0};  // the nearest doubles (for filters)
   double dd = 0;
 
   Plane() = default;
@@ -108,7 +118,7 @@ inline Plane edge_plane(const Grid3& a, const Grid3& b, int axis, const Grid3& c
 // points (W = 1) keep their coordinates as plain integers too, so their
 // predicates need no filter.
 struct Point {
-  Int<3> x, y, z, w;
+  Coord x, y, z, w;
   double fx = 0, fy = 0, fz = 0, fw = 1;  // double(X), ..., double(W): for filters
   double ax = 0, ay = 0, az = 0;          // X/W, ... in grid units (approximately)
   Grid3 g{};                              // the coordinates, when grid
@@ -118,10 +128,10 @@ struct Point {
     Point p;
     p.grid = true;
     p.g = c;
-    p.x = Int<3>(c[0]);
-    p.y = Int<3>(c[1]);
-    p.z = Int<3>(c[2]);
-    p.w = Int<3>(1);
+    p.x = Coord(c[0]);
+    p.y = Coord(c[1]);
+    p.z = Coord(c[2]);
+    p.w = Coord(1);
     p.fx = p.ax = static_cast<double>(c[0]);
     p.fy = p.ay = static_cast<double>(c[1]);
     p.fz = p.az = static_cast<double>(c[2]);
@@ -129,14 +139,14 @@ struct Point {
     return p;
   }
   // From exact homogeneous coordinates (any sign of W, W != 0).
-  static Point homogeneous(Int<3> x, Int<3> y, Int<3> z, Int<3> w) {
+  static Point homogeneous(Coord x, Coord y, Coord z, Coord w) {
     if (w.negative()) {
       x = -x;
       y = -y;
       z = -z;
       w = -w;
     }
-    if (w == Int<3>(1)) {
+    if (w == Coord(1)) {
       // A grid point after all (kept exact: |X| < 2^63 here).
       return on_grid({static_cast<std::int64_t>(x.limb[0]), static_cast<std::int64_t>(y.limb[0]),
                       static_cast<std::int64_t>(z.limb[0])});
@@ -156,7 +166,7 @@ struct Point {
     return p;
   }
   double approx(int axis) const { return axis == 0 ? ax : axis == 1 ? ay : az; }
-  const Int<3>& coord(int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
+  const Coord& coord(int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
 };
 
 // Where three planes meet; none when their normals are linearly dependent.
@@ -167,7 +177,7 @@ int side_exact(const Point& p, const Plane& q);
 inline int side(const Point& p, const Plane& q) {
   if (p.grid) {
     return sgn(static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
-               static_cast<i128>(q.n[2]) * p.g[2] + q.d);
+               static_cast<i128>(q.n[2]) * p.g[2] + q.d);  // below 2^96: exact
   }
   const double t0 = q.dn[0] * p.fx, t1 = q.dn[1] * p.fy, t2 = q.dn[2] * p.fz, t3 = q.dd * p.fw;
   const double s = (t0 + t1) + (t2 + t3);
@@ -178,10 +188,11 @@ inline int side(const Point& p, const Plane& q) {
   return side_exact(p, q);
 }
 
-// n_q · m for a direction m (|m_k| <= 2^53): the derivative of q along m.
+// n_q · m for a direction m (|m_k| < 2^63): the derivative of q along m.
+// (Each product is below 2^126; the sum of three needs more than 128 bits.)
+int dot_sign(const std::int64_t a[3], const std::int64_t b[3]);
 inline int dot_sign(const Plane& q, const std::int64_t m[3]) {
-  return sgn(static_cast<i128>(q.n[0]) * m[0] + static_cast<i128>(q.n[1]) * m[1] +
-             static_cast<i128>(q.n[2]) * m[2]);
+  return dot_sign(q.n, m);
 }
 
 // A point moved by symbolic infinitesimals, ε > 0 tending to 0:

@@ -25,7 +25,7 @@
 namespace versor::plane {
 
 // World coordinates are origin + h · (grid coordinates); h is a power of two
-// and each origin coordinate a multiple of 2^23 h.
+// and each origin coordinate a multiple of 2^(B-2) h (B = kBits).
 struct Grid {
   double h = 1;
   Vec3 origin{};
@@ -55,14 +55,26 @@ struct PlaneMesh {
 // points up to a few units in the last place): each convex face cut into
 // triangles at its corners, so the mesh is closed and 2-manifold wherever
 // the PlaneMesh is.
-Mesh to_mesh(const PlaneMesh& m);
+// `points`, if given, receives the point of each vertex (an index into
+// m.points).
+Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points = nullptr);
+
+// The number of triangles to_mesh gives.
+std::size_t triangle_count(const PlaneMesh& m);
 
 // An operand of an evaluation: a closed, outward-oriented triangle mesh in
-// world coordinates (snapped to the evaluation's grid), or an earlier result.
+// world coordinates (snapped to the evaluation's grid), an earlier result,
+// or a solid of the other engine (used through its mesh).
 struct Operand {
   const Mesh* mesh = nullptr;
   const PlaneMesh* solid = nullptr;
+  const Solid* other = nullptr;
 };
+
+// A Solid holding a result, and a Solid as an operand (csg/solid_cgal.cpp,
+// where Solid's forms are defined).
+Solid solid_of(std::shared_ptr<const PlaneMesh> m);
+Operand operand_of(const Solid& s);
 
 // A boolean expression over operands: node 0 is the root; a leaf names an
 // operand, an inner node applies op to its children (difference: the first

@@ -9,12 +9,15 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
 
 #include "csg/exact_mesh.h"
+#include "csg/plane_mesh.h"
 #include "csg/surface_mesh.h"
 
 namespace versor {
@@ -145,10 +148,42 @@ std::optional<Vec3> cgal_pinch(const ExactMesh& m) {
 
 }  // namespace
 
+// A Solid is held in one of three forms, whichever made it: a checked
+// double mesh (from_mesh: a leaf, snapped by the plane engine when it is
+// used), the plane engine's exact result, or CGAL's exact mesh. The CGAL
+// form of the first two is made when a CGAL operation first needs it (the
+// plane engine's rounded to doubles: only a fallback mixes the engines).
 struct Solid::Impl {
-  ExactMesh mesh;
-  cgal::Planes planes;  // the plane patch of each face
   Box box;
+  std::shared_ptr<const Mesh> leaf;
+  std::shared_ptr<const plane::PlaneMesh> plane;
+
+  const ExactMesh& mesh() const {
+    std::call_once(once_, [this] {
+      if (has_cgal_) return;
+      const Mesh m = leaf ? *leaf : plane ? plane::to_mesh(*plane) : Mesh{};
+      if (!cgal::to_surface_mesh(m, cgal_))
+        fail(ErrorCode::Geometry, "an operand is not a 2-manifold");
+      planes_ = cgal::plane_patches(cgal_);
+    });
+    return cgal_;
+  }
+  const cgal::Planes& planes() const {
+    mesh();
+    return planes_;
+  }
+  void set_cgal(ExactMesh m, cgal::Planes p) {
+    cgal_ = std::move(m);
+    planes_ = std::move(p);
+    has_cgal_ = true;
+  }
+  bool has_cgal() const { return has_cgal_; }
+
+ private:
+  mutable std::once_flag once_;
+  mutable ExactMesh cgal_;
+  mutable cgal::Planes planes_;  // the plane patch of each face
+  bool has_cgal_ = false;
 };
 
 namespace {
@@ -156,8 +191,7 @@ namespace {
 Solid make(ExactMesh mesh, cgal::Planes planes) {
   auto impl = std::make_shared<Solid::Impl>();
   impl->box = box_of(mesh);
-  impl->mesh = std::move(mesh);
-  impl->planes = std::move(planes);
+  impl->set_cgal(std::move(mesh), std::move(planes));
   return Solid(std::move(impl));
 }
 
@@ -170,31 +204,58 @@ Solid Solid::from_mesh(const Mesh& m) {
   if (!r.ok()) fail(ErrorCode::Geometry, "an operand is not a closed solid: " + r.describe());
   if (m.triangles.empty()) return {};
   if (!(volume(m) > 0)) fail(ErrorCode::Geometry, "an operand is inside out or flat");
-  ExactMesh e;
-  if (!cgal::to_surface_mesh(m, e)) fail(ErrorCode::Geometry, "an operand is not a 2-manifold");
-  cgal::Planes planes = cgal::plane_patches(e);
-  return make(std::move(e), std::move(planes));
+  auto impl = std::make_shared<Impl>();
+  impl->box = versor::bounds(m);
+  impl->leaf = std::make_shared<const Mesh>(m);
+  return Solid(std::move(impl));
 }
 
+namespace plane {
+
+Solid solid_of(std::shared_ptr<const PlaneMesh> m) {
+  if (m->empty()) return {};
+  auto impl = std::make_shared<Solid::Impl>();
+  impl->box = m->box;
+  impl->plane = std::move(m);
+  return Solid(std::move(impl));
+}
+
+Operand operand_of(const Solid& s) {
+  const Solid::Impl& i = s.impl();
+  if (i.plane) return {nullptr, i.plane.get(), nullptr};
+  if (i.leaf) return {i.leaf.get(), nullptr, nullptr};
+  return {nullptr, nullptr, &s};
+}
+
+}  // namespace plane
+
 bool Solid::empty() const {
-  return impl_->mesh.number_of_faces() == 0;
+  if (impl_->plane) return impl_->plane->empty();
+  if (impl_->leaf) return impl_->leaf->triangles.empty();
+  return !impl_->has_cgal() || impl_->mesh().number_of_faces() == 0;
 }
 std::size_t Solid::triangles() const {
-  return impl_->mesh.number_of_faces();
+  if (impl_->plane) return plane::triangle_count(*impl_->plane);
+  if (impl_->leaf) return impl_->leaf->triangles.size();
+  return impl_->has_cgal() ? impl_->mesh().number_of_faces() : 0;
 }
 Box Solid::bounds() const {
   return impl_->box;
 }
 std::optional<Vec3> Solid::pinch() const {
-  return cgal_pinch(impl_->mesh);
+  if (empty()) return std::nullopt;
+  return cgal_pinch(impl_->mesh());
 }
 
 const std::vector<std::uint32_t>& Solid::face_patches() const {
-  return impl_->planes;
+  return impl_->planes();
 }
 
 Mesh Solid::to_mesh() const {
-  return cgal::from_surface_mesh(impl_->mesh, [](const EK::FT& x) { return CGAL::to_double(x); });
+  if (impl_->plane) return plane::to_mesh(*impl_->plane);
+  if (impl_->leaf) return *impl_->leaf;
+  if (!impl_->has_cgal()) return {};
+  return cgal::from_surface_mesh(impl_->mesh(), [](const EK::FT& x) { return CGAL::to_double(x); });
 }
 
 Solid Solid::transformed(const Mat4& m) const {
@@ -215,14 +276,14 @@ Solid Solid::transformed(const Mat4& m) const {
     if (m.m[i][3] != 0) add(EK::FT(m.m[i][3]));
     return sum ? *sum : EK::FT(0);
   };
-  ExactMesh e = impl_->mesh;
+  ExactMesh e = impl_->mesh();
   for (const auto v : e.vertices()) {
     const EK::Point_3 p = e.point(v);
     e.point(v) = EK::Point_3(row(p, 0), row(p, 1), row(p, 2));
   }
   if (m.determinant3() < 0) PMP::reverse_face_orientations(e);
   make_exact(e);
-  return make(std::move(e), impl_->planes);  // an affine map keeps planes planes
+  return make(std::move(e), impl_->planes());  // an affine map keeps planes planes
 }
 
 Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
@@ -230,9 +291,10 @@ Solid Solid::disjoint_union(const std::vector<Solid>& parts) {
   cgal::Planes planes;
   std::uint32_t next = 0;
   for (const Solid& s : parts) {
-    append(e, s.impl_->mesh);
+    if (s.empty()) continue;
+    append(e, s.impl_->mesh());
     std::uint32_t count = 0;
-    for (const std::uint32_t id : s.impl_->planes) {
+    for (const std::uint32_t id : s.impl_->planes()) {
       planes.push_back(next + id);
       count = std::max(count, id + 1);
     }
@@ -258,7 +320,7 @@ std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pi
   // A corner where two parts of an operand meet is outside what
   // corefinement handles (it can crash on one): refused, with the place.
   for (const Solid* s : {&a, &b}) {
-    if (const std::optional<Vec3> at = cgal_pinch(s->impl().mesh)) {
+    if (const std::optional<Vec3> at = cgal_pinch(s->impl().mesh())) {
       fail(ErrorCode::Geometry,
            std::string("an operand of the ") + name_of(op) + " has two parts meeting at " +
                to_string(*at) +
@@ -266,9 +328,9 @@ std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pi
     }
   }
   // Corefinement refines its inputs in place: work on copies, Solids are values.
-  ExactMesh x = a.impl().mesh, y = b.impl().mesh, out;
+  ExactMesh x = a.impl().mesh(), y = b.impl().mesh(), out;
   bool ok = false;
-  FaceOrigins origins(x, a.impl().planes, b.impl().planes);
+  FaceOrigins origins(x, a.impl().planes(), b.impl().planes());
   const auto np = CGAL::parameters::visitor(OriginVisitor{&origins, &budget});
   switch (op) {
     case BoolOp::Union:

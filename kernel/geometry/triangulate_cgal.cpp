@@ -123,6 +123,35 @@ std::vector<Triangle> triangulate(const Polygon2& p) {
   return out;
 }
 
+std::optional<std::vector<Triangle>> triangulate_edges(
+    const std::vector<Vec2>& points, const std::vector<std::array<std::uint32_t, 2>>& edges) {
+  try {
+    Cdt cdt;
+    std::vector<Cdt::Vertex_handle> h;
+    h.reserve(points.size());
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+      h.push_back(cdt.insert(K::Point_2(points[i].x, points[i].y)));
+      if (h.back()->info().index != kNoIndex) return std::nullopt;  // two points at one place
+      h.back()->info().index = i;
+    }
+    for (const auto& e : edges) cdt.insert_constraint(h[e[0]], h[e[1]]);
+    // A constraint through another point, or crossing another, changed the input.
+    if (cdt.number_of_vertices() != points.size()) return std::nullopt;
+    for (const auto& e : edges)
+      if (!cdt.is_edge(h[e[0]], h[e[1]])) return std::nullopt;
+    cgal::mark_nesting(cdt);
+    std::vector<Triangle> out;
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (f->info().nesting % 2 != 1) continue;
+      out.push_back(
+          {f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index});
+    }
+    return out;
+  } catch (const std::exception&) {
+    return std::nullopt;  // CGAL refuses crossing constraints
+  }
+}
+
 Polygon2 normalized(const Polygon2& p) {
   if (p.rings.empty()) return p;
   Built b;

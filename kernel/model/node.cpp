@@ -3,10 +3,15 @@
 #include "model/node.h"
 
 #include <algorithm>
+#include <deque>
+#include <optional>
 
 #include <versor/eval.h>
 #include <versor/parallel.h>
 
+#include "csg/engine.h"
+#include "csg/plane_mesh.h"
+#include "model/site.h"
 #include "model/validate.h"
 
 namespace versor {
@@ -14,7 +19,7 @@ namespace versor {
 Solid MeshNode::solid(const Budget&) const {
   std::call_once(once_, [this] {
     Solid s = Solid::from_mesh(*mesh_);
-    const SelfIntersections si = find_self_intersections(*mesh_);
+    const SelfIntersections si = trusted_ ? SelfIntersections{} : find_self_intersections(*mesh_);
     if (si.pairs > 0) {
       fail(ErrorCode::Geometry,
            kind_ + " intersects itself (" + std::to_string(si.pairs) +
@@ -25,6 +30,11 @@ Solid MeshNode::solid(const Budget&) const {
     solid_ = std::move(s);
   });
   return *solid_;
+}
+
+const Mesh& MeshNode::checked_mesh() const {
+  solid({});
+  return *mesh_;
 }
 
 BooleanNode::BooleanNode(BoolOp op, std::vector<Shape> operands)
@@ -49,7 +59,7 @@ std::string BooleanNode::kind() const {
 // intersection; a difference's first operand leads, and its subtrahends
 // join ours, as do the operands of a union we subtract). Explicitly, without
 // recursion, as chains can be thousands long.
-std::vector<Shape> BooleanNode::flattened() const {
+std::vector<Shape> BooleanNode::flattened(bool pinched_open) const {
   std::vector<Shape> out;
   // (shape, whether it is this difference's leading operand)
   std::vector<std::pair<Shape, bool>> todo;
@@ -62,7 +72,7 @@ std::vector<Shape> BooleanNode::flattened() const {
     // (An evaluated one is kept whole, unless it has parts meeting at a
     // point only, which no later boolean takes.)
     const bool open = inner && s.transform().is_identity() && !s.color() && s.name().empty() &&
-                      (!inner->evaluated_.load() || inner->result_->pinch());
+                      (!inner->evaluated_.load() || (pinched_open && inner->result_->pinch()));
     BoolOp want = op_;
     if (op_ == BoolOp::Difference) want = lead ? BoolOp::Difference : BoolOp::Union;
     if (!open || inner->op_ != want) {
@@ -77,46 +87,134 @@ std::vector<Shape> BooleanNode::flattened() const {
 
 Solid BooleanNode::solid(const Budget& budget) const {
   std::call_once(once_, [&] {
-    // An operand that repeats an earlier one (the same node with the same
-    // record) is evaluated once and, as union and intersection are
-    // idempotent, used once; a difference subtracting its first operand
-    // again is empty.
-    const std::vector<Shape> operands = flattened();
-    std::vector<Shape> distinct;
-    for (const Shape& s : operands) {
-      const bool repeat = std::any_of(distinct.begin(), distinct.end(), [&](const Shape& d) {
-        return &d.node() == &s.node() && d.transform() == s.transform();
-      });
-      if (!repeat) {
-        distinct.push_back(s);
-      } else if (op_ == BoolOp::Difference && &s.node() == &operands.front().node() &&
-                 s.transform() == operands.front().transform()) {
-        result_ = Solid();
-        return;
-      }
-    }
-    // Operands (exact placements, nested booleans) are independent.
-    std::vector<Solid> parts(distinct.size());
-    parallel_for(
-        parts.size(), [&](std::size_t i) { parts[i] = to_solid(distinct[i], budget); }, budget);
-    switch (op_) {
-      case BoolOp::Union:
-        result_ = unite_all(std::move(parts), budget);
-        break;
-      case BoolOp::Intersection:
-        result_ = intersect_all(std::move(parts), budget);
-        break;
-      case BoolOp::Difference: {
-        const Solid first = parts.front();
-        parts.erase(parts.begin());
-        result_ = subtract_all(first, std::move(parts), budget);
-        break;
-      }
-    }
+    result_ =
+        budget.engine == Budget::Engine::Plane ? evaluate_plane(budget) : evaluate_cgal(budget);
     evaluated_ = true;
   });
   budget.check_triangles(result_->triangles(), "the " + kind());
   return *result_;
+}
+
+namespace {
+
+// The operands that are not repeats of an earlier one (the same node with
+// the same record): union and intersection are idempotent. None when a
+// difference subtracts its first operand again (the result is empty).
+std::optional<std::vector<const Shape*>> distinct_operands(BoolOp op,
+                                                           const std::vector<Shape>& operands) {
+  std::vector<const Shape*> distinct;
+  for (const Shape& s : operands) {
+    const bool repeat = std::any_of(distinct.begin(), distinct.end(), [&](const Shape* d) {
+      return &d->node() == &s.node() && d->transform() == s.transform();
+    });
+    if (!repeat) {
+      distinct.push_back(&s);
+    } else if (op == BoolOp::Difference && &s.node() == &operands.front().node() &&
+               s.transform() == operands.front().transform()) {
+      return std::nullopt;
+    }
+  }
+  return distinct;
+}
+
+}  // namespace
+
+Solid BooleanNode::evaluate_cgal(const Budget& budget) const {
+  const std::vector<Shape> operands = flattened(true);
+  const auto distinct = distinct_operands(op_, operands);
+  if (!distinct) return {};
+  // Operands (exact placements, nested booleans) are independent.
+  std::vector<Solid> parts(distinct->size());
+  parallel_for(
+      parts.size(), [&](std::size_t i) { parts[i] = to_solid(*(*distinct)[i], budget); }, budget);
+  switch (op_) {
+    case BoolOp::Union:
+      return unite_all(std::move(parts), budget);
+    case BoolOp::Intersection:
+      return intersect_all(std::move(parts), budget);
+    case BoolOp::Difference: {
+      const Solid first = parts.front();
+      parts.erase(parts.begin());
+      return subtract_all(first, std::move(parts), budget);
+    }
+  }
+  return {};
+}
+
+// The plane engine takes a whole tree at once: booleans below booleans,
+// through records and matrix nodes, become one expression whose leaves are
+// the primitives placed by the product of the maps above them (an exact
+// result of an earlier evaluation, unplaced, is a leaf as it is). Nothing is
+// rounded between the levels; a boolean result placed by a record is
+// computed again from its placed leaves.
+class PlaneTree {
+ public:
+  explicit PlaneTree(const Budget& budget) : budget_(budget) {}
+
+  Solid evaluate(const Node& root, const Mat4& map) {
+    struct Item {
+      const Node* node;
+      Mat4 map;
+      std::uint32_t slot;
+      const Shape* shape;  // the shape the node came from (for messages), or null
+    };
+    ex_.nodes.emplace_back();
+    std::vector<Item> todo{{&root, map, 0, nullptr}};
+    const Mat4 identity = Mat4::identity();
+    while (!todo.empty()) {
+      const Item it = todo.back();
+      todo.pop_back();
+      budget_.check();
+      if (const auto* b = dynamic_cast<const BooleanNode*>(it.node)) {
+        if (b->evaluated_.load() && it.map == identity) {
+          leaf(it.slot, plane::operand_of(*b->result_));
+          continue;
+        }
+        const std::vector<Shape>& ops = shapes_.emplace_back(b->flattened(false));
+        const auto distinct = distinct_operands(b->op_, ops);
+        ex_.nodes[it.slot] = {
+            false, 0, distinct ? b->op_ : BoolOp::Union, {}};  // empty: a union of none
+        if (!distinct) continue;
+        for (const Shape* s : *distinct) {
+          const auto child = static_cast<std::uint32_t>(ex_.nodes.size());
+          ex_.nodes.emplace_back();
+          ex_.nodes[it.slot].children.push_back(child);
+          todo.push_back({&s->node(), it.map * s->transform().matrix(), child, s});
+        }
+      } else if (const auto* mn = dynamic_cast<const MatrixNode*>(it.node)) {
+        todo.push_back({&mn->child_.node(), it.map * mn->m_ * mn->child_.transform().matrix(),
+                        it.slot, &mn->child_});
+      } else {
+        const auto* mesh_node = dynamic_cast<const MeshNode*>(it.node);
+        auto get = [&] { return mesh_node ? mesh_node->checked_mesh() : it.node->mesh(budget_); };
+        const Mesh m = it.shape ? at_site(*it.shape, get) : get();
+        meshes_.push_back(it.map == identity ? m : transformed(m, it.map));
+        leaf(it.slot, {&meshes_.back(), nullptr, nullptr});
+      }
+    }
+    return plane::solid_of(plane::evaluate(ops_, ex_, budget_));
+  }
+
+ private:
+  void leaf(std::uint32_t slot, const plane::Operand& op) {
+    ex_.nodes[slot] = {true, static_cast<std::uint32_t>(ops_.size()), BoolOp::Union, {}};
+    ops_.push_back(op);
+  }
+
+  const Budget& budget_;
+  plane::Expression ex_;
+  std::vector<plane::Operand> ops_;
+  std::deque<Mesh> meshes_;                // the placed leaves (stable addresses)
+  std::deque<std::vector<Shape>> shapes_;  // the flattened operands
+};
+
+Solid BooleanNode::evaluate_plane(const Budget& budget) const {
+  try {
+    return PlaneTree(budget).evaluate(*this, Mat4::identity());
+  } catch (const plane::Unsupported& e) {
+    note_fallback(budget, "the " + kind(), e.what());
+    return evaluate_cgal(with_cgal(budget));
+  }
 }
 
 Mesh MatrixNode::mesh(const Budget& budget) const {
@@ -127,7 +225,17 @@ Polygon2 MatrixNode::polygon(const Budget& budget) const {
 }
 
 Solid MatrixNode::solid(const Budget& budget) const {
-  std::call_once(once_, [&] { solid_ = to_solid(child_, budget).transformed(m_); });
+  std::call_once(once_, [&] {
+    if (budget.engine == Budget::Engine::Plane && child_.dim() == Dim::Three) {
+      try {
+        solid_ = PlaneTree(budget).evaluate(*this, Mat4::identity());
+        return;
+      } catch (const plane::Unsupported& e) {
+        note_fallback(budget, kind(), e.what());
+      }
+    }
+    solid_ = to_solid(child_, with_cgal(budget)).transformed(m_);
+  });
   return *solid_;
 }
 

@@ -37,21 +37,29 @@ class Node {
   virtual Solid solid(const Budget& budget) const { return Solid::from_mesh(mesh(budget)); }
 };
 
-// A solid: primitives, extrusions, polyhedra, imported meshes.
+// A solid: primitives, extrusions, polyhedra, imported meshes. `trusted`
+// says it cannot intersect itself by construction (the primitives, hulls,
+// boolean results); any other mesh is checked once before a boolean uses it.
 class MeshNode final : public Node {
  public:
-  MeshNode(std::string kind, Mesh mesh)
-      : kind_(std::move(kind)), mesh_(std::make_shared<const Mesh>(std::move(mesh))) {}
+  MeshNode(std::string kind, Mesh mesh, bool trusted = false)
+      : kind_(std::move(kind)),
+        mesh_(std::make_shared<const Mesh>(std::move(mesh))),
+        trusted_(trusted) {}
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override { return kind_; }
   Mesh mesh(const Budget&) const override { return *mesh_; }
-  // Converted (and its plane patches found) once, however often it is
-  // placed; a mesh that intersects itself has no inside to combine.
+  // Checked and converted once, however often it is placed; a mesh that
+  // intersects itself has no inside to combine.
   Solid solid(const Budget&) const override;
+  // The same check; the mesh itself (for the plane engine, which snaps it
+  // where it is placed).
+  const Mesh& checked_mesh() const;
 
  private:
   std::string kind_;
   std::shared_ptr<const Mesh> mesh_;
+  bool trusted_;
   mutable std::once_flag once_;
   mutable std::optional<Solid> solid_;
 };
@@ -78,11 +86,18 @@ class BooleanNode final : public Node {
   std::string kind() const override;
   Mesh mesh(const Budget& budget) const override { return solid(budget).to_mesh(); }
   // Computed once, under the budget of the first evaluation that asks (a
-  // limit that stops it leaves it to be computed again).
+  // limit that stops it leaves it to be computed again), by the budget's
+  // engine.
   Solid solid(const Budget& budget) const override;
 
  private:
-  std::vector<Shape> flattened() const;
+  friend class PlaneTree;
+  // The operands, with unplaced, unevaluated booleans of the same kind
+  // spliced in (and, for CGAL, evaluated ones pinched at a point, which it
+  // cannot take as operands).
+  std::vector<Shape> flattened(bool pinched_open) const;
+  Solid evaluate_cgal(const Budget& budget) const;
+  Solid evaluate_plane(const Budget& budget) const;
 
   BoolOp op_;
   std::vector<Shape> operands_;
@@ -104,6 +119,7 @@ class MatrixNode final : public Node {
   Solid solid(const Budget& budget) const override;
 
  private:
+  friend class PlaneTree;
   Shape child_;
   Mat4 m_;
   mutable std::once_flag once_;

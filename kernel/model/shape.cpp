@@ -42,14 +42,15 @@ Shape::Shape(std::shared_ptr<const Node> node, const Transform& record)
 
 Shape Shape::cube(Vec3 size, bool center) {
   return {std::make_shared<MeshNode>("cube " + dims(size) + (center ? " centered" : ""),
-                                     cube_mesh(size, center)),
+                                     cube_mesh(size, center), true),
           {}};
 }
 
 Shape Shape::sphere(double r, const Resolution& res) {
   const int n = circle_segments(r, res);
   return {
-      std::make_shared<MeshNode>("sphere r=" + format_number(r) + res_text(n), sphere_mesh(r, n)),
+      std::make_shared<MeshNode>("sphere r=" + format_number(r) + res_text(n), sphere_mesh(r, n),
+                                 true),
       {}};
 }
 
@@ -59,7 +60,8 @@ Shape Shape::cylinder(double h, double r1, double r2, const Resolution& res, boo
                      (r1 == r2 ? " r=" + format_number(r1)
                                : " r1=" + format_number(r1) + " r2=" + format_number(r2)) +
                      res_text(n) + (center ? " centered" : "");
-  return {std::make_shared<MeshNode>(std::move(kind), cylinder_mesh(h, r1, r2, n, center)), {}};
+  return {std::make_shared<MeshNode>(std::move(kind), cylinder_mesh(h, r1, r2, n, center), true),
+          {}};
 }
 
 Shape Shape::torus(double R, double r, const Resolution& res) {
@@ -67,7 +69,7 @@ Shape Shape::torus(double R, double r, const Resolution& res) {
   return {
       std::make_shared<MeshNode>("torus R=" + format_number(R) + " r=" + format_number(r) +
                                      " fn=" + std::to_string(major) + "×" + std::to_string(minor),
-                                 torus_mesh(R, r, major, minor)),
+                                 torus_mesh(R, r, major, minor), true),
       {}};
 }
 
@@ -186,7 +188,7 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes, const Budget& budget) {
     names.push_back(s.kind());
   }
   return {std::make_shared<MeshNode>("minkowski of " + std::to_string(shapes.size()) + " shapes",
-                                     versor::minkowski(meshes, names, budget)),
+                                     versor::minkowski(meshes, names, budget), true),
           {}};
 }
 
@@ -215,7 +217,7 @@ Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& poi
   return {std::make_shared<MeshNode>(
               "hull of " + std::to_string(shapes.size()) + " shapes" +
                   (points.empty() ? "" : " and " + std::to_string(points.size()) + " points"),
-              std::move(m)),
+              std::move(m), true),
           {}};
 }
 

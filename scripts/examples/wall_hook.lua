@@ -40,4 +40,7 @@ local function screw_hole(y)
 end
 local top_hole = length - t - head_d / 2
 local low_hole = math.max(cy + hook_r / 2, top_hole - 30)
+-- (For the regression suite: the two boolean engines cut the countersinks'
+-- cones into 796 and 700 triangles, the same solid.)
+tolerance{triangles = 0.15}
 return difference{hook, screw_hole(top_hole), screw_hole(low_hole)}

@@ -2,7 +2,9 @@
 // call that may work long (evaluation, booleans, minkowski sums, export):
 // a deadline, a stop request from another thread, and a geometry limit.
 //
-// A plain value, cheap to copy; the default budget limits nothing. Kernel
+// A plain value, cheap to copy; the default budget limits nothing. It also
+// carries the one choice evaluation makes for the whole run (which boolean
+// engine) and where notes for people go. Kernel
 // code calls check() in its long loops and hands the budget on to what it
 // calls, including tasks on other threads (versor/parallel.h). The messages
 // are the front end's to choose, so that they can name its own flags.
@@ -10,6 +12,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <stop_token>
 #include <string>
@@ -34,6 +37,20 @@ struct Budget {
   // it, appending triangles_hint ("raise it with --max-triangles") if given.
   std::size_t max_triangles = std::numeric_limits<std::size_t>::max();
   std::string triangles_hint;
+
+  // @name Which exact boolean engine evaluates 3D booleans (csg.h): Versor's
+  // plane-based engine, or CGAL's corefinement (the oracle it is tested
+  // against, and where the plane engine falls back for what it refuses).
+  enum class Engine { Plane, Cgal };
+  Engine engine = Engine::Plane;
+
+  // @name Notes for people (the front end prints them, one line each): what
+  // the kernel did differently from what was asked, such as a fallback.
+  // Called from any thread; empty: notes are dropped.
+  std::function<void(const std::string&)> notes;
+  void note(const std::string& line) const {
+    if (notes) notes(line);
+  }
 
   // A budget whose deadline is `seconds` from now.
   static Budget seconds_from_now(double seconds, std::string message = {});

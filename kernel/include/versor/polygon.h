@@ -1,6 +1,8 @@
 // Planar polygons with holes, in the z = 0 plane.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -42,6 +44,15 @@ Polygon2 normalized(const Polygon2& p);
 // taken in order, counter-clockwise, using only the polygon's own points.
 // Robust with holes (CGAL constrained Delaunay).
 std::vector<Triangle> triangulate(const Polygon2& p);
+
+// Triangles of the region bounded by `edges` (pairs of indices into
+// `points`, closed curves that may meet at points, as the boundary of a
+// planar region with holes and pinches), counter-clockwise: the faces of the
+// constrained Delaunay triangulation inside an odd number of curves. None
+// when the edges cross, an edge passes through a point, or two points
+// coincide.
+std::optional<std::vector<Triangle>> triangulate_edges(
+    const std::vector<Vec2>& points, const std::vector<std::array<std::uint32_t, 2>>& edges);
 
 // Triangles of one planar (or nearly planar) polygon face of a 3D mesh, given
 // as indices into `points`, projected on the plane of its Newell normal;

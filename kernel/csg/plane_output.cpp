@@ -1,0 +1,303 @@
+// The plane engine's output as triangles (csg/plane_mesh.h): the polygons
+// of each plane joined into regions, corners where a region's boundary runs
+// straight on left out where every region agrees, and each region cut into
+// triangles (convex ones by an exact fan, others by CGAL's constrained
+// triangulation, through polygon.h), so the mesh has about as few triangles
+// as the solid's faces need.
+#include <versor/error.h>
+#include <versor/polygon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "csg/plane_mesh.h"
+
+namespace versor::plane {
+
+namespace {}  // namespace
+
+Vec3 PlaneMesh::world(const Point& p) const {
+  return {grid.origin.x + grid.h * p.ax, grid.origin.y + grid.h * p.ay,
+          grid.origin.z + grid.h * p.az};
+}
+
+namespace {
+
+// Triangles of a convex polygon whose corners may include points where the
+// boundary runs straight on (corners of neighbouring polygons). Every
+// triangle has an edge on the boundary and its third corner strictly off
+// that edge's line, so none is flat: a fan from a strict corner c over the
+// edges not on c's two runs, and each of those runs fanned instead from the
+// corner just beyond its far end (which no line of the run passes through).
+void triangulate_convex(const PlaneMesh& m, const std::uint32_t* v, const std::uint32_t* e,
+                        std::size_t n, std::vector<Triangle>& out) {
+  // strict[i]: the boundary turns at corner i (the next corner is off the
+  // line of the edge coming in).
+  std::vector<char> strict(n);
+  std::size_t first = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    strict[i] = side(m.points[v[(i + 1) % n]], m.planes[e[(i + n - 1) % n]]) != 0;
+    if (strict[i] && first == n) first = i;
+  }
+  if (first == n) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
+  auto V = [&](std::size_t j) { return v[(first + j) % n]; };
+  auto turns = [&](std::size_t j) { return strict[(first + j) % n] != 0; };
+  std::size_t ia = 1;  // the next strict corner after V(0)
+  while (!turns(ia)) ++ia;
+  std::size_t ib = n - 1;  // the strict corner before V(0), going back
+  while (!turns(ib)) --ib;
+  if (ia >= ib) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
+  // The fan's triangles j = ia .. ib - 1; the first and the last may be
+  // replaced by the fans of V(0)'s runs.
+  const bool run_a = ia > 1, run_b = ib < n - 1;
+  const bool single = ia + 1 == ib;
+  for (std::size_t j = ia; j < ib; ++j) {
+    if ((j == ia && run_a) || (j == ib - 1 && run_b && !(single && run_a))) continue;
+    out.push_back({V(0), V(j), V(j + 1)});
+  }
+  if (run_a) {
+    // V(0) .. V(ia) lie on one line: fan them from V(ia + 1).
+    const std::uint32_t x = V(ia + 1);
+    // With a single fan triangle and a run at both ends, the first of these,
+    // V(0) V(1) x, has the other run as an edge: left to that run's fan.
+    for (std::size_t j = (single && run_b) ? 1 : 0; j < ia; ++j) out.push_back({V(j), V(j + 1), x});
+  }
+  if (run_b) {
+    // V(ib) .. V(n) = V(0) lie on one line: fan them from V(ib - 1), or
+    // from V(1) when that triangle went to the other run.
+    const std::uint32_t y = (single && run_a) ? V(1) : V(ib - 1);
+    for (std::size_t j = ib; j < n; ++j) out.push_back({V(j), V(j + 1), y});
+  }
+}
+
+// A plane's coefficients in lowest terms (its orientation kept): equal for
+// every description of one oriented plane.
+struct PlaneKey {
+  std::int64_t n[3];
+  i128 d;
+  friend bool operator==(const PlaneKey&, const PlaneKey&) = default;
+};
+struct PlaneKeyHash {
+  std::size_t operator()(const PlaneKey& k) const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+    for (std::int64_t c : k.n) mix(static_cast<std::uint64_t>(c));
+    mix(static_cast<std::uint64_t>(k.d));
+    mix(static_cast<std::uint64_t>(k.d >> 64));
+    return static_cast<std::size_t>(h);
+  }
+};
+
+exact::u128 gcd128(exact::u128 a, exact::u128 b) {
+  while (b) {
+    const exact::u128 t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+PlaneKey canonical(const Plane& p) {
+  auto mag = [](i128 v) { return static_cast<exact::u128>(v < 0 ? -v : v); };
+  exact::u128 g = gcd128(gcd128(mag(p.n[0]), mag(p.n[1])), gcd128(mag(p.n[2]), mag(p.d)));
+  if (g == 0) g = 1;
+  const auto gi = static_cast<i128>(g);
+  return {{static_cast<std::int64_t>(p.n[0] / gi), static_cast<std::int64_t>(p.n[1] / gi),
+           static_cast<std::int64_t>(p.n[2] / gi)},
+          p.d / gi};
+}
+
+}  // namespace
+
+std::size_t triangle_count(const PlaneMesh& m) {
+  return m.corner.size() - 2 * m.faces();
+}
+
+Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
+  const std::size_t faces = m.faces();
+  // Regions: faces on one oriented plane.
+  std::vector<std::uint32_t> group(faces);
+  std::vector<std::vector<std::uint32_t>> members;
+  {
+    std::unordered_map<PlaneKey, std::uint32_t, PlaneKeyHash> ids;
+    for (std::size_t f = 0; f < faces; ++f) {
+      const auto [it, fresh] = ids.try_emplace(canonical(m.planes[m.support[f]]),
+                                               static_cast<std::uint32_t>(members.size()));
+      if (fresh) members.emplace_back();
+      group[f] = it->second;
+      members[it->second].push_back(static_cast<std::uint32_t>(f));
+    }
+  }
+  std::vector<std::uint32_t> slot_face(m.corner.size());
+  for (std::size_t f = 0; f < faces; ++f)
+    for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s)
+      slot_face[s] = static_cast<std::uint32_t>(f);
+  auto next_slot = [&](std::uint32_t s) {
+    const std::uint32_t f = slot_face[s];
+    return s + 1 == m.begin[f + 1] ? m.begin[f] : s + 1;
+  };
+  auto key = [](std::uint32_t a, std::uint32_t b) {
+    return static_cast<std::uint64_t>(a) << 32 | b;
+  };
+  std::unordered_map<std::uint64_t, std::uint32_t> slot_of;  // directed edge -> slot
+  slot_of.reserve(m.corner.size());
+  for (std::uint32_t s = 0; s < m.corner.size(); ++s)
+    slot_of[key(m.corner[s], m.corner[next_slot(s)])] = s;
+  // A slot is on its region's boundary when the face across is in another region.
+  auto on_boundary = [&](std::uint32_t s) {
+    const auto back = slot_of.find(key(m.corner[next_slot(s)], m.corner[s]));
+    return back == slot_of.end() || group[slot_face[back->second]] != group[slot_face[s]];
+  };
+
+  // Each region's boundary: the edge leaving each corner (a corner where the
+  // region meets itself, as tunnel walls in one plane do, has several).
+  std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> out_of(members.size());
+  std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> degree(members.size());
+  for (std::size_t g = 0; g < members.size(); ++g) {
+    for (const std::uint32_t f : members[g]) {
+      for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) {
+        if (!on_boundary(s)) continue;
+        out_of[g].emplace(m.corner[s], s);
+        ++degree[g][m.corner[s]];
+      }
+    }
+  }
+  auto end_of = [&](std::uint32_t s) { return m.corner[next_slot(s)]; };
+
+  // Corners kept: those where some region's boundary turns or meets itself,
+  // and every corner of a region triangulated face by face; a corner every
+  // region's boundary passes straight through is left out of all of them.
+  std::vector<char> keep(m.points.size(), 0);
+  std::vector<char> whole(members.size(), 0);  // triangulated face by face
+  auto mark_whole = [&](std::size_t g) {
+    for (const std::uint32_t f : members[g])
+      for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) keep[m.corner[s]] = 1;
+  };
+  for (std::size_t g = 0; g < members.size(); ++g) {
+    for (const std::uint32_t f : members[g]) {
+      for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) {
+        if (!on_boundary(s)) continue;
+        const std::uint32_t w = end_of(s);
+        if (degree[g][w] != 1) {
+          keep[w] = 1;  // the region meets itself here
+          continue;
+        }
+        const std::uint32_t t = out_of[g].at(w);
+        if (side(m.points[end_of(t)], m.planes[m.edge[s]]) != 0) keep[w] = 1;
+      }
+    }
+  }
+
+  Mesh mesh;
+  std::vector<Triangle>& tris = mesh.triangles;
+  for (bool again = true; again;) {
+    again = false;
+    tris.clear();
+    for (std::size_t g = 0; g < members.size() && !again; ++g) {
+      if (whole[g]) {
+        for (const std::uint32_t f : members[g]) {
+          const std::uint32_t b = m.begin[f];
+          triangulate_convex(m, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, tris);
+        }
+        continue;
+      }
+      // The boundary between kept corners: (from, to, plane of the edge).
+      struct Chain {
+        std::uint32_t from, to, plane;
+      };
+      std::vector<Chain> chains;
+      std::vector<std::uint32_t> starts;
+      for (const std::uint32_t f : members[g])
+        for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s)
+          if (on_boundary(s) && keep[m.corner[s]]) starts.push_back(s);
+      for (const std::uint32_t s : starts) {
+        std::uint32_t t = s;
+        for (std::size_t guard = 0; !keep[end_of(t)]; ++guard) {
+          t = out_of[g].at(end_of(t));
+          if (guard > m.corner.size())
+            throw Error(ErrorCode::Geometry, "a region's boundary does not close");
+        }
+        chains.push_back({m.corner[s], end_of(t), m.edge[s]});
+      }
+      // One convex loop: an exact fan.
+      std::unordered_map<std::uint32_t, std::uint32_t> next_chain;
+      bool simple = true;
+      for (std::uint32_t i = 0; i < chains.size() && simple; ++i)
+        simple = next_chain.emplace(chains[i].from, i).second;
+      std::vector<std::uint32_t> rv, re;
+      if (simple && !chains.empty()) {
+        for (std::uint32_t i = 0;;) {
+          rv.push_back(chains[i].from);
+          re.push_back(chains[i].plane);
+          const auto it = next_chain.find(chains[i].to);
+          if (it == next_chain.end()) {
+            simple = false;
+            break;
+          }
+          i = it->second;
+          if (i == 0 || rv.size() > chains.size()) break;
+        }
+        simple = simple && rv.size() == chains.size();
+      }
+      bool convex = simple;
+      for (std::size_t i = 0; convex && i < rv.size(); ++i) {
+        const std::size_t n = rv.size();
+        convex = side(m.points[rv[(i + 1) % n]], m.planes[re[(i + n - 1) % n]]) >= 0;
+      }
+      if (convex) {
+        try {
+          triangulate_convex(m, rv.data(), re.data(), rv.size(), tris);
+          continue;
+        } catch (const Error&) {
+          // a flat region: no better than the faces
+        }
+      } else {
+        // Projected along the plane's largest normal component (keeping the
+        // turning sense when that component is positive).
+        const Plane& pl = m.planes[m.support[members[g].front()]];
+        const int k = pl.dominant_axis(), u = (k + 1) % 3, w = (k + 2) % 3;
+        std::unordered_map<std::uint32_t, std::uint32_t> local;
+        std::vector<Vec2> pts;
+        std::vector<std::uint32_t> index;
+        auto at = [&](std::uint32_t p) {
+          const auto [it, fresh] = local.try_emplace(p, static_cast<std::uint32_t>(pts.size()));
+          if (fresh) {
+            pts.push_back({m.points[p].approx(u), m.points[p].approx(w)});
+            index.push_back(p);
+          }
+          return it->second;
+        };
+        std::vector<std::array<std::uint32_t, 2>> edges;
+        for (const Chain& c : chains) edges.push_back({at(c.from), at(c.to)});
+        if (const auto t = triangulate_edges(pts, edges)) {
+          const bool flip = pl.n[k] < 0;
+          for (const Triangle& x : *t)
+            tris.push_back(flip ? Triangle{index[x[0]], index[x[2]], index[x[1]]}
+                                : Triangle{index[x[0]], index[x[1]], index[x[2]]});
+          continue;
+        }
+      }
+      // Face by face, with every corner kept everywhere it is used.
+      whole[g] = 1;
+      mark_whole(g);
+      again = true;
+    }
+  }
+  // Only the points the triangles use, in their order.
+  std::vector<std::uint32_t> index(m.points.size(), UINT32_MAX);
+  for (Triangle& t : tris) {
+    for (std::uint32_t& v : t) {
+      if (index[v] == UINT32_MAX) {
+        index[v] = static_cast<std::uint32_t>(mesh.vertices.size());
+        mesh.vertices.push_back(m.world(m.points[v]));
+        if (points) points->push_back(v);
+      }
+      v = index[v];
+    }
+  }
+  return mesh;
+}
+
+}  // namespace versor::plane
