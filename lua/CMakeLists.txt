@@ -6,7 +6,6 @@ add_library(versor_lua
   bind_meshops.cpp
   bind_script.cpp
   bind_testing.cpp
-  output.cpp
   script.cpp
   runner.cpp
   test_command.cpp

@@ -1,6 +1,7 @@
 // param() and export(): what ties a script to its command line.
 #include <versor/error.h>
 #include <versor/eval.h>
+#include <versor/export.h>
 #include <versor/paths.h>
 
 #include <string>
@@ -8,7 +9,6 @@
 
 #include "bindings.h"
 #include "convert.h"
-#include "output.h"
 
 namespace versor::lua {
 namespace {
@@ -156,13 +156,10 @@ int export_shape(lua_State* L) {
   const auto path = resolve_output(request, s.options->output_dir);
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);  // inside the output folder
-  WriteOptions w;
-  w.ascii_stl = s.options->ascii_stl;
-  w.triangle_limit = s.options->limits.triangles;
-  w.budget = s.budget;
-  const std::string what = write_shapes(path, {{"", shape}}, w, s.result->triangles_written);
+  const Exported done = export_parts(path, {{"", shape}}, export_options(*s.options, *s.result));
+  s.result->triangles_written += done.triangles;
   s.result->exported.push_back(path);
-  if (s.out) *s.out << "wrote " << path.string() << ": " << what << '\n';
+  if (s.out) *s.out << "wrote " << path.string() << ": " << done.summary << '\n';
   return 0;
 }
 

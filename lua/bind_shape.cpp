@@ -6,7 +6,6 @@
 #include <versor/mesh.h>
 #include <versor/paths.h>
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -282,9 +281,8 @@ int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's
   const std::string request = luaL_checkstring(L, 1);
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
-  std::string ext = file.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".3mf") return ret(L, Shape::from_mesh(read_mesh_file(file), request));
+  if (format_from_extension(file) != MeshFormat::ThreeMf)
+    return ret(L, Shape::from_mesh(read_mesh_file(file), request));
   // A 3MF holds parts: a list of shapes in file order, named and coloured.
   std::vector<Part> parts = read_3mf(file);
   lua_createtable(L, static_cast<int>(parts.size()), 0);

@@ -10,12 +10,12 @@
 
 #include <versor/error.h>
 #include <versor/eval.h>
+#include <versor/export.h>
 #include <versor/io.h>
 
 #include "bindings.h"
 #include "convert.h"
 #include "limit_options.h"
-#include "output.h"
 #include "script.h"
 #include "test_command.h"
 
@@ -111,20 +111,18 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
       return 1;
     }
     const std::vector<fs::path> paths = targets(o.output, o.script.script, r.shapes);
-    WriteOptions w;
-    w.ascii_stl = o.script.ascii_stl;
-    w.triangle_limit = o.script.limits.triangles;
-    w.budget = r.budget;
-    std::size_t written = r.triangles_written;
-    if (!is_directory_target(o.output) && holds_parts(o.output)) {  // one 3MF, every shape
-      const std::string what = write_shapes(o.output, r.shapes, w, written);
-      out << "wrote " << o.output << ": " << what << '\n';
+    ExportOptions e = export_options(o.script, r);
+    auto write = [&](const fs::path& path, const std::vector<NamedShape>& shapes) {
+      const Exported done = export_parts(path, shapes, e);
+      e.triangles_before += done.triangles;
+      out << "wrote " << path.string() << ": " << done.summary << '\n';
+    };
+    const auto format = format_from_extension(o.output);
+    if (!is_directory_target(o.output) && format && holds_parts(*format)) {
+      write(o.output, r.shapes);  // one 3MF, every shape
       return 0;
     }
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      const std::string what = write_shapes(paths[i], {r.shapes[i]}, w, written);
-      out << "wrote " << paths[i].string() << ": " << what << '\n';
-    }
+    for (std::size_t i = 0; i < paths.size(); ++i) write(paths[i], {r.shapes[i]});
   } catch (const Error& e) {
     err << script << ": " << describe(e) << '\n';
     return 1;
@@ -169,7 +167,7 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
       o.script.defines.push_back({d.substr(0, eq), d.substr(eq + 1)});
     }
     if (!o.output.empty() && !is_directory_target(o.output)) {
-      if (!writable_extension(o.output)) {
+      if (!format_from_extension(o.output)) {
         throw CLI::ValidationError(
             "--output", "unsupported format '" + fs::path(o.output).extension().string() +
                             "' for " + o.output + " (use .stl, .off, .obj or .3mf, or DIR/)");

@@ -213,6 +213,16 @@ void open_versor(lua_State* L, std::ostream& out) {
   open_testing(L);
 }
 
+ExportOptions export_options(const ScriptOptions& o, const ScriptResult& r) {
+  ExportOptions e;
+  e.ascii_stl = o.ascii_stl;
+  e.triangle_limit = o.limits.triangles;
+  e.triangles_before = r.triangles_written;
+  e.limit_hint = "raise it with --max-triangles";
+  e.budget = r.budget;
+  return e;
+}
+
 ScriptResult run_script(const ScriptOptions& o) {
   ScriptResult result;
   // One budget for the run: the hook stops Lua at its deadline, kernel calls

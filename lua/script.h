@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <versor/budget.h>
+#include <versor/export.h>
 #include <versor/shape.h>
 
 #include "testing.h"
@@ -58,16 +59,13 @@ struct Param {
   std::string help;
 };
 
-struct NamedShape {
-  std::string name;  // from a table key, :name(), or "part1", "part2", ...
-  Shape shape;
-};
-
 struct ScriptResult {
   bool ok = false;
   // "file.lua:LINE: message" and a traceback, or the limit hit and where.
   std::string error;
-  std::vector<NamedShape> shapes;               // what the script returned, in order
+  // What the script returned, in order; names from a table key, :name(),
+  // or "part1", "part2", ...
+  std::vector<NamedShape> shapes;
   std::vector<Param> params;                    // in the order of their first call
   std::vector<std::filesystem::path> exported;  // files export() wrote
   std::size_t triangles_written = 0;            // by export(), for the triangle limit
@@ -78,5 +76,10 @@ struct ScriptResult {
 };
 
 ScriptResult run_script(const ScriptOptions& options);
+
+// How export() and the runner write files for this run (export_parts):
+// --ascii, the triangle limit on all files with what `result` has written
+// so far, and the run's budget.
+ExportOptions export_options(const ScriptOptions& options, const ScriptResult& result);
 
 }  // namespace versor::lua

@@ -19,6 +19,7 @@
 
 #include <versor/error.h>
 #include <versor/eval.h>
+#include <versor/export.h>
 #include <versor/io.h>
 #include <versor/parallel.h>
 #include <versor/regress.h>
@@ -91,9 +92,14 @@ Mesh result_mesh(const std::vector<NamedShape>& shapes, const Budget& budget) {
   return all;
 }
 
-void write_reference(const fs::path& path, const Mesh& m) {
+// The reference is written as any export is (export_parts: evaluated under
+// the script's budget, checked, written atomically), its parts one after
+// another in one OFF.
+void write_reference(const fs::path& path, const ScriptResult& r) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  write_file_atomically(path, [&](std::ostream& f) { write_off(f, m); });
+  ExportOptions options;
+  options.budget = r.budget;
+  export_parts(path, r.shapes, options);
 }
 
 std::string describe_update(const MeshMeasures& before, const MeshMeasures& after) {
@@ -157,14 +163,14 @@ Outcome check(const Job& job, bool update, const Limits& limits) {
     if (c.ok()) {
       o = verdict(Verdict::Pass, update ? "unchanged" : "");
     } else if (update) {
-      write_reference(job.reference, actual);
+      write_reference(job.reference, r);
       o = verdict(Verdict::Pass,
                   "updated " + ref + ": " + describe_update(measure(*reference), measure(actual)));
     } else {
       o = verdict(Verdict::Fail, c.describe_failures());
     }
   } else if (update) {
-    write_reference(job.reference, actual);
+    write_reference(job.reference, r);
     const MeshMeasures m = measure(actual);
     o = verdict(Verdict::Pass, "created " + ref + ": volume " + format_number(m.volume) +
                                    ", triangles " + std::to_string(m.triangles));

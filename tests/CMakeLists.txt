@@ -13,6 +13,7 @@ add_executable(versor_tests
   csg_test.cpp
   clip_test.cpp
   io_test.cpp
+  export_test.cpp
   regress_test.cpp
   formats_test.cpp
   meshops_test.cpp

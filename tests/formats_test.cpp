@@ -40,6 +40,7 @@ Mesh read_text(MeshFormat format, const std::string& text, const ReadLimits& lim
     case MeshFormat::Off:
       return read_off(in, name, limits);
     case MeshFormat::Obj:
+    case MeshFormat::ThreeMf:  // not text: parts_test.cpp
       break;
   }
   return read_obj(in, name, limits);
@@ -497,7 +498,7 @@ TEST(Formats, FormatFromExtension) {
   EXPECT_EQ(format_from_extension("B.STL"), MeshFormat::Stl);
   EXPECT_EQ(format_from_extension("x.Off"), MeshFormat::Off);
   EXPECT_EQ(format_from_extension("x.tar.obj"), MeshFormat::Obj);
-  EXPECT_EQ(format_from_extension("x.3mf"), std::nullopt);
+  EXPECT_EQ(format_from_extension("x.3MF"), MeshFormat::ThreeMf);
   EXPECT_EQ(format_from_extension("stl"), std::nullopt);
   EXPECT_EQ(format_from_extension(".stl"), std::nullopt);  // a hidden file with no extension
 }
@@ -522,7 +523,7 @@ TEST(Formats, ReadMeshFileErrors) {
   EXPECT_EQ(error(dir / "part.ply"),
             std::pair(ErrorCode::Format,
                       (dir / "part.ply").string() +
-                          ": unknown mesh format '.ply' (expected .stl, .off or .obj)"));
+                          ": unknown mesh format '.ply' (expected .stl, .off, .obj or .3mf)"));
 }
 
 // ---- corpus ----------------------------------------------------------------------

@@ -1,4 +1,4 @@
-// STL writing, atomic file replacement and the export contract.
+// STL writing and atomic file replacement (the export contract: export_test.cpp).
 #include <versor/error.h>
 #include <versor/export.h>
 #include <versor/geometry.h>
@@ -95,55 +95,6 @@ TEST(AtomicFile, UnwritablePlacesNameTheFile) {
     EXPECT_NE(std::string(e.what()).find("missing/x.stl"), std::string::npos) << e.what();
   }
   EXPECT_THROW(write_file_atomically(dir.path(), [](std::ostream&) {}), Error);
-}
-
-TEST(Export, RefusesMeshesThatAreNotPrintable) {
-  test::TempDir dir;
-  const fs::path out = dir / "a.stl";
-  test::write_file(out, "earlier");
-  auto message = [&](const Mesh& m) {
-    try {
-      export_stl(out, m);
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::Geometry);
-      return std::string(e.what());
-    }
-    return std::string("written");
-  };
-  Mesh open = cube_mesh({1, 1, 1}, false);
-  open.triangles.pop_back();
-  EXPECT_EQ(message(open).rfind("mesh is not a closed 2-manifold: 3 boundary edges", 0), 0u);
-
-  Mesh inside_out = cube_mesh({1, 1, 1}, false);
-  for (Triangle& t : inside_out.triangles) std::swap(t[1], t[2]);
-  EXPECT_EQ(message(inside_out), "mesh is inside out or flat (volume -1)");
-
-  // Two vertices 1e-12 apart are distinct doubles but the same float.
-  Mesh close = linear_extrude(
-      Polygon2{{{{0, 0}, {1, 0}, {1, 0.5}, {1, 0.5 + 1e-12}, {1, 1}, {0, 1}}}}, {1, false});
-  // check_printable alone refuses it; export_stl welds the pair first
-  // (round_for_export) and then writes a valid mesh.
-  try {
-    check_printable(close, Precision::Float);
-    ADD_FAILURE() << "accepted";
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "rounding to float merges vertices 2 and 3 at (1, 0.5, 0)");
-  }
-  RoundingRepair repair;
-  const Mesh welded = round_for_export(close, Precision::Float, &repair);
-  EXPECT_EQ(repair.welded, 2u);   // one on each cap
-  EXPECT_EQ(repair.dropped, 4u);  // the wall quad between them, and a cap triangle on each end
-  EXPECT_NO_THROW(check_printable(welded, Precision::Float));
-  Mesh huge = cube_mesh({1, 1, 1}, false);
-  huge.vertices[7] = {1e39, 1, 1};
-  EXPECT_EQ(message(huge).rfind("vertex 7 at (1e+39, 1, 1) is beyond the range of a float", 0), 0u)
-      << message(huge);
-
-  EXPECT_EQ(message(Mesh{}), "nothing to write: the mesh has no triangles");
-  EXPECT_EQ(test::read_file(out), "earlier");  // never touched
-
-  EXPECT_EQ(message(cube_mesh({1, 1, 1}, false)), "written");
-  EXPECT_EQ(test::read_file(out).size(), 84u + 12u * 50u);
 }
 
 }  // namespace

@@ -35,6 +35,12 @@ double area(const Mesh& m) {
   return a / 2;
 }
 
+std::string summary(const Mesh& m) {
+  const Box b = bounds(m);
+  return std::to_string(m.triangles.size()) + " triangles, volume " + format_number(volume(m)) +
+         ", bounds " + to_string(b.min) + " to " + to_string(b.max);
+}
+
 Box bounds(const Mesh& m) {
   Box b;
   for (const Vec3& v : m.vertices) b.add(v);

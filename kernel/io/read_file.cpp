@@ -18,7 +18,22 @@ std::optional<MeshFormat> format_from_extension(const std::filesystem::path& pat
   if (ext == ".stl") return MeshFormat::Stl;
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".3mf") return MeshFormat::ThreeMf;
   return std::nullopt;
+}
+
+const char* extension_of(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Stl:
+      return ".stl";
+    case MeshFormat::Off:
+      return ".off";
+    case MeshFormat::Obj:
+      return ".obj";
+    case MeshFormat::ThreeMf:
+      break;
+  }
+  return ".3mf";
 }
 
 Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits) {
@@ -26,7 +41,7 @@ Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits)
   const std::optional<MeshFormat> format = format_from_extension(path);
   if (!format) {
     fail(ErrorCode::Format, name + ": unknown mesh format '" + path.extension().string() +
-                                "' (expected .stl, .off or .obj)");
+                                "' (expected .stl, .off, .obj or .3mf)");
   }
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
@@ -57,6 +72,11 @@ Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits)
       return read_off(in, name, limits);
     case MeshFormat::Obj:
       return read_obj(in, name, limits);
+    case MeshFormat::ThreeMf: {
+      Mesh all;
+      for (const Part& p : read_3mf(in, name, limits)) append(all, p.mesh);
+      return all;
+    }
   }
   fail(ErrorCode::Format, name + ": unknown mesh format");
 }

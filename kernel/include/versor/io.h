@@ -93,12 +93,24 @@ Mesh read_off(std::istream& in, const std::string& name, const ReadLimits& limit
 // skipped.
 Mesh read_obj(std::istream& in, const std::string& name, const ReadLimits& limits = {});
 
-enum class MeshFormat { Stl, Off, Obj };
-// By extension, case-insensitive: .stl .off .obj; std::nullopt otherwise
-// (3MF files hold parts, not one mesh: read_3mf).
+enum class MeshFormat { Stl, Off, Obj, ThreeMf };
+// By extension, case-insensitive: .stl .off .obj .3mf; std::nullopt otherwise.
 std::optional<MeshFormat> format_from_extension(const std::filesystem::path& path);
-// Opens `path` and dispatches on its extension. Error(Io) when it cannot be
-// opened, Error(Format) for an unknown extension or bad content.
+// ".stl", ".off", ".obj", ".3mf".
+const char* extension_of(MeshFormat format);
+// Whether files of the format are made for several named, coloured parts
+// (3MF objects) rather than one solid.
+constexpr bool holds_parts(MeshFormat format) {
+  return format == MeshFormat::ThreeMf;
+}
+// Whether the format stores floats (STL; 3MF as every slicer reads it)
+// rather than doubles (OFF, OBJ: %.17g).
+constexpr bool stores_floats(MeshFormat format) {
+  return format == MeshFormat::Stl || format == MeshFormat::ThreeMf;
+}
+// Opens `path` and dispatches on its extension (a 3MF's parts come back as
+// one mesh; read_3mf keeps them apart). Error(Io) when it cannot be opened,
+// Error(Format) for an unknown extension or bad content.
 // A regular file larger than limits.max_bytes is refused from its size,
 // before it is read (Error(Limit)). Messages start with path.string().
 Mesh read_mesh_file(const std::filesystem::path& path, const ReadLimits& limits = {});

@@ -51,6 +51,8 @@ struct Box {
 double volume(const Mesh& m);  // signed: positive when outward-oriented and closed
 double area(const Mesh& m);
 Box bounds(const Mesh& m);
+// "12 triangles, volume 1, bounds (0, 0, 0) to (1, 1, 1)", for people.
+std::string summary(const Mesh& m);
 
 // Topology by vertex index: every directed edge must occur once and its
 // reverse once (closed, 2-manifold, consistently oriented).
