@@ -7,8 +7,6 @@
 namespace versor::lua {
 namespace {
 
-constexpr const char* kSessionKey = "versor.session";
-
 // ---- quat -------------------------------------------------------------------
 
 int quat_axis_angle_new(lua_State* L) {  // quat.axis_angle(angle, axis)
@@ -45,7 +43,7 @@ int quat_conjugate(lua_State* L) {
 }
 
 int quat_mul(lua_State* L) {
-  push(L, (check<Quat>(L, 1) * check<Quat>(L, 2)).normalized());
+  push(L, compose(check<Quat>(L, 1), check<Quat>(L, 2)));
   return 1;
 }
 
@@ -66,7 +64,7 @@ const luaL_Reg quat_methods[] = {{"axis_angle", guarded<quat_axis_angle>},
 
 int quat_index(lua_State* L) {
   const Quat& q = check<Quat>(L, 1);
-  const char* key = luaL_checkstring(L, 2);
+  const char* key = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "";
   const double* field = std::strcmp(key, "w") == 0   ? &q.w
                         : std::strcmp(key, "x") == 0 ? &q.x
                         : std::strcmp(key, "y") == 0 ? &q.y
@@ -76,8 +74,7 @@ int quat_index(lua_State* L) {
     lua_pushnumber(L, *field);
     return 1;
   }
-  lua_getfield(L, lua_upvalueindex(1), key);
-  return 1;
+  return method_of(L, "a quat");
 }
 
 // ---- matrix -----------------------------------------------------------------
@@ -142,9 +139,8 @@ const luaL_Reg matrix_methods[] = {
 
 int matrix_index(lua_State* L) {  // m[row] -> {a, b, c, d}; m:method
   const Mat4& m = check<Affine>(L, 1).matrix();
-  if (lua_isinteger(L, 2)) {
+  if (lua_isinteger(L, 2) && lua_tointeger(L, 2) >= 1 && lua_tointeger(L, 2) <= 4) {
     const lua_Integer row = lua_tointeger(L, 2);
-    if (row < 1 || row > 4) return 0;
     lua_createtable(L, 4, 0);
     for (int j = 0; j < 4; ++j) {
       lua_pushnumber(L, m.m[row - 1][j]);
@@ -152,8 +148,7 @@ int matrix_index(lua_State* L) {  // m[row] -> {a, b, c, d}; m:method
     }
     return 1;
   }
-  lua_getfield(L, lua_upvalueindex(1), luaL_checkstring(L, 2));
-  return 1;
+  return method_of(L, "a matrix");
 }
 
 // ---- Transform (read-only record) -------------------------------------------
@@ -175,7 +170,7 @@ int transform_eq(lua_State* L) {
 
 int transform_index(lua_State* L) {
   const Transform& t = check<Transform>(L, 1);
-  const std::string key = luaL_checkstring(L, 2);
+  const std::string key = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "";
   if (key == "translate") {
     push_vec3(L, t.translation());
   } else if (key == "scale") {
@@ -197,7 +192,7 @@ int transform_index(lua_State* L) {
   } else if (key == "matrix") {
     lua_pushcfunction(L, guarded<transform_matrix>);
   } else {
-    return 0;
+    return no_field(L, "a Transform");
   }
   return 1;
 }
@@ -232,20 +227,7 @@ int stack_pop(lua_State* L) {
   return 0;
 }
 
-int session_gc(lua_State* L) {
-  static_cast<Session*>(lua_touserdata(L, 1))->~Session();
-  return 0;
-}
-
 }  // namespace
-
-Session& session(lua_State* L) {
-  lua_getfield(L, LUA_REGISTRYINDEX, kSessionKey);
-  auto* s = static_cast<Session*>(lua_touserdata(L, -1));
-  lua_pop(L, 1);
-  if (!s) luaL_error(L, "versor session missing");
-  return *s;
-}
 
 int rotation_args(lua_State* L, int idx, Quat& q) {
   const int type = lua_type(L, idx);
@@ -293,8 +275,6 @@ Mat4 check_matrix(lua_State* L, int idx) {
     }
     lua_pop(L, 1);
   }
-  if (rows == 4 && (m.m[3][0] != 0 || m.m[3][1] != 0 || m.m[3][2] != 0 || m.m[3][3] != 1))
-    luaL_argerror(L, idx, "the last row of an affine matrix must be {0, 0, 0, 1}");
   return m;
 }
 
@@ -304,22 +284,13 @@ Affine check_affine(lua_State* L, int idx) {
 }
 
 void open_math(lua_State* L) {
-  // The session lives in the registry and dies with the state.
-  void* mem = lua_newuserdatauv(L, sizeof(Session), 0);
-  new (mem) Session();
-  lua_createtable(L, 0, 1);
-  lua_pushcfunction(L, session_gc);
-  lua_setfield(L, -2, "__gc");
-  lua_setmetatable(L, -2);
-  lua_setfield(L, LUA_REGISTRYINDEX, kSessionKey);
-
   // quat
   const luaL_Reg quat_meta[] = {{"__mul", guarded<quat_mul>},
                                 {"__newindex", guarded<read_only>},
                                 {"__eq", guarded<quat_eq>},
                                 {"__tostring", guarded<quat_tostring>},
                                 {nullptr, nullptr}};
-  new_metatable<Quat>(L, quat_meta, quat_methods, guarded<quat_index>);
+  new_metatable<Quat>(L, quat_meta, {quat_methods}, guarded<quat_index>);
   const luaL_Reg quat_lib[] = {{"axis_angle", guarded<quat_axis_angle_new>},
                                {"identity", guarded<quat_identity>},
                                {"slerp", guarded<quat_slerp>},
@@ -333,7 +304,7 @@ void open_math(lua_State* L) {
                                   {"__eq", guarded<matrix_eq>},
                                   {"__tostring", guarded<matrix_tostring>},
                                   {nullptr, nullptr}};
-  new_metatable<Affine>(L, matrix_meta, matrix_methods, guarded<matrix_index>);
+  new_metatable<Affine>(L, matrix_meta, {matrix_methods}, guarded<matrix_index>);
   const luaL_Reg matrix_lib[] = {{"translate", guarded<matrix_translate>},
                                  {"rotate", guarded<matrix_rotate>},
                                  {"scale", guarded<matrix_scale>},

@@ -1,13 +1,12 @@
-// Shape methods for the mesh operations: options tables to the kernel's
-// option structs, the result back as a shape. No geometry here.
-#include "meshops.h"
+// The mesh operations: options tables to the kernel's option structs for
+// Shape::subdivided & co. (methods in the one Shape methods table, see
+// open_shapes), and repair_import(). No geometry here.
 
 #include <versor/eval.h>
 #include <versor/io.h>
 #include <versor/meshops.h>
 #include <versor/paths.h>
 
-#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -17,17 +16,6 @@
 namespace versor::lua {
 namespace {
 
-// A whole number in [lo, hi] from t[key], or `fallback` when absent.
-int whole(lua_State* L, const ArgTable& t, const char* key, int fallback, int lo, int hi) {
-  const auto v = t.number(key);
-  if (!v) return fallback;
-  if (*v != std::floor(*v) || *v < lo || *v > hi) {
-    luaL_argerror(L, t.index(),
-                  lua_pushfstring(L, "%s must be a whole number from %d to %d", key, lo, hi));
-  }
-  return static_cast<int>(*v);
-}
-
 // The options table at index 2, absent or nil meaning {}: pushes an empty
 // table there so ArgTable always has one.
 int options_index(lua_State* L) {
@@ -36,20 +24,6 @@ int options_index(lua_State* L) {
     lua_newtable(L);
   }
   return 2;
-}
-
-// The operation's mesh as a shape. One shape in, one out: it is still the
-// same part, so it keeps `from`'s colour and name (when there is a `from`).
-Shape result(Mesh m, const std::string& kind, const Shape* from) {
-  Shape s = Shape::from_mesh(std::move(m), kind);
-  if (from && from->color()) s = s.with_color(*from->color());
-  if (from && !from->name().empty()) s = s.with_name(from->name());
-  return s;
-}
-
-int ret(lua_State* L, Mesh m, const std::string& what, const Shape& from) {
-  push(L, result(std::move(m), what + " of " + from.kind(), &from));
-  return 1;
 }
 
 int shape_subdivide(lua_State* L) {  // s:subdivide{method = "loop", iterations = 1}
@@ -69,30 +43,33 @@ int shape_subdivide(lua_State* L) {  // s:subdivide{method = "loop", iterations 
         lua_pushfstring(L, "method must be \"loop\", \"sqrt3\" or \"catmull_clark\", got \"%s\"",
                         method.c_str()));
   }
-  o.iterations = whole(L, t, "iterations", o.iterations, 0, 8);
-  return ret(L, subdivide(to_mesh(s, budget(L)), o), method + " subdivision", s);
+  o.iterations = t.integer("iterations").value_or(o.iterations);
+  push(L, s.subdivided(o, budget(L)));
+  return 1;
 }
 
 int shape_decimate(lua_State* L) {  // s:decimate{faces = n | ratio = r, max_error = e}
   const Shape& s = check<Shape>(L, 1);
   const ArgTable t(L, options_index(L), {"faces", "ratio", "max_error", "max_normal_deviation"});
   Decimate o;
-  o.faces = static_cast<std::size_t>(whole(L, t, "faces", 0, 0, 2'000'000'000));
+  o.faces = t.count("faces").value_or(o.faces);
   o.ratio = t.number("ratio").value_or(o.ratio);
   o.max_error = t.number("max_error").value_or(o.max_error);
   o.max_normal_deviation = t.number("max_normal_deviation").value_or(o.max_normal_deviation);
-  return ret(L, decimate(to_mesh(s, budget(L)), o), "decimation", s);
+  push(L, s.decimated(o, budget(L)));
+  return 1;
 }
 
 int shape_smooth(lua_State* L) {  // s:smooth{iterations = 1, lambda =, mu =, keep_volume = true}
   const Shape& s = check<Shape>(L, 1);
   const ArgTable t(L, options_index(L), {"iterations", "lambda", "mu", "keep_volume"});
   Smooth o;
-  o.iterations = whole(L, t, "iterations", o.iterations, 0, 1000);
+  o.iterations = t.integer("iterations").value_or(o.iterations);
   o.lambda = t.number("lambda").value_or(o.lambda);
   o.mu = t.number("mu").value_or(o.mu);
   o.keep_volume = t.boolean("keep_volume").value_or(o.keep_volume);
-  return ret(L, smooth(to_mesh(s, budget(L)), o), "smoothing", s);
+  push(L, s.smoothed(o, budget(L)));
+  return 1;
 }
 
 void set_count(lua_State* L, const char* key, std::size_t n) {
@@ -104,16 +81,13 @@ Repair repair_options(lua_State* L, int idx) {
   const ArgTable t(L, idx, {"weld_tolerance", "max_hole_edges"});
   Repair o;
   o.weld_tolerance = t.number("weld_tolerance").value_or(o.weld_tolerance);
-  o.max_hole_edges = static_cast<std::size_t>(
-      whole(L, t, "max_hole_edges", static_cast<int>(o.max_hole_edges), 3, 1'000'000));
+  o.max_hole_edges = t.count("max_hole_edges").value_or(o.max_hole_edges);
   return o;
 }
 
-// Pushes the repaired shape (with `from`'s attributes) and the report
-// table; returns 2.
-int push_repaired(lua_State* L, Repaired r, const std::string& kind, const Shape* from) {
-  push(L, result(std::move(r.mesh), kind, from));
-  const RepairReport& rep = r.report;
+// Pushes the repaired shape and the report table; returns 2.
+int push_repaired(lua_State* L, Shape repaired, const RepairReport& rep) {
+  push(L, std::move(repaired));
   lua_createtable(L, 0, 9);
   set_count(L, "welded_vertices", rep.welded_vertices);
   set_count(L, "degenerate_faces", rep.degenerate_faces);
@@ -134,7 +108,9 @@ int push_repaired(lua_State* L, Repaired r, const std::string& kind, const Shape
 int shape_repair(lua_State* L) {
   const Shape& s = check<Shape>(L, 1);
   const Repair o = repair_options(L, options_index(L));
-  return push_repaired(L, repair(to_mesh(s, budget(L)), o), "repair of " + s.kind(), &s);
+  RepairReport report;
+  Shape fixed = s.repaired(o, &report, budget(L));
+  return push_repaired(L, std::move(fixed), report);
 }
 
 // local part, report = repair_import("scan.stl", {max_hole_edges = 200}):
@@ -147,7 +123,8 @@ int repair_import(lua_State* L) {
   const Repair o = repair_options(L, options_index(L));
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
-  return push_repaired(L, repair(read_mesh_file(file), o), "repaired " + request, nullptr);
+  Repaired r = repair(read_mesh_file(file), o);
+  return push_repaired(L, Shape::from_mesh(std::move(r.mesh), "repaired " + request), r.report);
 }
 
 }  // namespace
@@ -160,18 +137,5 @@ const luaL_Reg meshops_methods[] = {{"subdivide", guarded<shape_subdivide>},
                                     {"smooth", guarded<shape_smooth>},
                                     {"repair", guarded<shape_repair>},
                                     {nullptr, nullptr}};
-
-void open_meshops(lua_State* L) {
-  luaL_getmetatable(L, Bound<Shape>::name);
-  if (lua_getfield(L, -1, "__index") != LUA_TFUNCTION || !lua_getupvalue(L, -1, 1) ||
-      !lua_istable(L, -1)) {
-    luaL_error(L, "open_meshops: call open_shapes first");
-  }
-  luaL_setfuncs(L, meshops_methods, 0);
-  lua_pop(L, 3);  // methods, __index, metatable
-  lua_pushglobaltable(L);
-  luaL_setfuncs(L, meshops_functions, 0);
-  lua_pop(L, 1);
-}
 
 }  // namespace versor::lua

@@ -369,13 +369,12 @@ int offset(lua_State* L) {
   Offset o;
   if (r) {
     o.delta = *r;
-    o.join = Join::Round;
-    o.segments = circle_segments(std::fabs(*r), resolution(L, &t));
+    o.join = Join::Round;  // segments from fn/fa/fs/tol: Shape::offset
   } else {
     o.delta = *delta;
     o.join = t.boolean("chamfer").value_or(false) ? Join::Square : Join::Miter;
   }
-  return ret(L, s.offset(o, budget(L)));
+  return ret(L, s.offset(o, resolution(L, &t), budget(L)));
 }
 
 int defaults(lua_State* L) {  // defaults{fn =, fa =, fs =, tol =}
@@ -500,13 +499,7 @@ int shape_linear_extrude(lua_State* L) {  // (h) or {height =, twist =, slices =
   o.height = *h;
   o.center = t.boolean("center").value_or(false);
   o.twist = t.number("twist").value_or(0);
-  if (auto slices = t.number("slices")) {
-    if (*slices < 1 || *slices != std::floor(*slices) || *slices > kMaxSegments) {
-      luaL_argerror(L, 2,
-                    lua_pushfstring(L, "slices must be a whole number from 1 to %d", kMaxSegments));
-    }
-    o.slices = static_cast<int>(*slices);
-  }
+  o.slices = t.integer("slices");
   if (t.push("scale") == LUA_TNUMBER) {
     const double k = lua_tonumber(L, -1);
     o.scale = {k, k};
@@ -572,10 +565,7 @@ int shape_is_manifold(lua_State* L) {
 }
 
 int shape_genus(lua_State* L) {
-  const Mesh m = to_mesh(self(L), budget(L));
-  const ManifoldReport r = check_manifold(m);
-  if (!r.ok()) throw Error(ErrorCode::Geometry, "genus needs a closed 2-manifold: " + r.describe());
-  lua_pushinteger(L, genus(m));
+  lua_pushinteger(L, genus(to_mesh(self(L), budget(L))));
   return 1;
 }
 
@@ -611,15 +601,11 @@ const luaL_Reg shape_methods[] = {{"translate", guarded<shape_translate>},
 
 int shape_index(lua_State* L) {  // s.transform, s:method
   const Shape& s = self(L);
-  const char* key = luaL_checkstring(L, 2);
-  if (std::string_view(key) == "transform") {
+  if (lua_type(L, 2) == LUA_TSTRING && std::string_view(lua_tostring(L, 2)) == "transform") {
     push(L, s.transform());
     return 1;
   }
-  if (lua_getfield(L, lua_upvalueindex(1), key) == LUA_TNIL) {
-    return luaL_error(L, "%s has no field or method '%s'", s.kind().c_str(), key);
-  }
-  return 1;
+  return method_of(L, s.kind());
 }
 
 int shape_newindex(lua_State* L) {
@@ -694,7 +680,8 @@ void open_shapes(lua_State* L) {
                            {"__tostring", guarded<shape_tostring>},
                            {"__eq", guarded<shape_eq>},
                            {nullptr, nullptr}};
-  new_metatable<Shape>(L, meta, shape_methods, guarded<shape_index>);
+  // One methods table: the shape's own methods and the mesh operations.
+  new_metatable<Shape>(L, meta, {shape_methods, meshops_methods}, guarded<shape_index>);
 
   const luaL_Reg globals[] = {{"cube", guarded<cube>},
                               {"sphere", guarded<sphere>},
@@ -722,6 +709,7 @@ void open_shapes(lua_State* L) {
                               {nullptr, nullptr}};
   lua_pushglobaltable(L);
   luaL_setfuncs(L, globals, 0);
+  luaL_setfuncs(L, meshops_functions, 0);
   lua_pop(L, 1);
 }
 

@@ -106,8 +106,7 @@ int expect(lua_State* L) {  // expect(shape)
 }
 
 int expectation_index(lua_State* L) {
-  lua_getfield(L, lua_upvalueindex(1), luaL_checkstring(L, 2));
-  return 1;
+  return method_of(L, "expect(" + self(L).shape.kind() + ")");
 }
 
 int expectation_tostring(lua_State* L) {
@@ -146,7 +145,7 @@ void open_testing(lua_State* L) {
                               {"triangles", guarded<expect_triangles>},
                               {nullptr, nullptr}};
   const luaL_Reg meta[] = {{"__tostring", guarded<expectation_tostring>}, {nullptr, nullptr}};
-  new_metatable<Expectation>(L, meta, methods, expectation_index);
+  new_metatable<Expectation>(L, meta, {methods}, guarded<expectation_index>);
   lua_register(L, "expect", guarded<expect>);
   lua_register(L, "tolerance", guarded<tolerance>);
 }

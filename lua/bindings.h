@@ -50,11 +50,26 @@ Quat check_rotation(lua_State* L, int idx);
 Mat4 check_matrix(lua_State* L, int idx);
 Affine check_affine(lua_State* L, int idx);
 
+// The Shape methods of the mesh operations (bind_meshops.cpp):
+// s:subdivide{...}, s:decimate{...}, s:smooth{...}, s:repair{...}; each
+// entry wrapped in guarded<>, null-terminated. open_shapes puts them in the
+// one Shape methods table.
+extern const luaL_Reg meshops_methods[];
+// Globals of bind_meshops.cpp: repair_import(path[, options]) -> shape,
+// report: a mesh file import() would refuse, read as import() reads it
+// and repaired.
+extern const luaL_Reg meshops_functions[];
+
+// Each open_* registers one part of the API. They run in the order
+// open_versor (script.cpp) gives, after the session exists; none depends on
+// another's registrations.
+void open_session(lua_State* L, std::ostream& out);  // the Session, in the registry
 void open_math(lua_State* L);     // quat, matrix, Transform, push/pop/translate/rotate/scale
-void open_shapes(lua_State* L);   // cube, circle, place, shape methods
+void open_shapes(lua_State* L);   // Shape and its methods, constructors, booleans, place
 void open_script(lua_State* L);   // param, export
 void open_testing(lua_State* L);  // expect, tolerance (bind_testing.cpp)
-// A whitelisted state's globals: the session, print to `out`, and the API.
+// A whitelisted state with the whole API: the one place that says in which
+// order a state is set up (script.cpp).
 void open_versor(lua_State* L, std::ostream& out);
 
 }  // namespace versor::lua

@@ -1,5 +1,7 @@
 #include "convert.h"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 namespace versor::lua {
@@ -47,6 +49,18 @@ std::string call_site(lua_State* L) {
       return std::string(ar.short_src) + ":" + std::to_string(ar.currentline);
   }
   return {};
+}
+
+int no_field(lua_State* L, const std::string& what) {
+  const char* key = luaL_tolstring(L, 2, nullptr);
+  return luaL_error(L, "%s has no field or method '%s'", what.c_str(), key);
+}
+
+int method_of(lua_State* L, const std::string& what) {
+  if (lua_type(L, 2) == LUA_TSTRING &&
+      lua_getfield(L, lua_upvalueindex(1), lua_tostring(L, 2)) != LUA_TNIL)
+    return 1;
+  return no_field(L, what);
 }
 
 void push(lua_State* L, Shape s) {
@@ -147,6 +161,27 @@ std::optional<double> ArgTable::number(const char* key, int position) const {
   }
   lua_pop(L_, 1);
   return v;
+}
+
+std::optional<int> ArgTable::integer(const char* key) const {
+  const std::optional<double> v = number(key);
+  if (!v) return std::nullopt;
+  if (*v != std::floor(*v))
+    luaL_argerror(L_, idx_, lua_pushfstring(L_, "%s must be a whole number", key));
+  constexpr double lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+  return *v <= lo   ? std::numeric_limits<int>::min()
+         : *v >= hi ? std::numeric_limits<int>::max()
+                    : static_cast<int>(*v);
+}
+
+std::optional<std::size_t> ArgTable::count(const char* key) const {
+  const std::optional<double> v = number(key);
+  if (!v) return std::nullopt;
+  if (*v != std::floor(*v) || *v < 0) {
+    luaL_argerror(L_, idx_, lua_pushfstring(L_, "%s must be a whole number >= 0", key));
+  }
+  constexpr double hi = static_cast<double>(std::numeric_limits<std::size_t>::max());
+  return *v >= hi ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(*v);
 }
 
 std::optional<bool> ArgTable::boolean(const char* key) const {

@@ -136,11 +136,22 @@ int release(lua_State* L) {
   return 0;
 }
 
+// The one policy for a key that a bound value does not have: raises
+// "<what> has no field or method '<key>'" (the key at index 2). Every
+// __index ends here after its fields and methods.
+int no_field(lua_State* L, const std::string& what);
+// For an __index closure made by new_metatable: pushes the method named by
+// the key at index 2 from the methods table (upvalue 1) and returns 1, or
+// raises no_field(what).
+int method_of(lua_State* L, const std::string& what);
+
 // Creates the metatable of T once: metamethods from `meta`, __gc/__close, and,
 // when `methods` is given, __index = index(self, key) as a closure whose
-// upvalue 1 is the methods table (fields first, then methods).
+// upvalue 1 is the one methods table, filled from every list in `methods`
+// (fields first, then methods: method_of).
 template <class T>
-void new_metatable(lua_State* L, const luaL_Reg* meta, const luaL_Reg* methods = nullptr,
+void new_metatable(lua_State* L, const luaL_Reg* meta,
+                   std::initializer_list<const luaL_Reg*> methods = {},
                    lua_CFunction index = nullptr) {
   luaL_newmetatable(L, Bound<T>::name);  // keeps __name for Lua's messages
   lua_pushvalue(L, -1);
@@ -154,9 +165,9 @@ void new_metatable(lua_State* L, const luaL_Reg* meta, const luaL_Reg* methods =
   lua_setfield(L, -2, "__gc");
   lua_pushcfunction(L, release<T>);
   lua_setfield(L, -2, "__close");
-  if (methods) {
+  if (methods.size() > 0) {
     lua_newtable(L);
-    luaL_setfuncs(L, methods, 0);
+    for (const luaL_Reg* list : methods) luaL_setfuncs(L, list, 0);
     lua_pushcclosure(L, index, 1);
     lua_setfield(L, -2, "__index");
   }
@@ -182,6 +193,11 @@ class ArgTable {
   ArgTable(lua_State* L, int idx, std::initializer_list<const char*> known, int positional = 0);
   bool has(const char* key, int position = 0) const;
   std::optional<double> number(const char* key, int position = 0) const;
+  // A whole number: "k must be a whole number" otherwise. Its range is the
+  // kernel's to check; past int's range it saturates (no kernel range
+  // reaches that far). count(): a whole number >= 0.
+  std::optional<int> integer(const char* key) const;
+  std::optional<std::size_t> count(const char* key) const;
   std::optional<bool> boolean(const char* key) const;
   std::optional<Vec3> vec3(const char* key, int position = 0) const;  // {x, y[, z]}
   std::optional<std::string> string(const char* key) const;

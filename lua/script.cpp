@@ -12,7 +12,6 @@
 
 #include "bindings.h"
 #include "convert.h"
-#include "meshops.h"
 
 namespace versor::lua {
 namespace {
@@ -188,10 +187,39 @@ std::string collect(lua_State* L, int first, std::vector<NamedShape>& out) {
   return {};
 }
 
+int session_gc(lua_State* L) {
+  static_cast<Session*>(lua_touserdata(L, 1))->~Session();
+  return 0;
+}
+
+constexpr const char* kSessionKey = "versor.session";
+
 }  // namespace
 
+Session& session(lua_State* L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, kSessionKey);
+  auto* s = static_cast<Session*>(lua_touserdata(L, -1));
+  lua_pop(L, 1);
+  if (!s) luaL_error(L, "versor session missing");
+  return *s;
+}
+
+void open_session(lua_State* L, std::ostream& out) {
+  // The session lives in the registry and dies with the state.
+  void* mem = lua_newuserdatauv(L, sizeof(Session), 0);
+  new (mem) Session();
+  lua_createtable(L, 0, 1);
+  lua_pushcfunction(L, session_gc);
+  lua_setfield(L, -2, "__gc");
+  lua_setmetatable(L, -2);
+  lua_setfield(L, LUA_REGISTRYINDEX, kSessionKey);
+  session(L).out = &out;
+}
+
 void open_versor(lua_State* L, std::ostream& out) {
-  // Whitelisted libraries only: no io, os, package, debug, coroutine.
+  // 1. Lua's whitelisted libraries only: no io, os, package, debug,
+  //    coroutine; then the base functions that reach files or compile code
+  //    at run time are removed, and print writes to `out`.
   const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},       {LUA_STRLIBNAME, luaopen_string},
                            {LUA_TABLIBNAME, luaopen_table}, {LUA_MATHLIBNAME, luaopen_math},
                            {LUA_UTF8LIBNAME, luaopen_utf8}, {nullptr, nullptr}};
@@ -199,16 +227,17 @@ void open_versor(lua_State* L, std::ostream& out) {
     luaL_requiref(L, lib->name, lib->func, 1);
     lua_pop(L, 1);
   }
-  // Base functions that reach files or compile code at run time.
   for (const char* name : {"dofile", "loadfile", "load", "require"}) {
     lua_pushnil(L);
     lua_setglobal(L, name);
   }
-  open_math(L);
-  session(L).out = &out;
+  // 2. The session: every binding below reads it (the matrix stack,
+  //    defaults{}, the budget, where print writes).
+  open_session(L, out);
   lua_register(L, "print", guarded<print>);
+  // 3. The API, one part each; every part makes its own metatables once.
+  open_math(L);
   open_shapes(L);
-  open_meshops(L);
   open_script(L);
   open_testing(L);
 }

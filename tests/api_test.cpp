@@ -278,6 +278,13 @@ TEST(Errors, WrongTypesAndUnknownNamesUseLuaWords) {
        "bad argument #1 to 'translate' (number expected, got "
        "string)"},
       {"cube(1):nmae('x')", "cube 1×1×1 has no field or method 'nmae'"},
+      // One policy for every bound type: an unknown field is an error.
+      {"return cube(1)[1]", "cube 1×1×1 has no field or method '1'"},
+      {"return quat.identity().v", "a quat has no field or method 'v'"},
+      {"return matrix.identity()[5]", "a matrix has no field or method '5'"},
+      {"return matrix.identity().rows", "a matrix has no field or method 'rows'"},
+      {"return cube(1).transform.angel", "a Transform has no field or method 'angel'"},
+      {"expect(cube(1)):volumes(1)", "expect(cube 1×1×1) has no field or method 'volumes'"},
       {"cube(1).transform.angle = 3", "a Transform is read-only"},
       {"local s = cube(1); s.x = 1", "shapes are immutable"},
       {"cube(1):color('tomatoe')", "unknown colour 'tomatoe'"},

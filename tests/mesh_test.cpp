@@ -112,6 +112,16 @@ TEST(Geometry, ExtrudedRingWithHoleHasGenusOne) {
   EXPECT_LT(rel(volume(m), (ngon_area(10, 32) - ngon_area(4, 16)) * 3), 1e-12);
   EXPECT_TRUE(check_manifold(m).ok());
   EXPECT_EQ(genus(m), 1);
+  Mesh open = m;
+  open.triangles.pop_back();
+  try {
+    genus(open);
+    ADD_FAILURE() << "a genus for an open mesh";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("genus needs a closed 2-manifold: 3 boundary edges", 0),
+              0u)
+        << e.what();
+  }
 }
 
 TEST(Geometry, TriangulationIgnoresRingWindingForWalls) {

@@ -1,6 +1,5 @@
-// The mesh-operation shape methods (lua/bind_meshops.cpp), on a state the
-// runner's way (open_versor) with open_meshops added, as the runner will
-// once it is wired in.
+// The mesh-operation shape methods (lua/bind_meshops.cpp), on a state made
+// the runner's way (open_versor).
 #include <lua.hpp>
 
 #include <filesystem>
@@ -8,7 +7,6 @@
 #include <string>
 
 #include "bindings.h"
-#include "meshops.h"
 #include "support.h"
 
 namespace versor {
@@ -19,7 +17,6 @@ std::string run(const std::string& source, std::string* printed = nullptr) {
   lua_State* L = luaL_newstate();
   std::ostringstream out;
   lua::open_versor(L, out);
-  lua::open_meshops(L);
   // import() and repair_import() read from the repair corpus.
   const std::filesystem::path corpus = std::filesystem::path(VERSOR_TEST_DATA) / "repair";
   lua::session(L).script_dir = corpus;

@@ -2,10 +2,12 @@
 // sphere (closed, manifold, close to the original), Taubin smoothing, and
 // repair of the corpus in data/repair (written by make_repair_corpus.py).
 #include <versor/error.h>
+#include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/geometry.h>
 #include <versor/io.h>
 #include <versor/meshops.h>
+#include <versor/shape.h>
 
 #include <algorithm>
 #include <cmath>
@@ -379,6 +381,41 @@ TEST(Smooth, RejectsBadOptions) {
   EXPECT_THROW(smooth(m, {.iterations = -1}), Error);
   EXPECT_THROW(smooth(m, {.lambda = 0.5, .mu = 0.1}), Error);
   EXPECT_EQ(smooth(m, {.iterations = 0}).vertices, m.vertices);
+}
+
+// Shape's mesh-operation methods: a new solid from the placed shape, a fresh
+// record, the same colour and name.
+TEST(Subdivide, ShapeMethodKeepsColourAndName) {
+  const Shape s =
+      Shape::cube({2, 2, 2}, true).translated({5, 0, 0}).with_color({1, 0, 0, 1}).with_name("lid");
+  const Shape t = s.subdivided({.iterations = 1});
+  EXPECT_EQ(t.name(), "lid");
+  EXPECT_EQ(t.color(), s.color());
+  EXPECT_TRUE(t.transform().is_identity());
+  const Mesh m = to_mesh(t);
+  EXPECT_EQ(m.triangles.size(), 48u);
+  const Box b = bounds(m);
+  EXPECT_NEAR((b.min.x + b.max.x) / 2, 5, 1e-12);  // subdivided where it was placed
+  EXPECT_EQ(t.kind().rfind("Loop subdivision of (cube 2×2×2 centered @ t=(5, 0, 0)", 0), 0u)
+      << t.kind();
+  EXPECT_EQ(s.decimated({.faces = 12}).name(), "lid");
+  EXPECT_EQ(s.smoothed({}).color(), s.color());
+  EXPECT_THROW(Shape::circle(1).smoothed({}), Error);  // 2D: no solid to smooth
+}
+
+TEST(Repair, ShapeMethodReportsWhatChanged) {
+  RepairReport report;
+  report.flipped_faces = 7;
+  const Shape fixed = Shape::cube({1, 1, 1}).with_name("box").repaired({}, &report);
+  EXPECT_FALSE(report.changed());
+  EXPECT_EQ(fixed.name(), "box");
+  EXPECT_EQ(volume(to_mesh(fixed)), 1);
+  try {
+    Shape::cube({1, 1, 1}).repaired({.max_hole_edges = 2});
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "repair: max_hole_edges must be at least 3, got 2");
+  }
 }
 
 // ---- repair -----------------------------------------------------------------------

@@ -205,5 +205,22 @@ TEST(Quaternion, BadInputIsAnError) {
             "quaternion cannot be normalised: quat(0, 0, 0, 0)");
 }
 
+// compose(a, b) is the product of the unit factors, itself of unit length
+// (the plain product drifts by ulps; Transform and the Lua q1 * q2 use it).
+TEST(Quaternion, ComposeIsTheUnitProduct) {
+  test::Random rng;
+  for (int i = 0; i < 100; ++i) {
+    const Quat a = Quat::from_axis_angle(rng.unit(), rng.angle());
+    const Quat b = Quat::from_axis_angle(rng.unit(), rng.angle());
+    const Quat c = compose(a, b), p = a * b;
+    EXPECT_NEAR(c.norm(), 1, 1e-15);
+    for (const Vec3 v : {Vec3{1, 0, 0}, Vec3{0.3, -2, 5}})
+      EXPECT_TRUE(test::near(c.rotate(v), a.rotate(b.rotate(v)), 1e-13));
+    EXPECT_NEAR(c.w, p.w, 1e-15);
+  }
+  const Quat twice = compose(Quat{2, 0, 0, 0}, Quat::from_axis_angle({0, 0, 1}, 90));
+  EXPECT_NEAR(twice.norm(), 1, 1e-15);
+}
+
 }  // namespace
 }  // namespace versor

@@ -172,6 +172,11 @@ TEST(LinearExtrude, TwistStaysClosedAndTurnsClockwise) {
   d.resolution.fn = 16;
   EXPECT_EQ(extrude_slices(sq, d), 16);
   expect_solid(linear_extrude(sq, d), 0);
+  // Given slices are 1 to kMaxSegments (the range lives here, not in the binding).
+  for (const int bad : {0, -3, kMaxSegments + 1}) {
+    d.slices = bad;
+    EXPECT_THROW(extrude_slices(sq, d), Error) << bad;
+  }
 }
 
 TEST(LinearExtrude, ScaleMakesAFrustum) {

@@ -82,14 +82,13 @@ Mesh stack_layers(const std::vector<Triangle>& cap, std::uint32_t layers, bool c
 }  // namespace
 
 int extrude_slices(const Polygon2& p, const LinearExtrude& o) {
-  if (o.slices < 0)
-    fail(ErrorCode::InvalidArgument, "slices must be at least 1, got " + std::to_string(o.slices));
-  if (o.slices > 0) {
-    if (o.slices > kMaxSegments) {
-      fail(ErrorCode::InvalidArgument,
-           "slices is too large (at most " + std::to_string(kMaxSegments) + ")");
+  if (o.slices) {
+    if (*o.slices < 1 || *o.slices > kMaxSegments) {
+      fail(ErrorCode::InvalidArgument, "slices must be a whole number from 1 to " +
+                                           std::to_string(kMaxSegments) + ", got " +
+                                           std::to_string(*o.slices));
     }
-    return o.slices;
+    return *o.slices;
   }
   if (o.twist == 0) return 1;
   const int around = circle_segments(std::max(max_radius(flat_points(p)), 1e-9), o.resolution);

@@ -1,3 +1,4 @@
+#include <versor/error.h>
 #include <versor/mesh.h>
 
 #include <algorithm>
@@ -128,6 +129,8 @@ std::size_t components(const Mesh& m) {
 }
 
 int genus(const Mesh& m) {
+  const ManifoldReport r = check_manifold(m);
+  if (!r.ok()) fail(ErrorCode::Geometry, "genus needs a closed 2-manifold: " + r.describe());
   std::vector<bool> used(m.vertices.size(), false);
   for (const Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
   const long v = std::count(used.begin(), used.end(), true);

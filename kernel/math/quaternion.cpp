@@ -123,6 +123,10 @@ Quat operator*(const Quat& a, const Quat& b) {
       a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+Quat compose(const Quat& a, const Quat& b) {
+  return (a.normalized() * b.normalized()).normalized();
+}
+
 Quat slerp(Quat a, Quat b, double t) {
   if (!std::isfinite(t)) fail(ErrorCode::InvalidArgument, "slerp parameter is not finite");
   a = a.normalized();

@@ -125,7 +125,7 @@ Transform Transform::translated(Vec3 d) const {
 Transform Transform::rotated(const Quat& q) const {
   // About the world center w = t + c:  T(w) R(q) T(-w) · T(w) R(q0) S T(-c) = T(w) R(q q0) S T(-c).
   Transform r = *this;
-  r.q_ = (q.normalized() * q_).normalized();
+  r.q_ = compose(q, q_);
   return r;
 }
 

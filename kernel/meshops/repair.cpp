@@ -451,6 +451,10 @@ Repaired repair(const Mesh& input, const Repair& options) {
     fail(ErrorCode::InvalidArgument,
          "repair: weld_tolerance must be in [0, 1), got " + format_number(options.weld_tolerance));
   }
+  if (options.max_hole_edges < 3) {
+    fail(ErrorCode::InvalidArgument, "repair: max_hole_edges must be at least 3, got " +
+                                         std::to_string(options.max_hole_edges));
+  }
   if (input.triangles.empty()) fail(ErrorCode::Geometry, "repair: the mesh has no triangles");
   for (std::size_t i = 0; i < input.vertices.size(); ++i) {
     if (!is_finite(input.vertices[i])) {

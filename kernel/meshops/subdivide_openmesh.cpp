@@ -154,6 +154,18 @@ Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what)
 
 }  // namespace
 
+const char* name_of(Subdivision method) {
+  switch (method) {
+    case Subdivision::Loop:
+      return "Loop";
+    case Subdivision::Sqrt3:
+      return "√3";
+    case Subdivision::CatmullClark:
+      break;
+  }
+  return "Catmull–Clark";
+}
+
 Mesh subdivide(const Mesh& m, const Subdivide& options) {
   if (options.iterations < 0 || options.iterations > 8) {
     fail(ErrorCode::InvalidArgument,

@@ -27,6 +27,17 @@ void require_planar(const Mat4& m, const std::string& what) {
   }
 }
 
+// A mesh a solid can be made of: closed, 2-manifold, outward, with volume.
+void require_solid(const Mesh& m, const std::string& what) {
+  const ManifoldReport r = check_manifold(m);
+  if (!r.ok()) fail(ErrorCode::Geometry, what + " is not a closed solid: " + r.describe());
+  const double v = volume(m);
+  if (!(v > 0)) {
+    fail(ErrorCode::Geometry,
+         what + (v < 0 ? " is inside out (its faces wind inward)" : " is flat (zero volume)"));
+  }
+}
+
 std::string dims(Vec3 v) {
   return format_number(v.x) + "×" + format_number(v.y) + "×" + format_number(v.z);
 }
@@ -81,13 +92,7 @@ Shape Shape::polyhedron(const std::vector<Vec3>& points,
 }
 
 Shape Shape::from_mesh(Mesh mesh, const std::string& name) {
-  const ManifoldReport r = check_manifold(mesh);
-  if (!r.ok()) fail(ErrorCode::Geometry, name + " is not a closed solid: " + r.describe());
-  const double v = volume(mesh);
-  if (!(v > 0)) {
-    fail(ErrorCode::Geometry,
-         name + (v < 0 ? " is inside out (its faces wind inward)" : " is flat (zero volume)"));
-  }
+  require_solid(mesh, name);
   std::string kind =
       "import " + name + " (" + std::to_string(mesh.triangles.size()) + " triangles)";
   return {std::make_shared<MeshNode>(std::move(kind), std::move(mesh)), {}};
@@ -190,13 +195,42 @@ Shape Shape::minkowski(const std::vector<Shape>& shapes, const Budget& budget) {
           {}};
 }
 
-Shape Shape::offset(const Offset& o, const Budget& budget) const {
+Shape Shape::offset(Offset o, const Resolution& res, const Budget& budget) const {
   if (dim() != Dim::Two) fail(ErrorCode::InvalidArgument, "offset needs a 2D shape, got " + kind());
+  if (o.join == Join::Round && o.segments == 0)
+    o.segments = circle_segments(std::fabs(o.delta), res);
   const char* join = o.join == Join::Round ? "r" : o.join == Join::Miter ? "delta" : "chamfer";
   return {std::make_shared<PolygonNode>("offset " + std::string(join) + "=" +
                                             format_number(o.delta) + " of (" + describe() + ")",
                                         offset2d(to_polygon(*this, budget), o)),
           {}};
+}
+
+Shape Shape::mesh_operation(const std::string& what, Mesh m) const {
+  require_solid(m, what + " of " + kind());
+  Shape s{std::make_shared<MeshNode>(what + " of (" + describe() + ")", std::move(m)), {}};
+  s.color_ = color_;
+  s.name_ = name_;
+  return s;
+}
+
+Shape Shape::subdivided(const Subdivide& o, const Budget& budget) const {
+  return mesh_operation(std::string(name_of(o.method)) + " subdivision",
+                        subdivide(to_mesh(*this, budget), o));
+}
+
+Shape Shape::decimated(const Decimate& o, const Budget& budget) const {
+  return mesh_operation("decimation", decimate(to_mesh(*this, budget), o));
+}
+
+Shape Shape::smoothed(const Smooth& o, const Budget& budget) const {
+  return mesh_operation("smoothing", smooth(to_mesh(*this, budget), o));
+}
+
+Shape Shape::repaired(const Repair& o, RepairReport* report, const Budget& budget) const {
+  Repaired r = repair(to_mesh(*this, budget), o);
+  if (report) *report = r.report;
+  return mesh_operation("repair", std::move(r.mesh));
 }
 
 Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points,

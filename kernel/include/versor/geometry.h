@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <versor/mesh.h>
@@ -66,9 +67,10 @@ Mesh polyhedron_mesh(const std::vector<Vec3>& points,
 // @name Extrusions
 struct LinearExtrude {
   double height = 1;
-  bool center = false;    // z from -h/2 to h/2 instead of 0 to h
-  double twist = 0;       // degrees over the height; positive turns clockwise seen from +z
-  int slices = 0;         // 0: 1 without twist, else from the twist and the resolution
+  bool center = false;  // z from -h/2 to h/2 instead of 0 to h
+  double twist = 0;     // degrees over the height; positive turns clockwise seen from +z
+  // 1..kMaxSegments; none: 1 without twist, else from the twist and the resolution.
+  std::optional<int> slices;
   Vec2 scale{1, 1};       // top size relative to the bottom, > 0
   Resolution resolution;  // for the default slice count of a twist
 };

@@ -68,6 +68,7 @@ ManifoldReport check_manifold(const Mesh& m);
 
 std::size_t components(const Mesh& m);  // connected by shared vertices
 // Genus of a closed 2-manifold, summed over its components: (2c - χ) / 2.
+// Error(Geometry) "genus needs a closed 2-manifold: ..." for any other mesh.
 int genus(const Mesh& m);
 
 // The mesh under an affine map; triangle winding is reversed when the map

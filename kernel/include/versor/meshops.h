@@ -28,6 +28,8 @@ enum class Subdivision {
                  // merged into one face), each n-gon into n quads, each quad
                  // then split along its shorter diagonal
 };
+// "Loop", "√3", "Catmull–Clark" (for descriptions and messages).
+const char* name_of(Subdivision method);
 struct Subdivide {
   Subdivision method = Subdivision::Loop;
   int iterations = 1;  // 0..8; each Loop step ×4 triangles, √3 ×3
@@ -70,8 +72,8 @@ struct Repair {
   // Vertices closer than this fraction of the bounding-box diagonal are
   // welded into one (0: only bit-identical positions).
   double weld_tolerance = 1e-6;
-  // Boundary loops with at most this many edges are filled; larger holes
-  // make the mesh beyond repair.
+  // Boundary loops with at most this many edges (at least 3) are filled;
+  // larger holes make the mesh beyond repair.
   std::size_t max_hole_edges = 64;
 };
 

@@ -51,6 +51,10 @@ struct Quat {
   friend constexpr bool operator==(const Quat&, const Quat&) = default;
 };
 
+// The rotation "first b, then a" as a unit quaternion: a * b of the
+// normalised factors, renormalised (the product alone drifts by ulps).
+Quat compose(const Quat& a, const Quat& b);
+
 // Shortest-path spherical interpolation between unit quaternions, t in [0, 1].
 Quat slerp(Quat a, Quat b, double t);
 

@@ -19,6 +19,7 @@
 #include <versor/color.h>
 #include <versor/csg.h>
 #include <versor/geometry.h>
+#include <versor/meshops.h>
 #include <versor/transform.h>
 
 namespace versor {
@@ -70,8 +71,20 @@ class Shape {
   // (A + c) ∪ ⋃ hull(f ⊕ C) over A's triangles, united exactly. Two
   // non-convex operands are an error naming them.
   static Shape minkowski(const std::vector<Shape>& shapes, const Budget& budget = {});
-  // A 2D shape grown (delta > 0) or shrunk by |delta| (clip.h).
-  Shape offset(const Offset& o, const Budget& budget = {}) const;
+  // A 2D shape grown (delta > 0) or shrunk by |delta| (clip.h). Round joins
+  // with o.segments = 0 get the segments of a circle of radius |delta| at
+  // `res` (circle_segments).
+  Shape offset(Offset o, const Resolution& res = {}, const Budget& budget = {}) const;
+
+  // @name Mesh operations (meshops.h) on the shape's solid as placed: a new
+  // solid with a fresh record that keeps the colour and name (it is still
+  // the same part). Errors name the operation and the shape.
+  Shape subdivided(const Subdivide& options, const Budget& budget = {}) const;
+  Shape decimated(const Decimate& options, const Budget& budget = {}) const;
+  Shape smoothed(const Smooth& options, const Budget& budget = {}) const;
+  // What repair() changed goes to `report` when one is given.
+  Shape repaired(const Repair& options, RepairReport* report = nullptr,
+                 const Budget& budget = {}) const;
 
   // @name Record steps (see transform.h for the rules)
   Shape translated(Vec3 d) const;
@@ -119,6 +132,8 @@ class Shape {
  private:
   Shape(std::shared_ptr<const Node> node, const Transform& record);
   Shape with_record(const Transform& record) const;
+  // The result of a mesh operation called `what` on this shape, checked.
+  Shape mesh_operation(const std::string& what, Mesh m) const;
 
   std::shared_ptr<const Node> node_;
   Transform record_;
