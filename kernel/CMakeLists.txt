@@ -5,6 +5,7 @@
 # io/threemf.cpp.
 add_library(versor_kernel
   core/budget.cpp
+  core/error.cpp
   core/parallel.cpp
   math/vec.cpp
   math/quaternion.cpp

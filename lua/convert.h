@@ -27,25 +27,34 @@ namespace versor::lua {
 // caught, its message is moved onto the Lua stack with the caller's position,
 // the C++ scope is left, and only then is the Lua error raised. Lua's own
 // errors (luaL_check*) pass through untouched.
+// A kernel Error is worded by located() from the calling line, so geometry
+// made earlier and evaluated now also names the line that made it.
 template <lua_CFunction F>
 int guarded(lua_State* L) {
   {
     std::string message;
+    std::optional<Error> error;
     try {
       return F(L);
     } catch (const std::bad_alloc&) {
       message = "out of memory";
     } catch (const Error& e) {
-      message = e.what();
-      // Geometry evaluated now but made earlier: say where it was made.
-      if (!e.site().empty()) message += " (in the shape made at " + e.site() + ")";
+      error = e;
     } catch (const std::exception& e) {
       message = e.what();
     }
-    luaL_where(L, 1);
-    lua_pushlstring(L, message.data(), message.size());
-    lua_concat(L, 2);
-  }  // the message string is destroyed here, before Lua unwinds
+    luaL_where(L, 1);  // "file.lua:12: "
+    if (error) {
+      std::string where = lua_tostring(L, -1);
+      lua_pop(L, 1);
+      while (!where.empty() && (where.back() == ' ' || where.back() == ':')) where.pop_back();
+      message = located(*error, where);
+      lua_pushlstring(L, message.data(), message.size());
+    } else {
+      lua_pushlstring(L, message.data(), message.size());
+      lua_concat(L, 2);
+    }
+  }  // the message strings are destroyed here, before Lua unwinds
   return lua_error(L);
 }
 

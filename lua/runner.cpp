@@ -59,10 +59,6 @@ std::vector<fs::path> targets(const std::string& output, const fs::path& script,
   return out;
 }
 
-std::string describe(const Error& e) {
-  return e.site().empty() ? e.what() : e.site() + ": " + e.what();
-}
-
 int run(Options& o, std::ostream& out, std::ostream& err) {
   o.script.out = &out;
   o.script.dry_run = o.list_params;
@@ -124,7 +120,7 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
     }
     for (std::size_t i = 0; i < paths.size(); ++i) write(paths[i], {r.shapes[i]});
   } catch (const Error& e) {
-    err << script << ": " << describe(e) << '\n';
+    err << located(e, script) << '\n';
     return 1;
   }
   return 0;

@@ -191,6 +191,8 @@ Outcome check_guarded(const Job& job, bool update, const Limits& limits) {
   Outcome o;
   try {
     o = check(job, update, limits);
+  } catch (const Error& e) {
+    o = verdict(Verdict::Error, located(e, job.script.generic_string()));
   } catch (const std::exception& e) {
     o = verdict(Verdict::Error, job.script.generic_string() + ": " + e.what());
   }

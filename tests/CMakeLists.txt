@@ -3,6 +3,7 @@
 # below as plain CTest tests.
 add_executable(versor_tests
   budget_test.cpp
+  error_test.cpp
   parallel_test.cpp
   quaternion_test.cpp
   matrix_test.cpp

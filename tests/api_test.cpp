@@ -251,8 +251,8 @@ return u:volume()
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(contains(r.error, "late.lua:11: polyhedron 8 points 8 faces intersects itself"))
       << r.error;  // asked here
-  EXPECT_TRUE(contains(r.error, "(in the shape made at ")) << r.error;
-  EXPECT_TRUE(contains(r.error, "late.lua:9)")) << r.error;  // made here
+  // Made here, in the same file: the file is named once.
+  EXPECT_TRUE(contains(r.error, " (in the shape made at line 9)")) << r.error;
   EXPECT_TRUE(contains(r.error, "stack traceback:")) << r.error;
 
   // Found at export, after the script ended: the runner names line 9.

@@ -45,11 +45,11 @@ TEST(Export, RefusesMeshesThatAreNotPrintable) {
   };
   Mesh open = cube_mesh({1, 1, 1}, false);
   open.triangles.pop_back();
-  EXPECT_EQ(message(open).rfind("mesh is not a closed 2-manifold: 3 boundary edges", 0), 0u);
+  EXPECT_EQ(message(open).rfind("mesh is not a closed solid: 3 boundary edges", 0), 0u);
 
   Mesh inside_out = cube_mesh({1, 1, 1}, false);
   for (Triangle& t : inside_out.triangles) std::swap(t[1], t[2]);
-  EXPECT_EQ(message(inside_out), "mesh is inside out or flat (volume -1)");
+  EXPECT_EQ(message(inside_out), "mesh is inside out (its faces wind inward)");
 
   // Two vertices 1e-12 apart are distinct doubles but the same float.
   Mesh close = linear_extrude(

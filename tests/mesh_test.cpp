@@ -145,6 +145,56 @@ TEST(Geometry, BadPolygonsAreErrors) {
   EXPECT_THROW(triangulate(Polygon2{{{{0, 0}, {1, 0}}}}), Error);
 }
 
+TEST(Mesh, ValidateSolidSaysWhatIsWrongWithWhat) {
+  auto message = [](const Mesh& m) {
+    try {
+      validate_solid(m, "part.off");
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Geometry);
+      return std::string(e.what());
+    }
+    return std::string("a solid");
+  };
+  Mesh m = cube_mesh({1, 1, 1}, false);
+  EXPECT_EQ(message(m), "a solid");
+  Mesh inside_out = m;
+  for (Triangle& t : inside_out.triangles) std::swap(t[1], t[2]);
+  EXPECT_EQ(message(inside_out), "part.off is inside out (its faces wind inward)");
+  Mesh flat = m;
+  for (Vec3& v : flat.vertices) v.z = 0;
+  EXPECT_EQ(message(flat), "part.off is flat (zero volume)");
+  m.triangles.pop_back();
+  EXPECT_EQ(message(m).rfind("part.off is not a closed solid: 3 boundary edges", 0), 0u);
+}
+
+TEST(Mesh, DropUnusedVerticesKeepsTheOthersInOrder) {
+  Mesh m{{{0, 0, 0}, {9, 9, 9}, {1, 0, 0}, {9, 9, 9}, {0, 1, 0}}, {{0, 2, 4}}};
+  const std::vector<std::uint32_t> index = drop_unused_vertices(m);
+  EXPECT_EQ(index, (std::vector<std::uint32_t>{0, kDropped, 1, kDropped, 2}));
+  EXPECT_EQ(m.vertices, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  EXPECT_EQ(m.triangles, (std::vector<Triangle>{{0, 1, 2}}));
+}
+
+TEST(Mesh, FaceComponentsFloodAcrossSharedEdges) {
+  Mesh two = cube_mesh({1, 1, 1}, false);
+  append(two, transformed(cube_mesh({1, 1, 1}, false), Mat4::translation({3, 0, 0})));
+  auto always = [](std::size_t, std::size_t, std::size_t) { return true; };
+  const std::vector<std::uint32_t> parts = face_components(two.triangles, always);
+  for (std::size_t f = 0; f < 12; ++f) EXPECT_EQ(parts[f], 0u);
+  for (std::size_t f = 12; f < 24; ++f) EXPECT_EQ(parts[f], 1u);
+  // Joined only while coplanar with the seed: the six faces of each cube.
+  auto normal = [&](std::size_t f) {
+    const Triangle& t = two.triangles[f];
+    const Vec3 a = two.vertices[t[0]];
+    return cross(two.vertices[t[1]] - a, two.vertices[t[2]] - a);
+  };
+  const std::vector<std::uint32_t> faces =
+      face_components(two.triangles, [&](std::size_t seed, std::size_t, std::size_t g) {
+        return cross(normal(seed), normal(g)) == Vec3{} && dot(normal(seed), normal(g)) > 0;
+      });
+  EXPECT_EQ(*std::max_element(faces.begin(), faces.end()), 11u);
+}
+
 TEST(Shape, RecordIsAppliedOnEvaluation) {
   const Shape s =
       Shape::cube({2, 2, 2}).with_center({1, 1, 1}).rotated(Quat::from_axis_angle({0, 0, 1}, 45));

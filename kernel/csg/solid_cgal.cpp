@@ -166,10 +166,8 @@ Solid make(ExactMesh mesh, cgal::Planes planes) {
 Solid::Solid() : impl_(std::make_shared<const Impl>()) {}
 
 Solid Solid::from_mesh(const Mesh& m) {
-  const ManifoldReport r = check_manifold(m);
-  if (!r.ok()) fail(ErrorCode::Geometry, "an operand is not a closed solid: " + r.describe());
   if (m.triangles.empty()) return {};
-  if (!(volume(m) > 0)) fail(ErrorCode::Geometry, "an operand is inside out or flat");
+  validate_solid(m, "an operand");
   ExactMesh e;
   if (!cgal::to_surface_mesh(m, e)) fail(ErrorCode::Geometry, "an operand is not a 2-manifold");
   cgal::Planes planes = cgal::plane_patches(e);

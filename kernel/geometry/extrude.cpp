@@ -185,24 +185,13 @@ Mesh rotate_extrude(const Polygon2& p, const RotateExtrude& o) {
   };
   Mesh out = stack_layers(cap, layers, full, vertex, std::move(m));
   // Drop the per-layer copies of axis points, which no triangle uses.
-  std::vector<std::uint32_t> remap(out.vertices.size(), 0);
-  std::vector<bool> used(out.vertices.size(), false);
-  for (const Triangle& t : out.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
-  Mesh compact;
-  for (std::uint32_t v = 0; v < out.vertices.size(); ++v) {
-    if (!used[v]) continue;
-    remap[v] = static_cast<std::uint32_t>(compact.vertices.size());
-    compact.vertices.push_back(out.vertices[v]);
-  }
-  compact.triangles.reserve(out.triangles.size());
-  for (const Triangle& t : out.triangles)
-    compact.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  drop_unused_vertices(out);
   // (x, y, angle) is a left-handed frame for a positive sweep: turn the
   // solid outward whichever way it came out.
-  if (volume(compact) < 0) {
-    for (Triangle& t : compact.triangles) std::swap(t[1], t[2]);
+  if (volume(out) < 0) {
+    for (Triangle& t : out.triangles) std::swap(t[1], t[2]);
   }
-  return compact;
+  return out;
 }
 
 }  // namespace versor

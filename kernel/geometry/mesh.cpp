@@ -36,6 +36,76 @@ double area(const Mesh& m) {
   return a / 2;
 }
 
+void validate_solid(const Mesh& m, const std::string& what) {
+  const ManifoldReport r = check_manifold(m);
+  if (!r.ok()) fail(ErrorCode::Geometry, what + " is not a closed solid: " + r.describe());
+  const double v = volume(m);
+  if (v < 0) fail(ErrorCode::Geometry, what + " is inside out (its faces wind inward)");
+  if (!(v > 0)) fail(ErrorCode::Geometry, what + " is flat (zero volume)");
+}
+
+std::vector<std::uint32_t> drop_unused_vertices(Mesh& m) {
+  std::vector<std::uint32_t> index(m.vertices.size(), kDropped);
+  for (const Triangle& t : m.triangles)
+    for (const std::uint32_t v : t) index[v] = 0;
+  std::uint32_t next = 0;
+  for (std::uint32_t v = 0; v < index.size(); ++v) {
+    if (index[v] == kDropped) continue;
+    index[v] = next;
+    m.vertices[next++] = m.vertices[v];
+  }
+  m.vertices.resize(next);
+  for (Triangle& t : m.triangles)
+    for (std::uint32_t& v : t) v = index[v];
+  return index;
+}
+
+std::vector<std::uint32_t> face_components(
+    const std::vector<Triangle>& triangles,
+    const std::function<bool(std::size_t seed, std::size_t f, std::size_t g)>& join) {
+  // The triangles on each undirected edge, sorted by edge.
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::size_t>> sides;
+  sides.reserve(3 * triangles.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = triangles[f][k], b = triangles[f][(k + 1) % 3];
+      sides.push_back({{std::min(a, b), std::max(a, b)}, f});
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  auto across = [&](std::uint32_t a, std::uint32_t b) {
+    const std::pair key{std::min(a, b), std::max(a, b)};
+    const auto lo = std::lower_bound(sides.begin(), sides.end(), std::pair{key, std::size_t{0}});
+    auto hi = lo;
+    while (hi != sides.end() && hi->first == key) ++hi;
+    return std::pair{lo, hi};
+  };
+  constexpr std::uint32_t kNone = UINT32_MAX;
+  std::vector<std::uint32_t> set(triangles.size(), kNone);
+  std::vector<std::size_t> stack;
+  std::uint32_t sets = 0;
+  for (std::size_t seed = 0; seed < triangles.size(); ++seed) {
+    if (set[seed] != kNone) continue;
+    set[seed] = sets;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const auto [lo, hi] = across(triangles[f][k], triangles[f][(k + 1) % 3]);
+        for (auto it = lo; it != hi; ++it) {
+          const std::size_t g = it->second;
+          if (set[g] != kNone || !join(seed, f, g)) continue;
+          set[g] = sets;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++sets;
+  }
+  return set;
+}
+
 std::string summary(const Mesh& m) {
   const Box b = bounds(m);
   return std::to_string(m.triangles.size()) + " triangles, volume " + format_number(volume(m)) +

@@ -41,22 +41,6 @@ constexpr const char* kRelationships =
     "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/>"
     "</Relationships>\n";
 
-int channel(double c) {
-  if (!(c > 0)) return 0;  // also NaN
-  return static_cast<int>(std::lround(std::min(c, 1.0) * 255));
-}
-
-std::string display_color(const Color& c) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  std::string s = "#";
-  for (double v : {c.r, c.g, c.b, c.a}) {
-    const int k = channel(v);
-    s += kHex[k >> 4];
-    s += kHex[k & 15];
-  }
-  return s;
-}
-
 std::string model_xml(const std::vector<Part>& parts) {
   std::string x;
   x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -78,7 +62,7 @@ std::string model_xml(const std::vector<Part>& parts) {
       const std::string name =
           parts[i].name.empty() ? "part " + std::to_string(i + 1) : parts[i].name;
       x += "   <base name=\"" + xml_escaped(name) + "\" displaycolor=\"" +
-           display_color(*parts[i].color) + "\"/>\n";
+           to_hex(*parts[i].color, {.upper = true, .alpha = true}) + "\"/>\n";
     }
     x += "  </basematerials>\n";
   }

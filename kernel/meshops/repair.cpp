@@ -237,52 +237,52 @@ void flip(Triangle& t) {
 std::vector<std::size_t> orient_consistently(std::vector<Triangle>& tris,
                                              const std::vector<Vec3>& x) {
   const auto edges = edge_faces(tris, x);
-  const std::size_t n = tris.size(), none = n;
-  std::vector<std::size_t> component(n, none);
-  std::vector<char> flipped(n, 0);
-  std::vector<std::size_t> members, stack;
-  std::size_t parts = 0;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (component[seed] != none) continue;
-    members.clear();
-    stack.assign(1, seed);
-    component[seed] = parts;
-    while (!stack.empty()) {
-      const std::size_t f = stack.back();
-      stack.pop_back();
-      members.push_back(f);
-      Triangle t = tris[f];
-      if (flipped[f]) flip(t);
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-        for (std::size_t g : edges.at(undirected(a, b))) {
-          if (g == f) continue;
-          // g must use the edge as b -> a after its own flip.
-          const bool same = has_directed(tris[g], a, b);
-          if (component[g] == none) {
-            component[g] = parts;
-            flipped[g] = same ? 1 : 0;
-            stack.push_back(g);
-          } else {
-            Triangle u = tris[g];
-            if (flipped[g]) flip(u);
-            if (has_directed(u, a, b)) {
-              fail(ErrorCode::Geometry,
-                   "the mesh is beyond repair: it is not orientable (a Möbius-like surface) "
-                   "around " +
-                       to_string(x[a]));
-            }
+  // Flooding a part from its first triangle, each triangle g reached across
+  // an edge a -> b of triangle f (as f now stands) is flipped when it uses
+  // the edge the same way.
+  std::vector<char> flipped(tris.size(), 0);
+  auto oriented = [&](std::size_t f) {
+    Triangle t = tris[f];
+    if (flipped[f]) flip(t);
+    return t;
+  };
+  const std::vector<std::uint32_t> part =
+      face_components(tris, [&](std::size_t, std::size_t f, std::size_t g) {
+        const Triangle t = oriented(f);
+        for (int k = 0; k < 3; ++k) {
+          if (has_directed(tris[g], t[k], t[(k + 1) % 3]) ||
+              has_directed(tris[g], t[(k + 1) % 3], t[k])) {
+            flipped[g] = has_directed(tris[g], t[k], t[(k + 1) % 3]) ? 1 : 0;
+            break;
           }
         }
+        return true;
+      });
+  // Across every edge the two triangles must now disagree in direction; a
+  // pair that still agrees closes a loop that turns the surface over.
+  for (const auto& [e, faces] : edges) {
+    if (faces.size() != 2) continue;
+    const Triangle t = oriented(faces[0]), u = oriented(faces[1]);
+    for (int k = 0; k < 3; ++k) {
+      if (has_directed(u, t[k], t[(k + 1) % 3])) {
+        fail(ErrorCode::Geometry,
+             "the mesh is beyond repair: it is not orientable (a Möbius-like surface) around " +
+                 to_string(x[t[k]]));
       }
     }
-    std::size_t count = 0;
-    for (std::size_t f : members) count += static_cast<std::size_t>(flipped[f]);
-    const bool invert = 2 * count > members.size();
-    for (std::size_t f : members) {
-      if (flipped[f] != static_cast<char>(invert)) flip(tris[f]);
-    }
-    ++parts;
+  }
+  const std::size_t parts =
+      part.empty() ? 0 : *std::max_element(part.begin(), part.end()) + std::size_t{1};
+  std::vector<std::size_t> members(parts, 0), turned(parts, 0);
+  for (std::size_t f = 0; f < tris.size(); ++f) {
+    ++members[part[f]];
+    turned[part[f]] += static_cast<std::size_t>(flipped[f]);
+  }
+  std::vector<std::size_t> component(tris.size());
+  for (std::size_t f = 0; f < tris.size(); ++f) {
+    const bool invert = 2 * turned[part[f]] > members[part[f]];
+    if (flipped[f] != static_cast<char>(invert)) flip(tris[f]);
+    component[f] = part[f];
   }
   return component;
 }
@@ -511,20 +511,10 @@ Repaired repair(const Mesh& input, const Repair& options) {
   }
 
   // Only the vertices still used, in their order.
-  std::vector<bool> used(x.size(), false);
-  for (const Triangle& t : tris) used[t[0]] = used[t[1]] = used[t[2]] = true;
-  std::vector<std::uint32_t> index(x.size(), 0);
-  for (std::uint32_t v = 0; v < x.size(); ++v) {
-    if (!used[v]) {
-      if (v < input.vertices.size() && rep[v] == v) ++report.removed_vertices;
-      continue;
-    }
-    index[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
-    out.mesh.vertices.push_back(x[v]);
-  }
-  out.mesh.triangles.reserve(tris.size());
-  for (const Triangle& t : tris)
-    out.mesh.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
+  out.mesh = {std::move(x), std::move(tris)};
+  const std::vector<std::uint32_t> index = drop_unused_vertices(out.mesh);
+  for (std::uint32_t v = 0; v < index.size() && v < input.vertices.size(); ++v)
+    if (index[v] == kDropped && rep[v] == v) ++report.removed_vertices;
 
   try {
     check_printable(out.mesh, Precision::Double);

@@ -52,27 +52,17 @@ std::vector<std::vector<std::uint32_t>> polygon_form(const Mesh& m) {
     }
     return true;
   };
-  std::vector<std::size_t> region(n, n);
+  // Regions grow from their first triangle while coplanar with it.
+  const std::vector<std::uint32_t> region = face_components(
+      m.triangles, [&](std::size_t seed, std::size_t, std::size_t g) { return coplanar(seed, g); });
+  std::vector<std::vector<std::size_t>> regions;
+  for (std::size_t f = 0; f < n; ++f) {
+    if (region[f] >= regions.size()) regions.resize(region[f] + std::size_t{1});
+    regions[region[f]].push_back(f);
+  }
   std::vector<std::vector<std::uint32_t>> faces;
-  std::vector<std::size_t> stack, members;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (region[seed] != n) continue;
-    members.clear();
-    stack.assign(1, seed);
-    region[seed] = seed;
-    while (!stack.empty()) {
-      const std::size_t f = stack.back();
-      stack.pop_back();
-      members.push_back(f);
-      const Triangle& t = m.triangles[f];
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t g = edge_face.at({t[(k + 1) % 3], t[k]});
-        if (region[g] == n && coplanar(seed, g)) {
-          region[g] = seed;
-          stack.push_back(g);
-        }
-      }
-    }
+  for (std::uint32_t r = 0; r < regions.size(); ++r) {
+    const std::vector<std::size_t>& members = regions[r];
     // The region's boundary as next-vertex links; one simple loop or none.
     std::map<std::uint32_t, std::uint32_t> next;
     bool simple = true;
@@ -80,7 +70,7 @@ std::vector<std::vector<std::uint32_t>> polygon_form(const Mesh& m) {
       const Triangle& t = m.triangles[f];
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-        if (region[edge_face.at({b, a})] == seed) continue;
+        if (region[edge_face.at({b, a})] == r) continue;
         simple = simple && next.emplace(a, b).second;
       }
     }

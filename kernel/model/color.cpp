@@ -220,18 +220,18 @@ Color checked_color(double r, double g, double b, double a) {
   return {r, g, b, a};
 }
 
-std::string to_hex(const Color& c) {
-  static constexpr char kDigits[] = "0123456789abcdef";
+std::string to_hex(const Color& c, Hex style) {
+  const char* digits = style.upper ? "0123456789ABCDEF" : "0123456789abcdef";
   std::string s = "#";
   auto put = [&](double v) {
-    const int k = static_cast<int>(std::lround(v * 255));
-    s += kDigits[k >> 4];
-    s += kDigits[k & 15];
+    const int k = !(v > 0) ? 0 : static_cast<int>(std::lround(std::min(v, 1.0) * 255));  // NaN: 0
+    s += digits[k >> 4];
+    s += digits[k & 15];
   };
   put(c.r);
   put(c.g);
   put(c.b);
-  if (c.a < 1) put(c.a);
+  if (c.a < 1 || style.alpha) put(c.a);
   return s;
 }
 

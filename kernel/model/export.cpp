@@ -28,23 +28,6 @@ bool flat(const Mesh& m, const Triangle& t) {
   return cross(m.vertices[t[1]] - a, m.vertices[t[2]] - a) == Vec3{};
 }
 
-// Leaves out the vertices no triangle uses (keeping the others' order).
-void drop_unused_vertices(Mesh& m) {
-  std::vector<bool> used(m.vertices.size(), false);
-  for (const Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
-  if (std::find(used.begin(), used.end(), false) == used.end()) return;
-  std::vector<std::uint32_t> compact(m.vertices.size(), 0);
-  Mesh c;
-  for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
-    if (!used[v]) continue;
-    compact[v] = static_cast<std::uint32_t>(c.vertices.size());
-    c.vertices.push_back(m.vertices[v]);
-  }
-  for (const Triangle& t : m.triangles)
-    c.triangles.push_back({compact[t[0]], compact[t[1]], compact[t[2]]});
-  m = std::move(c);
-}
-
 // Rounding can leave triangles flat with three distinct corners (one put on
 // the opposite edge) and fold features smaller than the grid — slivers a few
 // units in the last place wide, where exact faces meet at tiny angles — into
@@ -81,8 +64,7 @@ void check_printable(const Mesh& input, Precision precision) {
   Mesh m = input;
   for (Vec3& v : m.vertices) v = rounded(v, precision);
 
-  const ManifoldReport topo = check_manifold(m);
-  if (!topo.ok()) fail(ErrorCode::Geometry, "mesh is not a closed 2-manifold: " + topo.describe());
+  validate_solid(m, "mesh");
 
   // Two vertices that rounding puts on one point are welded by any reader,
   // which changes the topology that was just checked.
@@ -111,11 +93,6 @@ void check_printable(const Mesh& input, Precision precision) {
     fail(ErrorCode::Geometry, std::to_string(degenerate) +
                                   " zero-area triangles after rounding to " +
                                   precision_name(precision) + ", first near " + to_string(sample));
-  }
-
-  const double v = volume(m);
-  if (!(v > 0)) {
-    fail(ErrorCode::Geometry, "mesh is inside out or flat (volume " + format_number(v) + ")");
   }
 
   const SelfIntersections si = find_self_intersections(m);

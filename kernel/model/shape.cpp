@@ -27,17 +27,6 @@ void require_planar(const Mat4& m, const std::string& what) {
   }
 }
 
-// A mesh a solid can be made of: closed, 2-manifold, outward, with volume.
-void require_solid(const Mesh& m, const std::string& what) {
-  const ManifoldReport r = check_manifold(m);
-  if (!r.ok()) fail(ErrorCode::Geometry, what + " is not a closed solid: " + r.describe());
-  const double v = volume(m);
-  if (!(v > 0)) {
-    fail(ErrorCode::Geometry,
-         what + (v < 0 ? " is inside out (its faces wind inward)" : " is flat (zero volume)"));
-  }
-}
-
 std::string dims(Vec3 v) {
   return format_number(v.x) + "×" + format_number(v.y) + "×" + format_number(v.z);
 }
@@ -92,7 +81,7 @@ Shape Shape::polyhedron(const std::vector<Vec3>& points,
 }
 
 Shape Shape::from_mesh(Mesh mesh, const std::string& name) {
-  require_solid(mesh, name);
+  validate_solid(mesh, name);
   std::string kind =
       "import " + name + " (" + std::to_string(mesh.triangles.size()) + " triangles)";
   return {std::make_shared<MeshNode>(std::move(kind), std::move(mesh)), {}};
@@ -207,7 +196,7 @@ Shape Shape::offset(Offset o, const Resolution& res, const Budget& budget) const
 }
 
 Shape Shape::mesh_operation(const std::string& what, Mesh m) const {
-  require_solid(m, what + " of " + kind());
+  validate_solid(m, what + " of " + kind());
   Shape s{std::make_shared<MeshNode>(what + " of (" + describe() + ")", std::move(m)), {}};
   s.color_ = color_;
   s.name_ = name_;

@@ -19,7 +19,13 @@ std::optional<Color> parse_color(std::string_view text);
 // Throws Error(InvalidArgument) unless every component is finite and in 0..1.
 Color checked_color(double r, double g, double b, double a = 1);
 
-// "#rrggbb" or "#rrggbbaa" (alpha below 1), for messages and file formats.
-std::string to_hex(const Color& c);
+// How to_hex writes: capital digits, alpha even when opaque.
+struct Hex {
+  bool upper = false;
+  bool alpha = false;
+};
+// "#rrggbb", or "#rrggbbaa" when alpha is below 1 (or style.alpha), for
+// messages and file formats: each channel round(255·c), clamped to 0..255.
+std::string to_hex(const Color& c, Hex style = {});
 
 }  // namespace versor

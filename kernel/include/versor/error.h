@@ -34,4 +34,15 @@ class Error : public std::runtime_error {
   throw Error(code, message);
 }
 
+// The one way a front end words an error for people, said from `where`:
+// a file ("gear.lua"), a line ("gear.lua:11") or nothing. The file is
+// named once:
+//   no site:                  "gear.lua:11: message"
+//   site, `where` its file:   "gear.lua:9: message"
+//   site in `where`'s file:   "gear.lua:11: message (in the shape made at line 9)"
+//   site elsewhere:           "gear.lua:11: message (in the shape made at lib.lua:9)"
+// A file name Lua shortened ("...tail/gear.lua") is the same file as its
+// full name.
+std::string located(const Error& e, const std::string& where);
+
 }  // namespace versor

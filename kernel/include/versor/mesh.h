@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,28 @@ struct ManifoldReport {
   std::string describe() const;  // "" when ok
 };
 ManifoldReport check_manifold(const Mesh& m);
+
+// The one check that a mesh bounds a solid: closed, 2-manifold and outward
+// with a positive volume. Throws Error(Geometry) naming `what`: "<what> is
+// not a closed solid: <report>", "<what> is inside out (its faces wind
+// inward)" or "<what> is flat (zero volume)".
+void validate_solid(const Mesh& m, const std::string& what);
+
+// @name Shared steps of mesh algorithms
+// The vertex index drop_unused_vertices gives a vertex it leaves out.
+inline constexpr std::uint32_t kDropped = UINT32_MAX;
+// Leaves out the vertices no triangle uses, keeping the others in order;
+// returns the new index of every old vertex (kDropped for one left out).
+std::vector<std::uint32_t> drop_unused_vertices(Mesh& m);
+// Sets of triangles flooded across shared edges (by vertex index, either
+// direction; an edge of more than two triangles links them all): from the
+// lowest-numbered triangle `seed` not yet in a set, a triangle g across an
+// edge of a triangle f of the set joins it when join(seed, f, g) holds
+// (asked for each such pair while g is in no set). Returns the set of every
+// triangle, numbered 0, 1, ... in the order of their seeds.
+std::vector<std::uint32_t> face_components(
+    const std::vector<Triangle>& triangles,
+    const std::function<bool(std::size_t seed, std::size_t f, std::size_t g)>& join);
 
 std::size_t components(const Mesh& m);  // connected by shared vertices
 // Genus of a closed 2-manifold, summed over its components: (2c - χ) / 2.
