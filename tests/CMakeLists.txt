@@ -3,6 +3,7 @@
 # below as plain CTest tests.
 add_executable(versor_tests
   budget_test.cpp
+  error_test.cpp
   parallel_test.cpp
   quaternion_test.cpp
   matrix_test.cpp
@@ -13,6 +14,7 @@ add_executable(versor_tests
   csg_test.cpp
   clip_test.cpp
   io_test.cpp
+  export_test.cpp
   regress_test.cpp
   formats_test.cpp
   meshops_test.cpp

@@ -1,4 +1,5 @@
 #include <versor/error.h>
+#include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
 
@@ -7,6 +8,7 @@
 #include <tuple>
 #include <vector>
 
+#include "model/site.h"
 #include "model/validate.h"
 
 namespace versor {
@@ -24,23 +26,6 @@ std::string precision_name(Precision p) {
 bool flat(const Mesh& m, const Triangle& t) {
   const Vec3 a = m.vertices[t[0]];
   return cross(m.vertices[t[1]] - a, m.vertices[t[2]] - a) == Vec3{};
-}
-
-// Leaves out the vertices no triangle uses (keeping the others' order).
-void drop_unused_vertices(Mesh& m) {
-  std::vector<bool> used(m.vertices.size(), false);
-  for (const Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
-  if (std::find(used.begin(), used.end(), false) == used.end()) return;
-  std::vector<std::uint32_t> compact(m.vertices.size(), 0);
-  Mesh c;
-  for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
-    if (!used[v]) continue;
-    compact[v] = static_cast<std::uint32_t>(c.vertices.size());
-    c.vertices.push_back(m.vertices[v]);
-  }
-  for (const Triangle& t : m.triangles)
-    c.triangles.push_back({compact[t[0]], compact[t[1]], compact[t[2]]});
-  m = std::move(c);
 }
 
 // Rounding can leave triangles flat with three distinct corners (one put on
@@ -79,8 +64,7 @@ void check_printable(const Mesh& input, Precision precision) {
   Mesh m = input;
   for (Vec3& v : m.vertices) v = rounded(v, precision);
 
-  const ManifoldReport topo = check_manifold(m);
-  if (!topo.ok()) fail(ErrorCode::Geometry, "mesh is not a closed 2-manifold: " + topo.describe());
+  validate_solid(m, "mesh");
 
   // Two vertices that rounding puts on one point are welded by any reader,
   // which changes the topology that was just checked.
@@ -109,11 +93,6 @@ void check_printable(const Mesh& input, Precision precision) {
     fail(ErrorCode::Geometry, std::to_string(degenerate) +
                                   " zero-area triangles after rounding to " +
                                   precision_name(precision) + ", first near " + to_string(sample));
-  }
-
-  const double v = volume(m);
-  if (!(v > 0)) {
-    fail(ErrorCode::Geometry, "mesh is inside out or flat (volume " + format_number(v) + ")");
   }
 
   const SelfIntersections si = find_self_intersections(m);
@@ -204,10 +183,76 @@ Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* re
   return m;
 }
 
+namespace {
+
+// Writes parts that passed the contract: the format's own writer, with
+// parts, names and colours where the format has them.
+void write_parts(const std::filesystem::path& path, MeshFormat format,
+                 const std::vector<Part>& parts, bool ascii_stl) {
+  const bool plain = parts.size() == 1 && !parts.front().color;
+  if (format == MeshFormat::ThreeMf) return write_3mf(path, parts);
+  if (format == MeshFormat::Obj && !plain) return write_obj(path, parts);  // and its .mtl
+  write_file_atomically(path, [&](std::ostream& f) {
+    const Mesh& m = parts.front().mesh;
+    if (format == MeshFormat::Stl)
+      return ascii_stl ? write_stl_ascii(f, m) : write_stl_binary(f, m);
+    if (format == MeshFormat::Off) return plain ? write_off(f, m) : write_off(f, parts);
+    write_obj(f, m);
+  });
+}
+
+// The shape as the file will hold it: evaluated, rounded, checked.
+Part prepared(const NamedShape& s, Precision precision, const Budget& budget) {
+  return at_site(s.shape, [&] {
+    Mesh m = round_for_export(to_mesh(s.shape, budget), precision);
+    check_printable(m, precision);
+    return Part{s.name.empty() ? s.shape.name() : s.name, s.shape.color(), std::move(m)};
+  });
+}
+
+}  // namespace
+
 void export_stl(const std::filesystem::path& path, const Mesh& input) {
-  const Mesh m = round_for_export(input, Precision::Float);
+  Mesh m = round_for_export(input, Precision::Float);
   check_printable(m, Precision::Float);
-  write_file_atomically(path, [&](std::ostream& out) { write_stl_binary(out, m); });
+  write_parts(path, MeshFormat::Stl, {Part{{}, std::nullopt, std::move(m)}}, false);
+}
+
+Exported export_parts(const std::filesystem::path& path, const std::vector<NamedShape>& shapes,
+                      const ExportOptions& o) {
+  const std::optional<MeshFormat> format = format_from_extension(path);
+  if (!format) {
+    fail(ErrorCode::InvalidArgument, "unsupported format '" + path.extension().string() + "' for " +
+                                         path.string() + " (use .stl, .off, .obj or .3mf)");
+  }
+  if (shapes.empty()) fail(ErrorCode::InvalidArgument, "nothing to write to " + path.string());
+  if (*format == MeshFormat::Stl && shapes.size() != 1) {
+    fail(ErrorCode::InvalidArgument,
+         path.string() + " holds one solid; write several shapes to .3mf, or to separate files");
+  }
+  const Precision precision = stores_floats(*format) ? Precision::Float : Precision::Double;
+  std::vector<Part> parts;
+  Exported done;
+  for (const NamedShape& s : shapes) {
+    parts.push_back(prepared(s, precision, o.budget));
+    done.triangles += parts.back().mesh.triangles.size();
+  }
+  if (o.triangle_limit &&
+      done.triangles > o.triangle_limit - std::min(o.triangles_before, o.triangle_limit)) {
+    fail(ErrorCode::Limit, "triangle limit of " + std::to_string(o.triangle_limit) +
+                               " reached: " + path.string() + " would bring the output to " +
+                               std::to_string(o.triangles_before + done.triangles) + " triangles" +
+                               (o.limit_hint.empty() ? "" : " (" + o.limit_hint + ")"));
+  }
+  write_parts(path, *format, parts, o.ascii_stl);
+  if (parts.size() == 1) {
+    done.summary = summary(parts.front().mesh);
+  } else {
+    Mesh all;
+    for (const Part& p : parts) append(all, p.mesh);
+    done.summary = std::to_string(parts.size()) + " parts, " + summary(all);
+  }
+  return done;
 }
 
 }  // namespace versor
