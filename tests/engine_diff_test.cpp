@@ -38,7 +38,8 @@ using test::EngineCase;
 struct Outcome {
   std::optional<Mesh> mesh;
   std::string error;
-  std::shared_ptr<const plane::PlaneMesh> exact;  // the plane engine's own result
+  std::optional<Solid> solid;               // the result
+  const plane::PlaneMesh* exact = nullptr;  // the plane engine's own form of it
 };
 
 mpz_class to_mpz(const plane::Coord& v) {
@@ -75,52 +76,50 @@ void write_off(const std::string& path, const Mesh& m) {
   versor::write_off(f, m);
 }
 
-Outcome plane_engine(const EngineCase& c, const std::vector<Mesh>& meshes) {
-  std::vector<plane::Operand> ops;
-  for (const Mesh& m : meshes) ops.push_back({&m, nullptr});
-  plane::Expression ex;
-  for (const EngineCase::Node& n : c.nodes)
-    ex.nodes.push_back({n.leaf, n.operand, n.op, n.children});
-  try {
-    auto r = plane::evaluate(ops, ex);
-    return {to_mesh(*r), "", r};
-  } catch (const plane::Unsupported& e) {
-    return {std::nullopt, std::string("unsupported: ") + e.what()};
-  } catch (const Error& e) {
-    return {std::nullopt, e.what()};
+// The case's shape tree, made anew (a boolean keeps the result of its first
+// evaluation, so each engine gets its own nodes), as a script builds it.
+Shape tree_of(const EngineCase& c) {
+  std::vector<std::optional<Shape>> made(c.nodes.size());
+  // Children before parents, explicitly.
+  std::vector<std::pair<std::uint32_t, bool>> todo{{0, false}};
+  while (!todo.empty()) {
+    auto [n, done] = todo.back();
+    todo.pop_back();
+    const EngineCase::Node& node = c.nodes[n];
+    if (node.leaf) {
+      made[n] = c.leaves[node.operand];
+      continue;
+    }
+    if (!done) {
+      todo.push_back({n, true});
+      for (std::uint32_t ch : node.children) todo.push_back({ch, false});
+      continue;
+    }
+    std::vector<Shape> ops;
+    for (std::uint32_t ch : node.children) ops.push_back(*made[ch]);
+    made[n] = Shape::boolean(node.op, ops);
   }
+  return *made[0];
 }
 
-Outcome cgal_engine(const EngineCase& c, const std::vector<Mesh>& meshes) {
+Outcome run(const EngineCase& c, Budget::Engine engine) {
+  Budget b;
+  b.engine = engine;
+  std::string notes;
+  b.notes = [&](const std::string& line) { notes += line + "; "; };
   try {
-    std::vector<std::optional<Solid>> value(c.nodes.size());
-    // Children before parents (a node's children have larger indices in
-    // the random trees, except for chains: evaluate on demand).
-    std::function<Solid(std::uint32_t)> eval = [&](std::uint32_t n) -> Solid {
-      if (value[n]) return *value[n];
-      const EngineCase::Node& node = c.nodes[n];
-      Solid r;
-      if (node.leaf) {
-        r = Solid::from_mesh(meshes[node.operand]);
-      } else {
-        std::vector<Solid> parts;
-        for (std::uint32_t ch : node.children) parts.push_back(eval(ch));
-        if (node.op == BoolOp::Union) {
-          r = unite_all(parts);
-        } else if (node.op == BoolOp::Intersection) {
-          r = intersect_all(parts);
-        } else {
-          const Solid first = parts.front();
-          parts.erase(parts.begin());
-          r = subtract_all(first, parts);
-        }
-      }
-      value[n] = r;
-      return r;
-    };
-    return {eval(0).to_mesh(), ""};
+    Outcome o;
+    o.solid = to_solid(tree_of(c), b);
+    o.mesh = o.solid->to_mesh();
+    if (engine == Budget::Engine::Plane) {
+      o.exact = plane::operand_of(*o.solid).solid;
+      if (!notes.empty()) o.error = "fell back: " + notes;
+    }
+    return o;
   } catch (const Error& e) {
-    return {std::nullopt, e.what()};
+    Outcome o;
+    o.error = e.what();
+    return o;
   }
 }
 
@@ -140,8 +139,9 @@ std::string disagreement(const EngineCase& c, bool* skipped) {
     meshes.push_back(to_mesh(s));
     leaf_area += area(meshes.back());
   }
-  const Outcome oracle = cgal_engine(c, meshes);
-  const Outcome ours = plane_engine(c, meshes);
+  const Outcome oracle = run(c, Budget::Engine::Cgal);
+  const Outcome ours = run(c, Budget::Engine::Plane);
+  if (ours.mesh && !ours.error.empty()) return "the plane engine " + ours.error;
   if (const char* one = std::getenv("VERSOR_ENGINE_CASE")) {
     const std::string base = std::string("/tmp/case-") + one;
     if (ours.mesh) write_off(base + "-plane.off", *ours.mesh);
@@ -164,7 +164,7 @@ std::string disagreement(const EngineCase& c, bool* skipped) {
   const Mesh& m = *ours.mesh;
   const ManifoldReport topo = check_manifold(m);
   if (!topo.ok()) return "plane result is not a closed 2-manifold: " + topo.describe();
-  if (!m.triangles.empty()) {
+  if (!m.triangles.empty() && ours.exact) {
     const double v = volume(m);
     if (!(v > 0)) return "plane result has volume " + format_number(v);
     // Rounded to doubles a sliver may fold; only what crosses exactly counts.

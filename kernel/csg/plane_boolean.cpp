@@ -9,6 +9,7 @@
 #include <versor/parallel.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -114,7 +115,6 @@ struct Scene {
   std::vector<std::uint32_t> corner;  // point per slot
   std::vector<std::uint32_t> edge;    // plane per slot: the edge from this corner to the next
   std::vector<std::uint32_t> across;  // per slot: the slot running the same edge back, or kNone
-  std::vector<char> flat;             // per slot: the face across lies in the same plane
   std::vector<Box3> box;
   std::vector<std::uint32_t> op_begin{0};  // faces of operand k: [op_begin[k], op_begin[k + 1])
   std::vector<Box3> op_box;
@@ -165,24 +165,19 @@ struct Scene {
       }
       i = j;
     }
-    // An edge inside a flat patch (a square cut into two triangles) is no
-    // boundary of the surface.
-    flat.resize(corner.size(), 0);
-    std::vector<std::uint32_t> face_of(corner.size());
-    for (std::uint32_t f = first_face; f < faces(); ++f)
-      for (std::uint32_t s = begin[f]; s < begin[f + 1]; ++s) face_of[s] = f;
-    for (std::uint32_t f = first_face; f < faces(); ++f) {
-      for (std::uint32_t s = begin[f]; s < begin[f + 1]; ++s) {
-        if (across[s] == kNone) continue;
-        const std::uint32_t g = face_of[across[s]];
-        bool same = true;
-        for (std::uint32_t k = 0; k < count(g) && same; ++k)
-          same = side(points[corner[begin[g] + k]], planes[support[f]]) == 0;
-        flat[s] = same;
-      }
-    }
   }
 };
+
+// Whether every vertex of m is a grid point (snapping moves nothing).
+bool on_grid(const Grid& g, const Mesh& m) {
+  for (const Vec3& v : m.vertices) {
+    for (int k = 0; k < 3; ++k) {
+      const double t = (v[k] - g.origin[k]) / g.h;
+      if (t != std::nearbyint(t)) return false;
+    }
+  }
+  return true;
+}
 
 void add_mesh(Scene& sc, const Mesh& m) {
   const Grid& g = sc.grid;
@@ -219,6 +214,122 @@ void add_mesh(Scene& sc, const Mesh& m) {
     sc.end_face();
   }
   sc.link(first);
+}
+
+// Whether the face across slot s lies in the same plane (the slot is an
+// edge inside a flat patch, as the diagonal of a square cut in two, and no
+// boundary of the surface).
+bool flat_edge(const Scene& sc, std::uint32_t s) {
+  const std::uint32_t t = sc.across[s];
+  if (t == kNone) return false;
+  const std::uint32_t f = static_cast<std::uint32_t>(
+      std::upper_bound(sc.begin.begin(), sc.begin.end(), s) - sc.begin.begin() - 1);
+  const std::uint32_t g = static_cast<std::uint32_t>(
+      std::upper_bound(sc.begin.begin(), sc.begin.end(), t) - sc.begin.begin() - 1);
+  for (std::uint32_t k = 0; k < sc.count(g); ++k)
+    if (side(sc.at(g, k), sc.planes[sc.support[f]]) != 0) return false;
+  return true;
+}
+
+// A placed mesh whose faces are convex planar polygons, three at each
+// corner: each face's plane is snapped instead of its corners (its normal
+// rounded at 2^-61, its offset to 2^-20 of a grid unit, far finer than the
+// grid), and each corner is where its three planes meet, so every face stays
+// planar and keeps its neighbours' edges. False, with nothing added, when a
+// corner does not join three faces or the snapped faces would not be convex.
+bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
+  const Grid& g = sc.grid;
+  std::vector<std::array<double, 3>> p(m.vertices.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int k = 0; k < 3; ++k) p[i][k] = (m.vertices[i][k] - g.origin[k]) / g.h;
+  // Planes.
+  std::vector<Plane> pl;
+  pl.reserve(faces.size());
+  for (const auto& f : faces) {
+    if (f.size() < 3) return false;
+    double n[3] = {0, 0, 0}, c[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < f.size(); ++i) {  // Newell's normal
+      const auto &a = p[f[i]], &b = p[f[(i + 1) % f.size()]];
+      n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      for (int k = 0; k < 3; ++k) c[k] += a[k] / static_cast<double>(f.size());
+    }
+    const double big = std::max({std::fabs(n[0]), std::fabs(n[1]), std::fabs(n[2])});
+    if (!(big > 0) || !std::isfinite(big)) return false;
+    std::int64_t ni[3];
+    i128 sum = 0;
+    for (int k = 0; k < 3; ++k) {
+      ni[k] = std::llround(std::ldexp(n[k] / big, 61));
+      sum += static_cast<i128>(ni[k]) * std::llround(std::ldexp(c[k], 20));
+    }
+    const i128 half = static_cast<i128>(1) << 19;
+    const i128 d = -((sum + (sum >= 0 ? half : -half)) / (static_cast<i128>(1) << 20));
+    pl.emplace_back(ni[0], ni[1], ni[2], d);
+  }
+  // The faces at each corner, and the face across each edge.
+  std::vector<std::array<std::uint32_t, 3>> at(m.vertices.size());
+  std::vector<std::uint8_t> count(m.vertices.size(), 0);
+  std::unordered_map<std::uint64_t, std::uint32_t> edge_face;  // directed edge -> face
+  for (std::uint32_t f = 0; f < faces.size(); ++f) {
+    for (std::size_t i = 0; i < faces[f].size(); ++i) {
+      const std::uint32_t v = faces[f][i], w = faces[f][(i + 1) % faces[f].size()];
+      if (count[v] == 3) return false;
+      at[v][count[v]++] = f;
+      edge_face[static_cast<std::uint64_t>(v) << 32 | w] = f;
+    }
+  }
+  for (std::size_t v = 0; v < count.size(); ++v)
+    if (count[v] != 0 && count[v] != 3) return false;
+  // Corners: where their three planes meet, near where the mesh has them.
+  const auto base = static_cast<std::uint32_t>(sc.points.size());
+  std::vector<std::uint32_t> index(m.vertices.size(), kNone);
+  std::vector<Point> corners;
+  for (std::size_t v = 0; v < count.size(); ++v) {
+    if (!count[v]) continue;
+    const std::optional<Point> q = meet(pl[at[v][0]], pl[at[v][1]], pl[at[v][2]]);
+    if (!q) return false;
+    const double off =
+        std::fabs(q->ax - p[v][0]) + std::fabs(q->ay - p[v][1]) + std::fabs(q->az - p[v][2]);
+    if (!(off < 0.5)) return false;  // ill-conditioned: corner snapping does better
+    index[v] = base + static_cast<std::uint32_t>(corners.size());
+    corners.push_back(*q);
+  }
+  auto point = [&](std::uint32_t v) -> const Point& { return corners[index[v] - base]; };
+  // Each edge lies on the plane of the face across, flipped (the face is
+  // behind it: the solid is convex at the edge); check every corner turns.
+  std::vector<std::uint32_t> across_face;
+  for (std::uint32_t f = 0; f < faces.size(); ++f) {
+    const auto& fc = faces[f];
+    for (std::size_t i = 0; i < fc.size(); ++i) {
+      const std::uint32_t v = fc[i], w = fc[(i + 1) % fc.size()];
+      const auto it = edge_face.find(static_cast<std::uint64_t>(w) << 32 | v);
+      if (it == edge_face.end()) return false;
+      const Plane bound = pl[it->second].flipped();
+      if (side(point(fc[(i + 2) % fc.size()]), bound) <= 0) return false;
+      across_face.push_back(it->second);
+    }
+  }
+  // Add: the points, each face's plane and its flipped copy (an edge plane).
+  sc.points.insert(sc.points.end(), corners.begin(), corners.end());
+  const auto plane_base = static_cast<std::uint32_t>(sc.planes.size());
+  for (const Plane& q : pl) {
+    sc.planes.push_back(q);
+    sc.planes.push_back(q.flipped());
+  }
+  const std::uint32_t first = sc.faces();
+  std::size_t slot = 0;
+  for (std::uint32_t f = 0; f < faces.size(); ++f) {
+    sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
+    sc.support.push_back(plane_base + 2 * f);
+    for (const std::uint32_t v : faces[f]) {
+      sc.corner.push_back(index[v]);
+      sc.edge.push_back(plane_base + 2 * across_face[slot++] + 1);
+    }
+    sc.end_face();
+  }
+  sc.link(first);
+  return true;
 }
 
 // x · 2^k + s, wrapping (the true result fits; the intermediate may not).
@@ -630,7 +741,7 @@ void subdivide(const Scene& sc, Sub& sub) {
     } else {
       const std::uint32_t n = sc.count(g);
       for (std::uint32_t k = 0; k < n; ++k) {
-        if (sc.flat[sc.begin[g] + k]) continue;  // inside g's operand's flat patch
+        if (flat_edge(sc, sc.begin[g] + k)) continue;  // inside g's operand's flat patch
         const Point &p = sc.at(g, k), &q = sc.at(g, (k + 1) % n);
         Box3 b = Box3::around(&p.ax);
         b.add(&q.ax);
@@ -964,7 +1075,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<Mesh> resnapped(operands.size());
   for (const std::uint32_t i : by_position) {
     const Operand& op = operands[i];
-    if (op.mesh || op.other) {
+    if (op.mesh && op.faces && !on_grid(sc.grid, *op.mesh) && add_planar(sc, *op.mesh, *op.faces)) {
+      // (on the grid already, its corners snap exactly and cost less)
+    } else if (op.mesh || op.other) {
       add_mesh(sc, op.mesh ? *op.mesh : converted[i]);
     } else if (op.solid && op.solid->grid.h < sc.grid.h) {
       // A result on a finer grid than this model allows: rounded to it.

@@ -18,6 +18,7 @@
 
 #include <versor/budget.h>
 #include <versor/csg.h>
+#include <versor/geometry.h>
 #include <versor/mesh.h>
 
 #include "csg/plane_geom.h"
@@ -69,6 +70,10 @@ struct Operand {
   const Mesh* mesh = nullptr;
   const PlaneMesh* solid = nullptr;
   const Solid* other = nullptr;
+  // With a mesh: its faces as planar polygons, three at each corner
+  // (geometry.h). Their planes are snapped instead of their corners, so
+  // they stay planar wherever the mesh was placed.
+  const PlanarFaces* faces = nullptr;
 };
 
 // A Solid holding a result, and a Solid as an operand (csg/solid_cgal.cpp,

@@ -122,6 +122,27 @@ Mesh cube_mesh(Vec3 size, bool center) {
   return m;
 }
 
+PlanarFaces cube_faces() {
+  // The quads of cube_mesh's triangle pairs.
+  return {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+}
+
+PlanarFaces cylinder_faces(int segments) {
+  const auto n = static_cast<std::uint32_t>(segments);
+  PlanarFaces f;
+  f.reserve(n + 2);
+  auto& bottom = f.emplace_back();  // ring 0 [0, n), seen from below
+  bottom.push_back(0);
+  for (std::uint32_t j = n - 1; j > 0; --j) bottom.push_back(j);
+  auto& top = f.emplace_back();  // ring 1 [n, 2n)
+  for (std::uint32_t j = 0; j < n; ++j) top.push_back(n + j);
+  for (std::uint32_t j = 0; j < n; ++j) {  // push_band's quads
+    const std::uint32_t k = (j + 1) % n;
+    f.push_back({n + j, j, k, n + k});
+  }
+  return f;
+}
+
 Mesh sphere_mesh(double r, int segments) {
   require_positive(r, "sphere radius");
   if (segments < 3) fail(ErrorCode::InvalidArgument, "a sphere needs at least 3 segments");

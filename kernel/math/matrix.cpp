@@ -61,6 +61,15 @@ Vec3 Mat4::apply_direction(Vec3 d) const {
           m[2][0] * d.x + m[2][1] * d.y + m[2][2] * d.z};
 }
 
+bool Mat4::axis_aligned() const {
+  for (int i = 0; i < 3; ++i) {
+    int terms = 0;
+    for (int j = 0; j < 3; ++j) terms += m[i][j] != 0;
+    if (terms != 1) return false;
+  }
+  return true;
+}
+
 double Mat4::determinant3() const {
   return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
          m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +

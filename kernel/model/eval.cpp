@@ -19,16 +19,6 @@ Mesh to_mesh(const Shape& s, const Budget& budget) {
 
 namespace {
 
-// Whether each coordinate of the image depends on one coordinate only.
-bool axis_aligned(const Mat4& m) {
-  for (int i = 0; i < 3; ++i) {
-    int terms = 0;
-    for (int j = 0; j < 3; ++j) terms += m.m[i][j] != 0;
-    if (terms != 1) return false;
-  }
-  return true;
-}
-
 // Whether every patch of `exact` covering more than 1/16 of the surface lies
 // in one patch of `rounded` (both per face of `m`, in its triangle order).
 bool keeps_large_faces_flat(const Mesh& m, const std::vector<std::uint32_t>& exact,
@@ -65,7 +55,7 @@ Solid to_solid(const Shape& s, const Budget& budget) {
   if (s.transform().is_identity()) return own;
   const Mat4 m = s.transform().matrix();
   const auto* leaf = dynamic_cast<const MeshNode*>(&s.node());
-  if (leaf && axis_aligned(m)) {
+  if (leaf && m.axis_aligned()) {
     // A primitive moved, scaled or turned by quarter turns is placed at the
     // nearest doubles, as it would be exported on its own, unless that bends
     // one of its large flat faces or makes it self-intersect (or a face

@@ -189,7 +189,21 @@ class PlaneTree {
         auto get = [&] { return mesh_node ? mesh_node->checked_mesh() : it.node->mesh(budget_); };
         const Mesh m = it.shape ? at_site(*it.shape, get) : get();
         meshes_.push_back(it.map == identity ? m : transformed(m, it.map));
-        leaf(it.slot, {&meshes_.back(), nullptr, nullptr});
+        const PlanarFaces* faces = nullptr;
+        // Planes are snapped for a turned primitive (its faces would bend
+        // if its corners were); a moved one keeps its corners' snapping,
+        // which puts corners it shares with other shapes on one grid point.
+        if (mesh_node && !mesh_node->planar_faces().empty() && !it.map.axis_aligned()) {
+          // A mirror reverses every face, as it reverses the triangles.
+          if (it.map.determinant3() < 0) {
+            PlanarFaces& r = faces_.emplace_back(mesh_node->planar_faces());
+            for (auto& f : r) std::reverse(f.begin(), f.end());
+            faces = &r;
+          } else {
+            faces = &mesh_node->planar_faces();
+          }
+        }
+        leaf(it.slot, {&meshes_.back(), nullptr, nullptr, faces});
       }
     }
     return plane::solid_of(plane::evaluate(ops_, ex_, budget_));
@@ -206,6 +220,7 @@ class PlaneTree {
   std::vector<plane::Operand> ops_;
   std::deque<Mesh> meshes_;                // the placed leaves (stable addresses)
   std::deque<std::vector<Shape>> shapes_;  // the flattened operands
+  std::deque<PlanarFaces> faces_;          // mirrored faces
 };
 
 Solid BooleanNode::evaluate_plane(const Budget& budget) const {

@@ -42,10 +42,11 @@ class Node {
 // boolean results); any other mesh is checked once before a boolean uses it.
 class MeshNode final : public Node {
  public:
-  MeshNode(std::string kind, Mesh mesh, bool trusted = false)
+  MeshNode(std::string kind, Mesh mesh, bool trusted = false, PlanarFaces faces = {})
       : kind_(std::move(kind)),
         mesh_(std::make_shared<const Mesh>(std::move(mesh))),
-        trusted_(trusted) {}
+        trusted_(trusted),
+        faces_(std::move(faces)) {}
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override { return kind_; }
   Mesh mesh(const Budget&) const override { return *mesh_; }
@@ -55,11 +56,15 @@ class MeshNode final : public Node {
   // The same check; the mesh itself (for the plane engine, which snaps it
   // where it is placed).
   const Mesh& checked_mesh() const;
+  // Its faces as planar polygons, three at each corner (geometry.h), or
+  // none.
+  const PlanarFaces& planar_faces() const { return faces_; }
 
  private:
   std::string kind_;
   std::shared_ptr<const Mesh> mesh_;
   bool trusted_;
+  PlanarFaces faces_;
   mutable std::once_flag once_;
   mutable std::optional<Solid> solid_;
 };

@@ -42,7 +42,7 @@ Shape::Shape(std::shared_ptr<const Node> node, const Transform& record)
 
 Shape Shape::cube(Vec3 size, bool center) {
   return {std::make_shared<MeshNode>("cube " + dims(size) + (center ? " centered" : ""),
-                                     cube_mesh(size, center), true),
+                                     cube_mesh(size, center), true, cube_faces()),
           {}};
 }
 
@@ -60,7 +60,8 @@ Shape Shape::cylinder(double h, double r1, double r2, const Resolution& res, boo
                      (r1 == r2 ? " r=" + format_number(r1)
                                : " r1=" + format_number(r1) + " r2=" + format_number(r2)) +
                      res_text(n) + (center ? " centered" : "");
-  return {std::make_shared<MeshNode>(std::move(kind), cylinder_mesh(h, r1, r2, n, center), true),
+  return {std::make_shared<MeshNode>(std::move(kind), cylinder_mesh(h, r1, r2, n, center), true,
+                                     r1 > 0 && r2 > 0 ? cylinder_faces(n) : PlanarFaces{}),
           {}};
 }
 

@@ -53,6 +53,16 @@ Mesh sphere_mesh(double r, int segments);
 // Cone frustum from z = 0 (radius r1) to z = h (radius r2); one radius may
 // be 0 for an apex. center puts it from -h/2 to h/2.
 Mesh cylinder_mesh(double h, double r1, double r2, int segments, bool center);
+// The faces of cube_mesh and of cylinder_mesh with two caps as convex planar
+// polygons (indices into the mesh's vertices, counter-clockwise seen from
+// outside), each corner joining exactly three of them. The boolean engine
+// keeps such faces exactly planar wherever the solid is placed (it snaps
+// their planes, not their corners); the triangles alone could not say that
+// a frustum's side quads are flat.
+using PlanarFaces = std::vector<std::vector<std::uint32_t>>;
+PlanarFaces cube_faces();
+PlanarFaces cylinder_faces(int segments);  // both radii positive
+
 // The circle of radius r (minor_segments) at distance R from the z axis,
 // swept round it in major_segments steps. Requires R > r > 0.
 Mesh torus_mesh(double R, double r, int major_segments, int minor_segments);

@@ -22,6 +22,9 @@ struct Mat4 {
   Vec3 apply_point(Vec3 p) const;
   Vec3 apply_direction(Vec3 d) const;
   double determinant3() const;  // of the linear 3×3 part
+  // Whether each coordinate of the image depends on one coordinate only (a
+  // move, a scale along the axes, quarter turns, mirrors in axis planes).
+  bool axis_aligned() const;
   // Inverse of an affine matrix; throws Error(InvalidArgument) when singular.
   Mat4 inverse() const;
   bool is_affine() const;
