@@ -526,7 +526,7 @@ int shape_rotate_extrude(lua_State* L) {  // () or {angle = 360, fn =, fa =, fs 
 }
 
 int shape_volume(lua_State* L) {
-  lua_pushnumber(L, volume(to_mesh(self(L), budget(L))));
+  lua_pushnumber(L, volume_of(self(L), budget(L)));
   return 1;
 }
 

@@ -58,8 +58,9 @@ std::size_t exact_self_intersections(const plane::PlaneMesh& pm) {
   using SM = CGAL::Surface_mesh<K::Point_3>;
   SM sm;
   std::vector<SM::Vertex_index> v;
+  const std::vector<plane::Point> points = pm.made_points(pm.made_planes());
   for (const std::uint32_t i : which) {
-    const plane::Point& p = pm.points[i];
+    const plane::Point& p = points[i];
     mpq_class c[3] = {
         {to_mpz(p.x), to_mpz(p.w)}, {to_mpz(p.y), to_mpz(p.w)}, {to_mpz(p.z), to_mpz(p.w)}};
     for (mpq_class& q : c) q.canonicalize();

@@ -14,6 +14,9 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -121,6 +124,21 @@ struct Scene {
 
   std::uint32_t faces() const { return static_cast<std::uint32_t>(op.size()); }
   std::uint32_t count(std::uint32_t f) const { return begin[f + 1] - begin[f]; }
+  // Empty again, keeping the arrays' memory.
+  void clear() {
+    grid = {};
+    points.clear();
+    planes.clear();
+    op.clear();
+    support.clear();
+    begin.assign(1, 0);
+    corner.clear();
+    edge.clear();
+    across.clear();
+    box.clear();
+    op_begin.assign(1, 0);
+    op_box.clear();
+  }
   const Point& at(std::uint32_t f, std::uint32_t k) const { return points[corner[begin[f] + k]]; }
   const Plane& plane_of(std::uint32_t f, std::uint32_t k) const {
     return planes[edge[begin[f] + k]];
@@ -311,8 +329,16 @@ bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
     }
   }
   // Add: the points, each face's plane and its flipped copy (an edge plane).
-  sc.points.insert(sc.points.end(), corners.begin(), corners.end());
   const auto plane_base = static_cast<std::uint32_t>(sc.planes.size());
+  {
+    std::size_t i = 0;
+    for (std::size_t v = 0; v < count.size(); ++v) {
+      if (!count[v]) continue;
+      corners[i++].def = {plane_base + 2 * at[v][0], plane_base + 2 * at[v][1],
+                          plane_base + 2 * at[v][2]};
+    }
+  }
+  sc.points.insert(sc.points.end(), corners.begin(), corners.end());
   for (const Plane& q : pl) {
     sc.planes.push_back(q);
     sc.planes.push_back(q.flipped());
@@ -346,36 +372,54 @@ void add_solid(Scene& sc, const PlaneMesh& pm) {
   std::int64_t shift[3];
   for (int i = 0; i < 3; ++i)
     shift[i] = std::llround((pm.grid.origin[i] - sc.grid.origin[i]) / sc.grid.h);
-  const auto point_base = static_cast<std::uint32_t>(sc.points.size());
-  for (const Point& p : pm.points) {
-    if (p.grid) {
-      Grid3 c;
-      for (int i = 0; i < 3; ++i) c[i] = static_cast<std::int64_t>(rescaled(p.g[i], k, shift[i]));
-      sc.points.push_back(Point::on_grid(c));
-    } else {
-      Coord x[3] = {p.x, p.y, p.z};
-      for (int i = 0; i < 3; ++i)
-        x[i] = exact::shifted_left(x[i], k) + exact::mul<4>(Int<1>(shift[i]), p.w);
-      sc.points.push_back(Point::homogeneous(x[0], x[1], x[2], p.w));
-    }
-  }
+  const bool same = k == 0 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0;
   const auto plane_base = static_cast<std::uint32_t>(sc.planes.size());
-  for (const Plane& q : pm.planes) {
+  for (const PlaneCoefs& c : pm.planes) {
+    const Plane q = c.plane();
+    if (same) {
+      sc.planes.push_back(q);
+      continue;
+    }
     const i128 ns = static_cast<i128>(q.n[0]) * shift[0] + static_cast<i128>(q.n[1]) * shift[1] +
                     static_cast<i128>(q.n[2]) * shift[2];
     sc.planes.emplace_back(q.n[0], q.n[1], q.n[2], rescaled(q.d, k, -ns));
   }
-  const std::uint32_t first = sc.faces();
-  for (std::size_t f = 0; f < pm.faces(); ++f) {
-    sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
-    sc.support.push_back(plane_base + pm.support[f]);
-    for (std::uint32_t s = pm.begin[f]; s < pm.begin[f + 1]; ++s) {
-      sc.corner.push_back(point_base + pm.corner[s]);
-      sc.edge.push_back(plane_base + pm.edge[s]);
+  // Each corner where its planes (rescaled) meet; grid points rescaled.
+  const auto point_base = static_cast<std::uint32_t>(sc.points.size());
+  for (const Corner& c : pm.points) {
+    if (c.grid) {
+      Grid3 g;
+      for (int i = 0; i < 3; ++i) {
+        g[i] = static_cast<std::int64_t>(rescaled(static_cast<std::int32_t>(c.at[i]), k, shift[i]));
+      }
+      sc.points.push_back(Point::on_grid(g));
+    } else {
+      const std::uint32_t a0 = plane_base + c.at[0], a1 = plane_base + c.at[1],
+                          a2 = plane_base + c.at[2];
+      const std::optional<Point> q = meet(sc.planes[a0], sc.planes[a1], sc.planes[a2]);
+      if (!q) throw Unsupported("a corner of an earlier result has lost its planes");
+      sc.points.push_back(*q);
+      sc.points.back().def = {a0, a1, a2};
     }
-    sc.end_face();
   }
-  sc.link(first);
+  const auto slot_base = static_cast<std::uint32_t>(sc.corner.size());
+  const auto op = static_cast<std::uint32_t>(sc.op_begin.size() - 1);
+  sc.op.insert(sc.op.end(), pm.faces(), op);
+  sc.support.reserve(sc.support.size() + pm.faces());
+  for (const std::uint32_t q : pm.support) sc.support.push_back(plane_base + q);
+  for (std::size_t f = 0; f < pm.faces(); ++f) sc.begin.push_back(slot_base + pm.begin[f + 1]);
+  sc.corner.reserve(sc.corner.size() + pm.corner.size());
+  for (const std::uint32_t v : pm.corner) sc.corner.push_back(point_base + v);
+  sc.edge.reserve(sc.edge.size() + pm.edge.size());
+  for (const std::uint32_t q : pm.edge) sc.edge.push_back(plane_base + q);
+  sc.across.reserve(sc.across.size() + pm.across.size());
+  for (const std::uint32_t t : pm.across) sc.across.push_back(t == kNone ? kNone : slot_base + t);
+  for (std::size_t f = 0; f < pm.faces(); ++f) {
+    const std::uint32_t g = static_cast<std::uint32_t>(sc.box.size());
+    Box3 b = Box3::around(&sc.at(g, 0).ax);
+    for (std::uint32_t j = 1; j < sc.count(g); ++j) b.add(&sc.at(g, j).ax);
+    sc.box.push_back(b.grown(margin_for(b)));
+  }
 }
 
 // ---- the expression -----------------------------------------------------------
@@ -519,6 +563,66 @@ Sides sides_of(const Scene& sc, std::uint32_t f, const Plane& p) {
   return r;
 }
 
+// The interval of face f along a line direction u where f crosses plane q
+// (in doubles, grid units); false when f's corners are all clearly on one
+// side of q (then f does not reach it).
+bool crossing_interval(const Scene& sc, std::uint32_t f, const Plane& q, const double u[3],
+                       double& lo, double& hi) {
+  const std::uint32_t n = sc.count(f);
+  const double scale = std::fabs(q.dn[0]) + std::fabs(q.dn[1]) + std::fabs(q.dn[2]);
+  double dist[64];
+  std::vector<double> more;
+  double* dv = n <= 64 ? dist : (more.resize(n), more.data());
+  bool pos = false, neg = false;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const Point& p = sc.at(f, k);
+    dv[k] = (q.dn[0] * p.ax + q.dn[1] * p.ay + q.dn[2] * p.az + q.dd) / scale;
+    pos |= dv[k] >= 0;
+    neg |= dv[k] <= 0;
+  }
+  if (!pos || !neg) return false;
+  lo = 1e300;
+  hi = -1e300;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const Point &a = sc.at(f, k), &b = sc.at(f, (k + 1) % n);
+    const double da = dv[k], db = dv[(k + 1) % n];
+    auto take = [&](double x, double y, double z) {
+      const double t = u[0] * x + u[1] * y + u[2] * z;
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+    };
+    if (da == 0) take(a.ax, a.ay, a.az);
+    if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+      const double w = da / (da - db);
+      take(a.ax + w * (b.ax - a.ax), a.ay + w * (b.ay - a.ay), a.az + w * (b.az - a.az));
+    }
+  }
+  return lo <= hi;
+}
+
+// Whether faces f and g (not coplanar) can touch: the pieces of each that
+// cross the other's plane overlap along the line where the planes meet.
+// Decided in doubles with a margin far above their error (a pair it keeps
+// by mistake costs only a wasted split, one it dropped would be wrong).
+bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
+  const Plane &pf = sc.planes[sc.support[f]], &pg = sc.planes[sc.support[g]];
+  double u[3] = {pf.dn[1] * pg.dn[2] - pf.dn[2] * pg.dn[1],
+                 pf.dn[2] * pg.dn[0] - pf.dn[0] * pg.dn[2],
+                 pf.dn[0] * pg.dn[1] - pf.dn[1] * pg.dn[0]};
+  const double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const double nf = std::sqrt(pf.dn[0] * pf.dn[0] + pf.dn[1] * pf.dn[1] + pf.dn[2] * pf.dn[2]);
+  const double ng = std::sqrt(pg.dn[0] * pg.dn[0] + pg.dn[1] * pg.dn[1] + pg.dn[2] * pg.dn[2]);
+  // Nearly parallel planes: the line is ill-defined; keep the pair.
+  if (!(len > 1e-6 * nf * ng)) return true;
+  for (double& c : u) c /= len;
+  double flo, fhi, glo, ghi;
+  if (!crossing_interval(sc, f, pg, u, flo, fhi)) return true;  // (the exact test decides)
+  if (!crossing_interval(sc, g, pf, u, glo, ghi)) return true;
+  const double margin =
+      1e-3 + 1e-9 * (std::fabs(flo) + std::fabs(fhi) + std::fabs(glo) + std::fabs(ghi));
+  return !(fhi + margin < glo || ghi + margin < flo);
+}
+
 // How face g meets the plane of face f; false when it cannot matter (it
 // stays on one side, touching the plane at one point at most).
 bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
@@ -532,7 +636,7 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
     c.same = dot_sign(sf.n, sg.n) > 0;
     return true;
   }
-  return !gs.apart() && !sides_of(sc, f, sg).apart();
+  return !gs.apart() && !sides_of(sc, f, sg).apart() && may_touch(sc, f, g);
 }
 
 // ---- one face's subdivision -------------------------------------------------------
@@ -656,6 +760,7 @@ bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
     const std::optional<Point> w = meet(sf, plane_at(sc, sub.he[loop[i]].plane), plane_at(sc, x));
     if (!w) throw Unsupported("a splitting plane meets an edge in no point");
     sub.local.push_back(*w);
+    sub.local.back().def = {sc.support[sub.face], sub.he[loop[i]].plane >> 1, x >> 1};
     split_edge(sub, loop[i], kLocal | static_cast<std::uint32_t>(sub.local.size() - 1));
     walk.push_back(sub.he[loop[i]].next);  // starts at the new corner, which lies on x
     walk_sign.push_back(0);
@@ -767,10 +872,40 @@ void add_to(Tree::Winding& w, std::uint32_t op, std::int32_t d) {
   }
 }
 
+// A scene's arrays, kept from one evaluation to the next on each thread:
+// booleans in a loop (an iterated difference) would otherwise take fresh
+// memory every time, and a fresh page costs a fault when first written.
+// (An evaluation never starts another on its own thread.)
+class SceneLease {
+ public:
+  SceneLease() : scene_(free_.empty() ? std::make_unique<Scene>() : take()) { scene_->clear(); }
+  ~SceneLease() {
+    if (free_.size() < 2) free_.push_back(std::move(scene_));
+  }
+  SceneLease(const SceneLease&) = delete;
+  SceneLease& operator=(const SceneLease&) = delete;
+  Scene& operator*() { return *scene_; }
+
+ private:
+  static std::unique_ptr<Scene> take() {
+    auto s = std::move(free_.back());
+    free_.pop_back();
+    return s;
+  }
+  static thread_local std::vector<std::unique_ptr<Scene>> free_;
+  std::unique_ptr<Scene> scene_;
+};
+thread_local std::vector<std::unique_ptr<Scene>> SceneLease::free_;
+
 struct Engine {
-  Scene sc;
+  SceneLease lease;
+  Scene& sc = *lease;
   Tree tree;
-  Bvh bvh;
+  // A hierarchy of each operand's faces (local indices), and one of the
+  // operands' boxes.
+  std::vector<const Bvh*> op_bvh;
+  std::deque<Bvh> own_bvh;
+  Bvh ops_bvh;
   mutable std::atomic<std::size_t> rays{0};
 
   // The windings at a perturbed point, by a ray along +x.
@@ -780,7 +915,7 @@ struct Engine {
     const double margin = 1e-6 + 1e-12 * (std::fabs(v.ax) + std::fabs(v.ay) + std::fabs(v.az));
     const Plane* edges[64];
     std::vector<const Plane*> many;
-    bvh.ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t g) {
+    auto visit = [&](std::uint32_t g) {
       const std::uint32_t n = sc.count(g);
       const Plane* const* list = edges;
       if (n <= 64) {
@@ -792,6 +927,10 @@ struct Engine {
       }
       const int c = ray_crossing(o, sc.planes[sc.support[g]], list, static_cast<int>(n));
       if (c) add_to(w, sc.op[g], c);
+    };
+    ops_bvh.ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t k) {
+      const std::uint32_t first = sc.op_begin[k];
+      op_bvh[k]->ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t j) { visit(first + j); });
     });
     ++rays;
     return w;
@@ -944,8 +1083,29 @@ std::int8_t decide(const Tree& tree, std::uint32_t op, const Tree::Winding& fron
 struct Poly {
   std::uint32_t support;  // plane ref
   std::vector<std::uint32_t> v, plane;
-  bool split = false;  // cut from a face that meets other operands
+  std::vector<std::uint32_t> slot;  // a whole face's: each edge's scene slot
+  std::vector<char> seam;           // each edge: on the seam (matched by its points)
+  std::uint32_t face = kNone;       // a whole face: the scene face
+  bool split = false;               // cut from a face that meets other operands
 };
+
+// The same polygon seen from the other side.
+void flip(Poly& p) {
+  const std::size_t n = p.v.size();
+  std::reverse(p.v.begin(), p.v.end());
+  // Edge i now runs v[i] -> v[i+1]: the plane of the old edge v[i+1] -> v[i].
+  std::reverse(p.plane.begin(), p.plane.end());
+  std::rotate(p.plane.begin(), p.plane.begin() + 1, p.plane.end());
+  if (p.slot.size() == n) {
+    std::reverse(p.slot.begin(), p.slot.end());
+    std::rotate(p.slot.begin(), p.slot.begin() + 1, p.slot.end());
+  }
+  if (p.seam.size() == n) {
+    std::reverse(p.seam.begin(), p.seam.end());
+    std::rotate(p.seam.begin(), p.seam.begin() + 1, p.seam.end());
+  }
+  p.support ^= 1u;
+}
 
 // Joins the kept cells of one face into convex polygons (greedily, across
 // whole shared chains of edges), drops corners where the boundary runs
@@ -1040,13 +1200,9 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
       p.plane.push_back(sub.he[loop[i]].plane);
     }
     // Each kept corner's edge runs to the next kept corner on its plane.
-    if (sub.cells[c].keep < 0) {
-      std::reverse(p.v.begin(), p.v.end());
-      std::reverse(p.plane.begin(), p.plane.end());
-      // Edge i now runs v[i] -> v[i+1]: the plane of the old edge v[i+1] -> v[i].
-      std::rotate(p.plane.begin(), p.plane.begin() + 1, p.plane.end());
-      p.support ^= 1u;
-    }
+    p.slot.assign(p.v.size(), kNone);
+    p.seam.assign(p.v.size(), 1);
+    if (sub.cells[c].keep < 0) flip(p);
     out.push_back(std::move(p));
   }
 }
@@ -1072,7 +1228,40 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // Scene operands in expression order.
   std::vector<std::uint32_t> by_position(operands.size());
   for (std::uint32_t i = 0; i < operands.size(); ++i) by_position[en.tree.order[i]] = i;
+  {
+    // One allocation for each of the scene's arrays (growing them copies).
+    std::size_t points = 0, faces = 0, slots = 0, planes = 0;
+    for (std::size_t i = 0; i < operands.size(); ++i) {
+      const Operand& op = operands[i];
+      const Mesh* m = op.mesh ? op.mesh : op.other ? &converted[i] : nullptr;
+      if (m) {
+        points += m->vertices.size();
+        faces += m->triangles.size();
+        slots += 3 * m->triangles.size();
+        planes += 4 * m->triangles.size();
+      } else if (op.solid) {
+        points += op.solid->points.size();
+        faces += op.solid->faces();
+        slots += op.solid->corner.size();
+        planes += op.solid->planes.size();
+      }
+    }
+    // (With room to grow: the next evaluation is often a little larger.)
+    auto room = [](auto& v, std::size_t n) {
+      if (v.capacity() < n) v.reserve(n + n / 2);
+    };
+    room(sc.points, points);
+    room(sc.planes, planes);
+    room(sc.op, faces);
+    room(sc.support, faces);
+    room(sc.begin, faces + 1);
+    room(sc.box, faces);
+    room(sc.corner, slots);
+    room(sc.edge, slots);
+    room(sc.across, slots);
+  }
   std::vector<Mesh> resnapped(operands.size());
+  const auto ops = static_cast<std::uint32_t>(operands.size());
   for (const std::uint32_t i : by_position) {
     const Operand& op = operands[i];
     if (op.mesh && op.faces && !on_grid(sc.grid, *op.mesh) && add_planar(sc, *op.mesh, *op.faces)) {
@@ -1092,22 +1281,50 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   stats.faces = faces;
   stats.snap_ms = ms_since(t0);
 
-  // Candidates.
+  // Candidates: pairs of faces of different operands whose boxes overlap.
+  // Only faces inside another operand's box take part (after an earlier
+  // result is cut by one small shape, most of its faces are far from it).
   t0 = Clock::now();
-  en.bvh.build(sc.box);
+  sc.op_box.assign(ops, Box3{});
+  for (std::uint32_t k = 0; k < ops; ++k) {
+    bool first = true;
+    for (std::uint32_t f = sc.op_begin[k]; f < sc.op_begin[k + 1]; ++f) {
+      if (first)
+        sc.op_box[k] = sc.box[f];
+      else
+        sc.op_box[k].add(sc.box[f]);
+      first = false;
+    }
+  }
+  en.ops_bvh.build(sc.op_box);
+  for (std::uint32_t k = 0; k < ops; ++k) {
+    Bvh& b = en.own_bvh.emplace_back();
+    b.build(
+        std::vector<Box3>(sc.box.begin() + sc.op_begin[k], sc.box.begin() + sc.op_begin[k + 1]));
+    en.op_bvh.push_back(&b);
+  }
+  // Each face against the faces of the other operands whose boxes it
+  // overlaps.
   std::vector<std::vector<Cand>> cands(faces);
+  std::vector<char> active(faces, 0);  // inside another operand's box
   parallel_for((faces + 255) / 256,
                [&](std::size_t chunk) {
                  const std::uint32_t lo = static_cast<std::uint32_t>(chunk * 256);
                  const std::uint32_t hi = std::min(faces, lo + 256);
                  for (std::uint32_t f = lo; f < hi; ++f) {
-                   en.bvh.query(sc.box[f], [&](std::uint32_t g) {
-                     if (sc.op[g] == sc.op[f]) return;
-                     Cand c{};
-                     if (classify_pair(sc, f, g, c)) cands[f].push_back(c);
+                   bool near = false;
+                   en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
+                     if (k == sc.op[f]) return;
+                     near = true;
+                     const std::uint32_t first = sc.op_begin[k];
+                     en.op_bvh[k]->query(sc.box[f], [&](std::uint32_t j) {
+                       Cand c{};
+                       if (classify_pair(sc, f, first + j, c)) cands[f].push_back(c);
+                     });
                    });
+                   active[f] = near;
                    std::sort(cands[f].begin(), cands[f].end(),
-                             [](const Cand& a, const Cand& b) { return a.g < b.g; });
+                             [](const Cand& x, const Cand& y) { return x.g < y.g; });
                  }
                },
                budget);
@@ -1190,7 +1407,11 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   stats.rays = en.rays;
   stats.classify_ms = ms_since(t0);
 
-  // Output.
+  // Output: the pieces of split faces, and the untouched faces kept whole
+  // (as they are or flipped). Untouched faces that meet only untouched
+  // faces kept the same way are copied with their edges' links; the seam
+  // (pieces, and whole faces next to pieces or to faces not kept alike) is
+  // welded, has its T-junctions filled and is checked edge by edge.
   t0 = Clock::now();
   std::vector<std::uint32_t> base(subs.size());
   std::uint32_t total = static_cast<std::uint32_t>(sc.points.size());
@@ -1198,36 +1419,53 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     base[i] = total;
     total += static_cast<std::uint32_t>(subs[i].local.size());
   }
-  std::vector<Poly> polys;
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if (sub_of[f] != kNone) {
-      emit_cells(sc, subs[sub_of[f]], base[sub_of[f]], polys);
-      continue;
-    }
-    const std::int8_t keep = decide(en.tree, sc.op[f], region_front[find(f)], {});
-    if (!keep) continue;
-    Poly p;
-    p.support = 2 * sc.support[f];
-    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
-      p.v.push_back(sc.corner[s]);
-      p.plane.push_back(2 * sc.edge[s]);
-    }
-    if (keep < 0) {
-      std::reverse(p.v.begin(), p.v.end());
-      std::reverse(p.plane.begin(), p.plane.end());
-      std::rotate(p.plane.begin(), p.plane.begin() + 1, p.plane.end());
-      p.support ^= 1u;
-    }
-    polys.push_back(std::move(p));
-  }
   auto point = [&](std::uint32_t g) -> const Point& {
     if (g < sc.points.size()) return sc.points[g];
     const std::size_t i =
         static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), g) - base.begin()) - 1;
     return subs[i].local[g - base[i]];
   };
+  std::vector<std::int8_t> kept(faces, 0);  // untouched faces: +1 as it is, -1 flipped
+  for (std::uint32_t f = 0; f < faces; ++f)
+    if (sub_of[f] == kNone) kept[f] = decide(en.tree, sc.op[f], region_front[find(f)], {});
+  // An untouched face is on the seam when some edge's face across is not an
+  // untouched face kept the same way.
+  auto seam_slot = [&](std::uint32_t f, std::uint32_t s) {
+    const std::uint32_t t = sc.across[s];
+    if (t == kNone) return true;
+    const std::uint32_t g = slot_face[t];
+    return sub_of[g] != kNone || kept[g] != kept[f];
+  };
+  std::vector<Poly> polys;
+  std::vector<std::uint32_t> interior;  // untouched faces off the seam
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (sub_of[f] != kNone) {
+      emit_cells(sc, subs[sub_of[f]], base[sub_of[f]], polys);
+      continue;
+    }
+    if (!kept[f]) continue;
+    bool on_seam = false;
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1] && !on_seam; ++s)
+      on_seam = seam_slot(f, s);
+    if (!on_seam) {
+      interior.push_back(f);
+      continue;
+    }
+    Poly p;
+    p.support = 2 * sc.support[f];
+    p.face = f;
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+      p.v.push_back(sc.corner[s]);
+      p.plane.push_back(2 * sc.edge[s]);
+      p.slot.push_back(s);
+      p.seam.push_back(seam_slot(f, s));
+    }
+    if (kept[f] < 0) flip(p);
+    polys.push_back(std::move(p));
+  }
 
-  // Weld equal points (exactly), by a hash of their approximations.
+  // Weld equal points (exactly), by a hash of their approximations, on the
+  // seam.
   std::vector<std::uint32_t> weld(total, kNone);
   std::vector<std::uint32_t> rep;  // welded id -> global ref
   {
@@ -1239,59 +1477,68 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                    static_cast<std::int64_t>(std::floor(p.az / q + off[2]))};
     };
     const double zero[3] = {0, 0, 0};
-    for (Poly& p : polys) {
-      for (std::uint32_t& v : p.v) {
-        if (weld[v] == kNone) {
-          const Point& pt = point(v);
-          std::uint32_t found = kNone;
-          // The cells the point could be in, given its approximation's error.
-          for (int corner = 0; corner < 8 && found == kNone; ++corner) {
-            double off[3];
-            for (int k = 0; k < 3; ++k) off[k] = (corner >> k & 1) ? 1e-3 : -1e-3;
-            const Grid3 kk = key(pt, off);
-            bool repeat = false;
-            for (int c2 = 0; c2 < corner && !repeat; ++c2) {
-              double o2[3];
-              for (int k = 0; k < 3; ++k) o2[k] = (c2 >> k & 1) ? 1e-3 : -1e-3;
-              repeat = key(pt, o2) == kk;
-            }
-            if (repeat) continue;
-            const auto it = cells.find(kk);
-            if (it == cells.end()) continue;
-            for (const std::uint32_t id : it->second) {
-              if (same_point(point(rep[id]), pt)) {
-                found = id;
-                break;
-              }
-            }
-          }
-          if (found == kNone) {
-            found = static_cast<std::uint32_t>(rep.size());
-            rep.push_back(v);
-            cells[key(pt, zero)].push_back(found);
-          }
-          weld[v] = found;
+    auto hashed = [&](std::uint32_t v) {
+      if (weld[v] != kNone) return weld[v];
+      const Point& pt = point(v);
+      std::uint32_t found = kNone;
+      // The cells the point could be in, given its approximation's error.
+      for (int corner = 0; corner < 8 && found == kNone; ++corner) {
+        double off[3];
+        for (int k = 0; k < 3; ++k) off[k] = (corner >> k & 1) ? 1e-3 : -1e-3;
+        const Grid3 kk = key(pt, off);
+        bool repeat = false;
+        for (int c2 = 0; c2 < corner && !repeat; ++c2) {
+          double o2[3];
+          for (int k = 0; k < 3; ++k) o2[k] = (c2 >> k & 1) ? 1e-3 : -1e-3;
+          repeat = key(pt, o2) == kk;
         }
-        v = weld[v];
+        if (repeat) continue;
+        const auto it = cells.find(kk);
+        if (it == cells.end()) continue;
+        for (const std::uint32_t id : it->second) {
+          if (same_point(point(rep[id]), pt)) {
+            found = id;
+            break;
+          }
+        }
+      }
+      if (found == kNone) {
+        found = static_cast<std::uint32_t>(rep.size());
+        rep.push_back(v);
+        cells[key(pt, zero)].push_back(found);
+      }
+      return weld[v] = found;
+    };
+    for (Poly& p : polys)
+      for (std::uint32_t& v : p.v) v = hashed(v);
+    // Off the seam, each point is its operand's own (operands' points meet
+    // only where their faces do, which is on the seam).
+    for (const std::uint32_t f : interior) {
+      for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+        const std::uint32_t v = sc.corner[s];
+        if (weld[v] != kNone) continue;
+        weld[v] = static_cast<std::uint32_t>(rep.size());
+        rep.push_back(v);
       }
     }
   }
 
-  // T-junctions: a corner of one polygon inside an edge of another.
+  auto edge_key = [](std::uint32_t a, std::uint32_t b) {
+    return static_cast<std::uint64_t>(a) << 32 | b;
+  };
+  // T-junctions: a corner of one polygon inside a seam edge of another.
   {
     std::unordered_map<std::uint64_t, std::uint32_t> directed;
-    auto edge_key = [](std::uint32_t a, std::uint32_t b) {
-      return static_cast<std::uint64_t>(a) << 32 | b;
-    };
     for (const Poly& p : polys)
       for (std::size_t i = 0; i < p.v.size(); ++i)
-        ++directed[edge_key(p.v[i], p.v[(i + 1) % p.v.size()])];
+        if (p.seam[i]) ++directed[edge_key(p.v[i], p.v[(i + 1) % p.v.size()])];
     // Candidates: every corner of a polygon cut from a split face (where
     // operands touch, two sheets may meet along an edge whose vertices only
-    // one of them has), and both ends of every unmatched edge.
+    // one of them has), and both ends of every unmatched seam edge.
     std::vector<char> candidate(rep.size(), 0);
     for (const Poly& p : polys) {
       for (std::size_t i = 0; i < p.v.size(); ++i) {
+        if (!p.seam[i]) continue;
         const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
         if (p.split || !directed.count(edge_key(b, a))) candidate[a] = candidate[b] = 1;
       }
@@ -1306,13 +1553,16 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     Bvh index;
     index.build(loose_box);
     for (Poly& p : polys) {
-      std::vector<std::uint32_t> nv, np;
+      std::vector<std::uint32_t> nv, np, ns;
+      std::vector<char> nseam;
       bool changed = false;
       for (std::size_t i = 0; i < p.v.size(); ++i) {
         const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
         nv.push_back(a);
         np.push_back(p.plane[i]);
-        if (!p.split && directed.count(edge_key(b, a))) continue;
+        ns.push_back(p.slot[i]);
+        nseam.push_back(p.seam[i]);
+        if (!p.seam[i] || (!p.split && directed.count(edge_key(b, a)))) continue;
         const Point &pa = point(rep[a]), &pb = point(rep[b]);
         int axis = 0;
         double best = -1;
@@ -1341,6 +1591,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         for (const std::uint32_t c : on) {
           nv.push_back(c);
           np.push_back(p.plane[i]);
+          ns.push_back(kNone);  // a new edge: no slot of its face
+          nseam.push_back(1);
         }
         stats.t_junctions += on.size();
         changed = true;
@@ -1348,56 +1600,142 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       if (changed) {
         p.v = std::move(nv);
         p.plane = std::move(np);
+        p.slot = std::move(ns);
+        p.seam = std::move(nseam);
       }
-    }
-    // Every edge must now be run once each way.
-    directed.clear();
-    for (const Poly& p : polys)
-      for (std::size_t i = 0; i < p.v.size(); ++i)
-        ++directed[edge_key(p.v[i], p.v[(i + 1) % p.v.size()])];
-    for (const auto& [k, n] : directed) {
-      const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k);
-      const auto back = directed.find(edge_key(b, a));
-      if (n > 1 || (back != directed.end() && back->second > 1)) {
-        const Expression::Node& root = expression.nodes.front();
-        fail(ErrorCode::Geometry,
-             std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
-                 " has no valid result: it would not be a closed 2-manifold (operands that touch "
-                 "only along an edge or at a point, near " +
-                 to_string(PlaneMesh{sc.grid}.world(point(rep[a]))) + ")");
-      }
-      if (back == directed.end())
-        throw Unsupported("an edge of the result has no partner (near " +
-                          to_string(PlaneMesh{sc.grid}.world(point(rep[a]))) + ")");
     }
   }
 
-  // Assemble.
+  // Assemble: seam polygons, then the faces off the seam, as they are.
   auto out = std::make_shared<PlaneMesh>();
   out->grid = sc.grid;
+  std::vector<Point> made;  // the result's points with their coordinates (for boxes)
+  made.reserve(rep.size());
   out->points.reserve(rep.size());
-  for (const std::uint32_t g : rep) out->points.push_back(point(g));
-  std::unordered_map<std::uint32_t, std::uint32_t> plane_index;
+  std::vector<std::uint32_t> plane_index(2 * sc.planes.size(), kNone);
   auto plane_id = [&](std::uint32_t ref) {
-    const auto [it, fresh] =
-        plane_index.try_emplace(ref, static_cast<std::uint32_t>(out->planes.size()));
-    if (fresh) {
+    std::uint32_t& id = plane_index[ref];
+    if (id == kNone) {
+      id = static_cast<std::uint32_t>(out->planes.size());
       const Plane& p = sc.planes[ref >> 1];
-      out->planes.push_back(ref & 1 ? p.flipped() : p);
+      out->planes.push_back(PlaneCoefs::of(ref & 1 ? p.flipped() : p));
     }
-    return it->second;
+    return id;
   };
+  for (const std::uint32_t g : rep) {
+    const Point& p = point(g);
+    made.push_back(p);
+    if (p.grid) {
+      out->points.push_back({{static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g[0])),
+                              static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g[1])),
+                              static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g[2]))},
+                             true});
+    } else {
+      out->points.push_back(
+          {{plane_id(2 * p.def[0]), plane_id(2 * p.def[1]), plane_id(2 * p.def[2])}, false});
+    }
+  }
+  std::vector<std::uint32_t> out_slot(sc.corner.size(), kNone);  // scene slot -> output slot
+  std::vector<std::uint32_t> seam_slots;                         // output slots of seam edges
   for (const Poly& p : polys) {
     out->support.push_back(plane_id(p.support));
     for (std::size_t i = 0; i < p.v.size(); ++i) {
+      const auto o = static_cast<std::uint32_t>(out->corner.size());
+      if (p.slot[i] != kNone) out_slot[p.slot[i]] = o;
+      if (p.seam[i]) seam_slots.push_back(o);
       out->corner.push_back(p.v[i]);
       out->edge.push_back(plane_id(p.plane[i]));
     }
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
-  for (const Point& p : out->points) out->box.add(out->world(p));
+  for (const std::uint32_t f : interior) {
+    const std::uint32_t b = sc.begin[f], n = sc.count(f);
+    const bool flipped = kept[f] < 0;
+    out->support.push_back(plane_id(2 * sc.support[f] + flipped));
+    for (std::uint32_t i = 0; i < n; ++i) {
+      // Flipped: corners in reverse, edge i running the old edge n - 2 - i.
+      const std::uint32_t c = flipped ? n - 1 - i : i;
+      const std::uint32_t e = flipped ? (2 * n - 2 - i) % n : i;
+      out_slot[b + e] = static_cast<std::uint32_t>(out->corner.size());
+      out->corner.push_back(weld[sc.corner[b + c]]);
+      out->edge.push_back(plane_id(2 * sc.edge[b + e]));
+    }
+    out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
+  }
+  // Links: across unchanged edges through the scene's links; across the seam
+  // by matching, where every edge must be run exactly once each way.
+  out->across.assign(out->corner.size(), kNone);
+  std::vector<std::uint32_t> out_face(out->corner.size());
+  for (std::uint32_t f = 0; f < out->faces(); ++f)
+    for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s) out_face[s] = f;
+  auto out_next = [&](std::uint32_t s) {
+    const std::uint32_t f = out_face[s];
+    return s + 1 == out->begin[f + 1] ? out->begin[f] : s + 1;
+  };
+  for (std::uint32_t s = 0; s < sc.corner.size(); ++s) {
+    if (out_slot[s] == kNone || sc.across[s] == kNone) continue;
+    const std::uint32_t t = out_slot[sc.across[s]];
+    if (t != kNone && out->across[out_slot[s]] == kNone) {
+      // Only edges that are not on the seam are linked this way.
+      const std::uint32_t o = out_slot[s];
+      if (out->corner[o] == out->corner[out_next(t)] &&
+          out->corner[out_next(o)] == out->corner[t]) {
+        out->across[o] = t;
+        out->across[t] = o;
+      }
+    }
+  }
+  {
+    std::unordered_map<std::uint64_t, std::uint32_t> by_edge;
+    by_edge.reserve(seam_slots.size());
+    for (const std::uint32_t o : seam_slots) {
+      if (out->across[o] != kNone) continue;
+      const std::uint64_t k = edge_key(out->corner[o], out->corner[out_next(o)]);
+      if (!by_edge.emplace(k, o).second) {
+        const Expression::Node& root = expression.nodes.front();
+        fail(ErrorCode::Geometry,
+             std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
+                 " has no valid result: it would not be a closed 2-manifold (operands that touch "
+                 "only along an edge or at a point, near " +
+                 to_string(out->world(made[out->corner[o]])) + ")");
+      }
+    }
+    for (const auto& [k, o] : by_edge) {
+      const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k);
+      const auto back = by_edge.find(edge_key(b, a));
+      if (back == by_edge.end())
+        throw Unsupported("an edge of the result has no partner (near " +
+                          to_string(out->world(made[a])) + ")");
+      out->across[o] = back->second;
+    }
+  }
+  for (const Point& p : made) out->box.add(out->world(p));
+  // The volume, fanned from each face's first corner, in grid units about
+  // the origin (scaled exactly after).
+  {
+    double v = 0;
+    for (std::size_t f = 0; f < out->faces(); ++f) {
+      const Point& a = made[out->corner[out->begin[f]]];
+      for (std::uint32_t s = out->begin[f] + 1; s + 1 < out->begin[f + 1]; ++s) {
+        const Point &b = made[out->corner[s]], &c = made[out->corner[s + 1]];
+        v += a.ax * (b.ay * c.az - b.az * c.ay) + a.ay * (b.az * c.ax - b.ax * c.az) +
+             a.az * (b.ax * c.ay - b.ay * c.ax);
+      }
+    }
+    out->volume = v / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
+  }
   stats.output_faces = out->faces();
   stats.output_ms = ms_since(t0);
+  // One line of figures per evaluation, for bench/ (VERSOR_ENGINE_STATS=1).
+  if (std::getenv("VERSOR_ENGINE_STATS")) {
+    std::fprintf(
+        stderr,
+        "engine: %zu faces %zu pairs %zu split %zu cells %zu rays -> %zu faces | snap %.2f "
+        "cand %.2f split %.2f classify %.2f output %.2f ms\n",
+        stats.faces, stats.candidate_pairs, stats.split_faces, stats.cells, stats.rays,
+        stats.output_faces, stats.snap_ms, stats.candidates_ms, stats.split_ms, stats.classify_ms,
+        stats.output_ms);
+  }
   return out;
 }
 

@@ -82,6 +82,24 @@ struct Plane {
 
 using Grid3 = std::array<std::int64_t, 3>;
 
+// A plane's coefficients alone, as results store them (40 bytes; Plane
+// adds the doubles its filters use).
+struct PlaneCoefs {
+  std::int64_t n[3];
+  std::int64_t d_hi;
+  std::uint64_t d_lo;
+  static PlaneCoefs of(const Plane& p) {
+    const auto u = static_cast<exact::u128>(p.d);
+    return {{p.n[0], p.n[1], p.n[2]},
+            static_cast<std::int64_t>(u >> 64),
+            static_cast<std::uint64_t>(u)};
+  }
+  Plane plane() const {
+    const auto u = (static_cast<exact::u128>(static_cast<std::uint64_t>(d_hi)) << 64) | d_lo;
+    return Plane(n[0], n[1], n[2], static_cast<i128>(u));
+  }
+};
+
 // The plane through grid points a, b, c (counter-clockwise seen from the
 // positive side); degenerate() when they are collinear.
 inline Plane plane_through(const Grid3& a, const Grid3& b, const Grid3& c) {
@@ -123,6 +141,9 @@ struct Point {
   double ax = 0, ay = 0, az = 0;          // X/W, ... in grid units (approximately)
   Grid3 g{};                              // the coordinates, when grid
   bool grid = false;
+  // Bookkeeping of the engine: three planes (indices in the table the point
+  // came with) that meet here, for a point that is not on the grid.
+  std::array<std::uint32_t, 3> def{~0u, ~0u, ~0u};
 
   static Point on_grid(const Grid3& c) {
     Point p;

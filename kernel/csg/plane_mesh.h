@@ -9,6 +9,7 @@
 // power of two finer, with an origin on both grids).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -32,10 +33,17 @@ struct Grid {
   Vec3 origin{};
 };
 
+// A corner as stored: a grid point, or three planes of the mesh that meet
+// there (12 bytes where the point's coordinates need 128).
+struct Corner {
+  std::array<std::uint32_t, 3> at;  // grid: the coordinates (as int32); else plane indices
+  bool grid;
+};
+
 struct PlaneMesh {
   Grid grid;
-  std::vector<Point> points;
-  std::vector<Plane> planes;
+  std::vector<Corner> points;
+  std::vector<PlaneCoefs> planes;
   // Face f: plane `support[f]`, corners corner[begin[f] .. begin[f + 1]),
   // counter-clockwise seen from the positive side of its plane; the edge from
   // corner k to corner k + 1 lies on plane edge[k] (the polygon on its
@@ -45,9 +53,15 @@ struct PlaneMesh {
   std::vector<std::uint32_t> begin{0};
   std::vector<std::uint32_t> corner;
   std::vector<std::uint32_t> edge;
-  Box box;  // world coordinates, of the rounded points
+  std::vector<std::uint32_t> across;  // per corner: the corner of the face running its edge back
+  Box box;                            // world coordinates, of the rounded points
+  double volume = 0;                  // enclosed (world units), from the rounded points
 
   std::size_t faces() const { return support.size(); }
+  // The planes with their filters' doubles, and the points with their
+  // coordinates (each where its planes meet).
+  std::vector<Plane> made_planes() const;
+  std::vector<Point> made_points(const std::vector<Plane>& made) const;
   bool empty() const { return support.empty(); }
   Vec3 world(const Point& p) const;
 };

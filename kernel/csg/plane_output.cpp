@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 #include "csg/plane_mesh.h"
@@ -31,14 +32,15 @@ namespace {
 // that edge's line, so none is flat: a fan from a strict corner c over the
 // edges not on c's two runs, and each of those runs fanned instead from the
 // corner just beyond its far end (which no line of the run passes through).
-void triangulate_convex(const PlaneMesh& m, const std::uint32_t* v, const std::uint32_t* e,
-                        std::size_t n, std::vector<Triangle>& out) {
+void triangulate_convex(const std::vector<Point>& points, const std::vector<Plane>& planes,
+                        const std::uint32_t* v, const std::uint32_t* e, std::size_t n,
+                        std::vector<Triangle>& out) {
   // strict[i]: the boundary turns at corner i (the next corner is off the
   // line of the edge coming in).
   std::vector<char> strict(n);
   std::size_t first = n;
   for (std::size_t i = 0; i < n; ++i) {
-    strict[i] = side(m.points[v[(i + 1) % n]], m.planes[e[(i + n - 1) % n]]) != 0;
+    strict[i] = side(points[v[(i + 1) % n]], planes[e[(i + n - 1) % n]]) != 0;
     if (strict[i] && first == n) first = i;
   }
   if (first == n) throw Error(ErrorCode::Geometry, "a face of a boolean result is flat");
@@ -111,19 +113,46 @@ PlaneKey canonical(const Plane& p) {
 
 }  // namespace
 
+std::vector<Plane> PlaneMesh::made_planes() const {
+  std::vector<Plane> out;
+  out.reserve(planes.size());
+  for (const PlaneCoefs& c : planes) out.push_back(c.plane());
+  return out;
+}
+
+std::vector<Point> PlaneMesh::made_points(const std::vector<Plane>& made) const {
+  std::vector<Point> out;
+  out.reserve(points.size());
+  for (const Corner& c : points) {
+    if (c.grid) {
+      out.push_back(
+          Point::on_grid({static_cast<std::int32_t>(c.at[0]), static_cast<std::int32_t>(c.at[1]),
+                          static_cast<std::int32_t>(c.at[2])}));
+    } else {
+      const std::optional<Point> p = meet(made[c.at[0]], made[c.at[1]], made[c.at[2]]);
+      if (!p) throw Error(ErrorCode::Geometry, "a corner of a boolean result has lost its planes");
+      out.push_back(*p);
+      out.back().def = c.at;
+    }
+  }
+  return out;
+}
+
 std::size_t triangle_count(const PlaneMesh& m) {
   return m.corner.size() - 2 * m.faces();
 }
 
 Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
   const std::size_t faces = m.faces();
+  const std::vector<Plane> planes = m.made_planes();
+  const std::vector<Point> pts = m.made_points(planes);
   // Regions: faces on one oriented plane.
   std::vector<std::uint32_t> group(faces);
   std::vector<std::vector<std::uint32_t>> members;
   {
     std::unordered_map<PlaneKey, std::uint32_t, PlaneKeyHash> ids;
     for (std::size_t f = 0; f < faces; ++f) {
-      const auto [it, fresh] = ids.try_emplace(canonical(m.planes[m.support[f]]),
+      const auto [it, fresh] = ids.try_emplace(canonical(planes[m.support[f]]),
                                                static_cast<std::uint32_t>(members.size()));
       if (fresh) members.emplace_back();
       group[f] = it->second;
@@ -169,7 +198,7 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
   // Corners kept: those where some region's boundary turns or meets itself,
   // and every corner of a region triangulated face by face; a corner every
   // region's boundary passes straight through is left out of all of them.
-  std::vector<char> keep(m.points.size(), 0);
+  std::vector<char> keep(pts.size(), 0);
   std::vector<char> whole(members.size(), 0);  // triangulated face by face
   auto mark_whole = [&](std::size_t g) {
     for (const std::uint32_t f : members[g])
@@ -185,7 +214,7 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
           continue;
         }
         const std::uint32_t t = out_of[g].at(w);
-        if (side(m.points[end_of(t)], m.planes[m.edge[s]]) != 0) keep[w] = 1;
+        if (side(pts[end_of(t)], planes[m.edge[s]]) != 0) keep[w] = 1;
       }
     }
   }
@@ -199,7 +228,7 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
       if (whole[g]) {
         for (const std::uint32_t f : members[g]) {
           const std::uint32_t b = m.begin[f];
-          triangulate_convex(m, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, tris);
+          triangulate_convex(pts, planes, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, tris);
         }
         continue;
       }
@@ -244,11 +273,11 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
       bool convex = simple;
       for (std::size_t i = 0; convex && i < rv.size(); ++i) {
         const std::size_t n = rv.size();
-        convex = side(m.points[rv[(i + 1) % n]], m.planes[re[(i + n - 1) % n]]) >= 0;
+        convex = side(pts[rv[(i + 1) % n]], planes[re[(i + n - 1) % n]]) >= 0;
       }
       if (convex) {
         try {
-          triangulate_convex(m, rv.data(), re.data(), rv.size(), tris);
+          triangulate_convex(pts, planes, rv.data(), re.data(), rv.size(), tris);
           continue;
         } catch (const Error&) {
           // a flat region: no better than the faces
@@ -256,22 +285,22 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
       } else {
         // Projected along the plane's largest normal component (keeping the
         // turning sense when that component is positive).
-        const Plane& pl = m.planes[m.support[members[g].front()]];
+        const Plane& pl = planes[m.support[members[g].front()]];
         const int k = pl.dominant_axis(), u = (k + 1) % 3, w = (k + 2) % 3;
         std::unordered_map<std::uint32_t, std::uint32_t> local;
-        std::vector<Vec2> pts;
+        std::vector<Vec2> flat;
         std::vector<std::uint32_t> index;
         auto at = [&](std::uint32_t p) {
-          const auto [it, fresh] = local.try_emplace(p, static_cast<std::uint32_t>(pts.size()));
+          const auto [it, fresh] = local.try_emplace(p, static_cast<std::uint32_t>(flat.size()));
           if (fresh) {
-            pts.push_back({m.points[p].approx(u), m.points[p].approx(w)});
+            flat.push_back({pts[p].approx(u), pts[p].approx(w)});
             index.push_back(p);
           }
           return it->second;
         };
         std::vector<std::array<std::uint32_t, 2>> edges;
         for (const Chain& c : chains) edges.push_back({at(c.from), at(c.to)});
-        if (const auto t = triangulate_edges(pts, edges)) {
+        if (const auto t = triangulate_edges(flat, edges)) {
           const bool flip = pl.n[k] < 0;
           for (const Triangle& x : *t)
             tris.push_back(flip ? Triangle{index[x[0]], index[x[2]], index[x[1]]}
@@ -286,12 +315,12 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
     }
   }
   // Only the points the triangles use, in their order.
-  std::vector<std::uint32_t> index(m.points.size(), UINT32_MAX);
+  std::vector<std::uint32_t> index(pts.size(), UINT32_MAX);
   for (Triangle& t : tris) {
     for (std::uint32_t& v : t) {
       if (index[v] == UINT32_MAX) {
         index[v] = static_cast<std::uint32_t>(mesh.vertices.size());
-        mesh.vertices.push_back(m.world(m.points[v]));
+        mesh.vertices.push_back(m.world(pts[v]));
         if (points) points->push_back(v);
       }
       v = index[v];

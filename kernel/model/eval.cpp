@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "csg/plane_mesh.h"
 #include "model/node.h"
 #include "model/site.h"
 #include "model/validate.h"
@@ -77,6 +78,16 @@ Solid to_solid(const Shape& s, const Budget& budget) {
   // The record of a boolean result is applied exactly, so nested booleans
   // never round in between.
   return own.transformed(m);
+}
+
+double volume_of(const Shape& s, const Budget& budget) {
+  if (s.dim() == Dim::Three &&
+      (dynamic_cast<const BooleanNode*>(&s.node()) || dynamic_cast<const MatrixNode*>(&s.node()))) {
+    const Solid own = at_site(s, [&] { return s.node().solid(budget); });
+    if (const plane::PlaneMesh* pm = plane::operand_of(own).solid)
+      return pm->volume * s.transform().matrix().determinant3();
+  }
+  return volume(to_mesh(s, budget));
 }
 
 Polygon2 to_polygon(const Shape& s, const Budget& budget) {

@@ -48,10 +48,9 @@ Shape Shape::cube(Vec3 size, bool center) {
 
 Shape Shape::sphere(double r, const Resolution& res) {
   const int n = circle_segments(r, res);
-  return {
-      std::make_shared<MeshNode>("sphere r=" + format_number(r) + res_text(n), sphere_mesh(r, n),
-                                 true),
-      {}};
+  return {std::make_shared<MeshNode>("sphere r=" + format_number(r) + res_text(n),
+                                     sphere_mesh(r, n), true),
+          {}};
 }
 
 Shape Shape::cylinder(double h, double r1, double r2, const Resolution& res, bool center) {

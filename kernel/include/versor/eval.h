@@ -16,6 +16,9 @@ namespace versor {
 Mesh to_mesh(const Shape& s, const Budget& budget = {});
 // The exact solid of a 3D shape (booleans stay exact up to here).
 Solid to_solid(const Shape& s, const Budget& budget = {});
+// volume(to_mesh(s)), without making the mesh where the solid is a boolean's
+// exact result (summed over its faces).
+double volume_of(const Shape& s, const Budget& budget = {});
 // The region of a 2D shape in the z = 0 plane; throws for a 3D shape.
 Polygon2 to_polygon(const Shape& s, const Budget& budget = {});
 
