@@ -639,6 +639,32 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
   return !gs.apart() && !sides_of(sc, f, sg).apart() && may_touch(sc, f, g);
 }
 
+// Whether candidate face c.g may touch the segment a-b (in doubles with a
+// margin far above their error; a touch wrongly assumed only costs a ray).
+bool may_touch_edge(const Scene& sc, const Cand& c, const Point& a, const Point& b) {
+  const std::uint32_t g = c.g;
+  Box3 seg = Box3::around(&a.ax);
+  seg.add(&b.ax);
+  seg = seg.grown(margin_for(seg));
+  if (!sc.box[g].overlaps(seg)) return false;
+  if (c.coplanar) return true;
+  const Plane& q = sc.planes[sc.support[g]];
+  auto dist = [](const Plane& pl, double x, double y, double z) {
+    const double sc2 = std::fabs(pl.dn[0]) + std::fabs(pl.dn[1]) + std::fabs(pl.dn[2]);
+    return (pl.dn[0] * x + pl.dn[1] * y + pl.dn[2] * z + pl.dd) / sc2;
+  };
+  const double margin = 1e-3 + 1e-9 * (std::fabs(a.ax) + std::fabs(a.ay) + std::fabs(a.az));
+  const double da = dist(q, a.ax, a.ay, a.az), db = dist(q, b.ax, b.ay, b.az);
+  if ((da > margin && db > margin) || (da < -margin && db < -margin)) return false;
+  if (std::fabs(da - db) < margin) return true;  // along the plane: the box said near
+  const double t = std::clamp(da / (da - db), 0.0, 1.0);
+  const double x = a.ax + t * (b.ax - a.ax), y = a.ay + t * (b.ay - a.ay),
+               z = a.az + t * (b.az - a.az);
+  for (std::uint32_t k = 0; k < sc.count(g); ++k)
+    if (dist(sc.plane_of(g, k), x, y, z) < -margin) return false;  // outside g
+  return true;
+}
+
 // ---- one face's subdivision -------------------------------------------------------
 
 constexpr std::uint32_t kLocal = 0x80000000u;
@@ -672,6 +698,8 @@ struct BspNode {
 struct Sub {
   std::uint32_t face = kNone;
   std::vector<Cand> cands;
+  std::vector<std::uint32_t> edge_cell;  // per edge of the face: a cell along it
+  std::vector<char> touched;             // per edge: another operand's face may touch it
   std::vector<Point> local;
   std::vector<HalfEdge> he;
   std::vector<Cell> cells;
@@ -1015,14 +1043,14 @@ Perturbed cell_point(const Scene& sc, const Sub& sub, const Cell& cell, const Pl
   throw Unsupported("a cell has no convex corner");
 }
 
+// Windings of each cell relative to the face's first cell (whose are
+// taken as none), across the cells' edges; the face's own windings are
+// added later, once known (so faces can be done apart).
 void classify(const Engine& en, Sub& sub) {
   const Scene& sc = en.sc;
   const std::uint32_t f = sub.face;
-  const Perturbed seed = en.corner_point(f);
-  const std::uint32_t c0 = locate(sc, sub, seed);
-  sub.cells[c0].front = en.ray(seed);
-  sub.cells[c0].known = true;
-  std::vector<std::uint32_t> todo{c0};
+  sub.cells[0].known = true;
+  std::vector<std::uint32_t> todo{0};
   while (!todo.empty()) {
     const std::uint32_t c = todo.back();
     todo.pop_back();
@@ -1040,6 +1068,19 @@ void classify(const Engine& en, Sub& sub) {
       h = sub.he[h].next;
       if (h == sub.cells[c].edge) break;
     }
+  }
+  // The cell at each of the face's edges, and whether another operand's face
+  // may touch that edge (then its windings need not continue across it).
+  const std::uint32_t n = sc.count(f);
+  sub.edge_cell.assign(n, kNone);
+  for (const HalfEdge& e : sub.he)
+    if (e.alive && e.twin == kNone && e.slot != kNone && sub.edge_cell[e.slot] == kNone)
+      sub.edge_cell[e.slot] = e.cell;
+  sub.touched.assign(n, 0);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const Point &a = sc.at(f, k), &b = sc.at(f, (k + 1) % n);
+    for (const Cand& c : sub.cands)
+      if (!sub.touched[k] && may_touch_edge(sc, c, a, b)) sub.touched[k] = 1;
   }
   // Coplanar covers: an operand's flat patch covers a cell when a point
   // inside the cell (perturbed from a convex corner) lies in one of the
@@ -1350,60 +1391,94 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       [&](std::size_t i) {
         subdivide(sc, subs[i]);
         classify(en, subs[i]);
-        for (Cell& c : subs[i].cells)
-          c.keep = decide(en.tree, sc.op[subs[i].face], c.front, c.cover);
       },
       budget);
   for (const Sub& s : subs) stats.cells += s.cells.size();
   stats.split_ms = ms_since(t0);
 
-  // Faces that meet nothing: by connected regions of their operand, each
-  // taking the windings of a split neighbour's cell on the shared edge, or
-  // of one ray.
+  // Each face's windings (of its first cell, when split): across an edge
+  // that no other operand's face touches they continue from the face
+  // across, so one ray serves each connected group of faces.
   t0 = Clock::now();
-  std::vector<std::uint32_t> region(faces);
-  std::iota(region.begin(), region.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (region[x] != x) x = region[x] = region[region[x]];
-    return x;
-  };
   std::vector<std::uint32_t> slot_face(sc.corner.size());
   for (std::uint32_t f = 0; f < faces; ++f)
     for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) slot_face[s] = f;
+  std::vector<Tree::Winding> face_w(faces);
+  std::vector<char> based(faces, 0);
+  auto untouched = [&](std::uint32_t f, std::uint32_t k) {
+    return sub_of[f] == kNone || !subs[sub_of[f]].touched[k];
+  };
+  // The windings along edge k of face f, relative to the face's own.
+  auto along = [&](std::uint32_t f, std::uint32_t k) -> const Tree::Winding* {
+    if (sub_of[f] == kNone) return nullptr;
+    const Sub& sub = subs[sub_of[f]];
+    return &sub.cells[sub.edge_cell[k]].front;
+  };
+  auto plus = [](Tree::Winding w, const Tree::Winding* d, int sign) {
+    if (d)
+      for (const Tree::Entry& e : *d) add_to(w, e.op, sign * e.w);
+    return w;
+  };
+  // The groups (faces joined across untouched edges) and a ray for each.
+  std::vector<std::uint32_t> group(faces);
+  std::iota(group.begin(), group.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (group[x] != x) x = group[x] = group[group[x]];
+    return x;
+  };
   for (std::uint32_t f = 0; f < faces; ++f) {
-    if (sub_of[f] != kNone) continue;
-    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
-      const std::uint32_t t = sc.across[s];
-      if (t != kNone && sub_of[slot_face[t]] == kNone) region[find(f)] = find(slot_face[t]);
+    for (std::uint32_t k = 0; k < sc.count(f); ++k) {
+      const std::uint32_t t = sc.across[sc.begin[f] + k];
+      if (t == kNone || !untouched(f, k)) continue;
+      const std::uint32_t g = slot_face[t];
+      if (untouched(g, t - sc.begin[g])) group[find(f)] = find(g);
     }
   }
-  std::vector<Tree::Winding> region_front(faces);
-  std::vector<char> region_known(faces, 0);
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if (sub_of[f] != kNone) continue;
-    const std::uint32_t r = find(f);
-    if (region_known[r]) continue;
-    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1] && !region_known[r]; ++s) {
-      const std::uint32_t t = sc.across[s];
-      if (t == kNone || sub_of[slot_face[t]] == kNone) continue;
-      const Sub& nb = subs[sub_of[slot_face[t]]];
-      const std::uint32_t k = t - sc.begin[slot_face[t]];
-      for (const HalfEdge& e : nb.he) {
-        if (e.alive && e.slot == k && e.twin == kNone) {
-          region_front[r] = nb.cells[e.cell].front;
-          region_known[r] = 1;
-          break;
+  std::vector<std::uint32_t> roots;
+  for (std::uint32_t f = 0; f < faces; ++f)
+    if (find(f) == f) roots.push_back(f);
+  parallel_for(
+      roots.size(),
+      [&](std::size_t i) {
+        const std::uint32_t root = roots[i];
+        const Perturbed seed = en.corner_point(root);
+        const Tree::Winding w = en.ray(seed);
+        if (sub_of[root] == kNone) {
+          face_w[root] = w;
+        } else {
+          const Sub& sub = subs[sub_of[root]];
+          face_w[root] = plus(w, &sub.cells[locate(sc, sub, seed)].front, -1);
         }
+      },
+      budget);
+  std::vector<std::uint32_t> queue;
+  for (const std::uint32_t root : roots) {
+    based[root] = 1;
+    queue.assign(1, root);
+    while (!queue.empty()) {
+      const std::uint32_t f = queue.back();
+      queue.pop_back();
+      for (std::uint32_t k = 0; k < sc.count(f); ++k) {
+        const std::uint32_t t = sc.across[sc.begin[f] + k];
+        if (t == kNone || !untouched(f, k)) continue;
+        const std::uint32_t g = slot_face[t], kg = t - sc.begin[g];
+        if (based[g] || !untouched(g, kg)) continue;
+        face_w[g] = plus(plus(face_w[f], along(f, k), 1), along(g, kg), -1);
+        based[g] = 1;
+        queue.push_back(g);
       }
     }
   }
-  std::vector<std::uint32_t> lonely;
-  for (std::uint32_t f = 0; f < faces; ++f)
-    if (sub_of[f] == kNone && find(f) == f && !region_known[f]) lonely.push_back(f);
   parallel_for(
-      lonely.size(),
-      [&](std::size_t i) { region_front[lonely[i]] = en.ray(en.corner_point(lonely[i])); }, budget);
-  for (const std::uint32_t f : lonely) region_known[f] = 1;
+      subs.size(),
+      [&](std::size_t i) {
+        Sub& sub = subs[i];
+        for (Cell& c : sub.cells) {
+          c.front = plus(c.front, &face_w[sub.face], 1);
+          c.keep = decide(en.tree, sc.op[sub.face], c.front, c.cover);
+        }
+      },
+      budget);
   stats.rays = en.rays;
   stats.classify_ms = ms_since(t0);
 
@@ -1427,7 +1502,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   };
   std::vector<std::int8_t> kept(faces, 0);  // untouched faces: +1 as it is, -1 flipped
   for (std::uint32_t f = 0; f < faces; ++f)
-    if (sub_of[f] == kNone) kept[f] = decide(en.tree, sc.op[f], region_front[find(f)], {});
+    if (sub_of[f] == kNone) kept[f] = decide(en.tree, sc.op[f], face_w[f], {});
   // An untouched face is on the seam when some edge's face across is not an
   // untouched face kept the same way.
   auto seam_slot = [&](std::uint32_t f, std::uint32_t s) {

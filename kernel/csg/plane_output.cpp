@@ -8,6 +8,7 @@
 #include <versor/polygon.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -92,13 +93,22 @@ struct PlaneKeyHash {
   }
 };
 
+// Stein's binary gcd (no 128-bit division, which is a slow library call).
 exact::u128 gcd128(exact::u128 a, exact::u128 b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  auto ctz = [](exact::u128 x) {
+    const auto lo = static_cast<std::uint64_t>(x);
+    return lo ? std::countr_zero(lo) : 64 + std::countr_zero(static_cast<std::uint64_t>(x >> 64));
+  };
+  const int shift = std::min(ctz(a), ctz(b));
+  a >>= ctz(a);
   while (b) {
-    const exact::u128 t = a % b;
-    a = b;
-    b = t;
+    b >>= ctz(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
   }
-  return a;
+  return a << shift;
 }
 
 PlaneKey canonical(const Plane& p) {
@@ -146,17 +156,23 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
   const std::size_t faces = m.faces();
   const std::vector<Plane> planes = m.made_planes();
   const std::vector<Point> pts = m.made_points(planes);
-  // Regions: faces on one oriented plane.
+  // Regions: faces on one oriented plane (their support planes in lowest
+  // terms, worked out once a plane).
   std::vector<std::uint32_t> group(faces);
   std::vector<std::vector<std::uint32_t>> members;
   {
+    std::vector<std::uint32_t> of_plane(planes.size(), UINT32_MAX);
     std::unordered_map<PlaneKey, std::uint32_t, PlaneKeyHash> ids;
     for (std::size_t f = 0; f < faces; ++f) {
-      const auto [it, fresh] = ids.try_emplace(canonical(planes[m.support[f]]),
-                                               static_cast<std::uint32_t>(members.size()));
-      if (fresh) members.emplace_back();
-      group[f] = it->second;
-      members[it->second].push_back(static_cast<std::uint32_t>(f));
+      std::uint32_t& g = of_plane[m.support[f]];
+      if (g == UINT32_MAX) {
+        const auto [it, fresh] = ids.try_emplace(canonical(planes[m.support[f]]),
+                                                 static_cast<std::uint32_t>(members.size()));
+        if (fresh) members.emplace_back();
+        g = it->second;
+      }
+      group[f] = g;
+      members[g].push_back(static_cast<std::uint32_t>(f));
     }
   }
   std::vector<std::uint32_t> slot_face(m.corner.size());
@@ -167,33 +183,24 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
     const std::uint32_t f = slot_face[s];
     return s + 1 == m.begin[f + 1] ? m.begin[f] : s + 1;
   };
-  auto key = [](std::uint32_t a, std::uint32_t b) {
-    return static_cast<std::uint64_t>(a) << 32 | b;
-  };
-  std::unordered_map<std::uint64_t, std::uint32_t> slot_of;  // directed edge -> slot
-  slot_of.reserve(m.corner.size());
-  for (std::uint32_t s = 0; s < m.corner.size(); ++s)
-    slot_of[key(m.corner[s], m.corner[next_slot(s)])] = s;
   // A slot is on its region's boundary when the face across is in another region.
   auto on_boundary = [&](std::uint32_t s) {
-    const auto back = slot_of.find(key(m.corner[next_slot(s)], m.corner[s]));
-    return back == slot_of.end() || group[slot_face[back->second]] != group[slot_face[s]];
+    const std::uint32_t t = m.across[s];
+    return t == UINT32_MAX || group[slot_face[t]] != group[slot_face[s]];
   };
-
-  // Each region's boundary: the edge leaving each corner (a corner where the
-  // region meets itself, as tunnel walls in one plane do, has several).
-  std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> out_of(members.size());
-  std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> degree(members.size());
-  for (std::size_t g = 0; g < members.size(); ++g) {
-    for (const std::uint32_t f : members[g]) {
-      for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) {
-        if (!on_boundary(s)) continue;
-        out_of[g].emplace(m.corner[s], s);
-        ++degree[g][m.corner[s]];
-      }
-    }
-  }
   auto end_of = [&](std::uint32_t s) { return m.corner[next_slot(s)]; };
+  // The region's boundary edge after boundary slot s: turning about its end
+  // through the region's faces until the boundary (where the region meets
+  // itself at a corner, this keeps the region on the same side).
+  auto next_boundary = [&](std::uint32_t s) {
+    std::uint32_t t = next_slot(s);
+    for (std::size_t guard = 0; !on_boundary(t); ++guard) {
+      t = next_slot(m.across[t]);
+      if (guard > m.corner.size())
+        throw Error(ErrorCode::Geometry, "a region's boundary does not close");
+    }
+    return t;
+  };
 
   // Corners kept: those where some region's boundary turns or meets itself,
   // and every corner of a region triangulated face by face; a corner every
@@ -204,17 +211,28 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
     for (const std::uint32_t f : members[g])
       for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) keep[m.corner[s]] = 1;
   };
-  for (std::size_t g = 0; g < members.size(); ++g) {
-    for (const std::uint32_t f : members[g]) {
-      for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) {
-        if (!on_boundary(s)) continue;
-        const std::uint32_t w = end_of(s);
-        if (degree[g][w] != 1) {
-          keep[w] = 1;  // the region meets itself here
-          continue;
+  {
+    // How many of a region's boundary edges leave each corner (stamped by region).
+    std::vector<std::uint32_t> stamp(pts.size(), UINT32_MAX), leaving(pts.size(), 0);
+    for (std::uint32_t g = 0; g < members.size(); ++g) {
+      for (const std::uint32_t f : members[g]) {
+        for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) {
+          if (!on_boundary(s)) continue;
+          const std::uint32_t v = m.corner[s];
+          if (stamp[v] != g) stamp[v] = g, leaving[v] = 0;
+          ++leaving[v];
         }
-        const std::uint32_t t = out_of[g].at(w);
-        if (side(pts[end_of(t)], planes[m.edge[s]]) != 0) keep[w] = 1;
+      }
+      for (const std::uint32_t f : members[g]) {
+        for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s) {
+          if (!on_boundary(s)) continue;
+          const std::uint32_t w = end_of(s);
+          if (leaving[w] != 1) {
+            keep[w] = 1;  // the region meets itself here
+            continue;
+          }
+          if (side(pts[end_of(next_boundary(s))], planes[m.edge[s]]) != 0) keep[w] = 1;
+        }
       }
     }
   }
@@ -243,11 +261,7 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
           if (on_boundary(s) && keep[m.corner[s]]) starts.push_back(s);
       for (const std::uint32_t s : starts) {
         std::uint32_t t = s;
-        for (std::size_t guard = 0; !keep[end_of(t)]; ++guard) {
-          t = out_of[g].at(end_of(t));
-          if (guard > m.corner.size())
-            throw Error(ErrorCode::Geometry, "a region's boundary does not close");
-        }
+        while (!keep[end_of(t)]) t = next_boundary(t);
         chains.push_back({m.corner[s], end_of(t), m.edge[s]});
       }
       // One convex loop: an exact fan.
