@@ -46,7 +46,10 @@ void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair)
     const bool damaged = std::any_of(m.triangles.begin(), m.triangles.end(),
                                      [&](const Triangle& t) { return flat(m, t); }) ||
                          find_self_intersections(m).pairs > 0;
-    if (!damaged) return;
+    if (!damaged) {
+      repair.clean = true;
+      return;
+    }
     const Mesh before = m;
     remove_almost_degenerate_faces(m, tolerance);
     drop_unused_vertices(m);
@@ -59,6 +62,10 @@ void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair)
 }  // namespace
 
 void check_printable(const Mesh& input, Precision precision) {
+  check_printable(input, precision, RoundingRepair{});
+}
+
+void check_printable(const Mesh& input, Precision precision, const RoundingRepair& repair) {
   if (input.triangles.empty())
     fail(ErrorCode::Geometry, "nothing to write: the mesh has no triangles");
   Mesh m = input;
@@ -95,6 +102,7 @@ void check_printable(const Mesh& input, Precision precision) {
                                   precision_name(precision) + ", first near " + to_string(sample));
   }
 
+  if (repair.clean) return;  // round_for_export found no crossing in this very mesh
   const SelfIntersections si = find_self_intersections(m);
   if (si.pairs > 0) {
     fail(ErrorCode::Geometry, "mesh intersects itself after rounding to " +
@@ -204,8 +212,9 @@ void write_parts(const std::filesystem::path& path, MeshFormat format,
 // The shape as the file will hold it: evaluated, rounded, checked.
 Part prepared(const NamedShape& s, Precision precision, const Budget& budget) {
   return at_site(s.shape, [&] {
-    Mesh m = round_for_export(to_mesh(s.shape, budget), precision);
-    check_printable(m, precision);
+    RoundingRepair repair;
+    Mesh m = round_for_export(to_mesh(s.shape, budget), precision, &repair);
+    check_printable(m, precision, repair);
     return Part{s.name.empty() ? s.shape.name() : s.name, s.shape.color(), std::move(m)};
   });
 }
@@ -213,8 +222,9 @@ Part prepared(const NamedShape& s, Precision precision, const Budget& budget) {
 }  // namespace
 
 void export_stl(const std::filesystem::path& path, const Mesh& input) {
-  Mesh m = round_for_export(input, Precision::Float);
-  check_printable(m, Precision::Float);
+  RoundingRepair repair;
+  Mesh m = round_for_export(input, Precision::Float, &repair);
+  check_printable(m, Precision::Float, repair);
   write_parts(path, MeshFormat::Stl, {Part{{}, std::nullopt, std::move(m)}}, false);
 }
 

@@ -21,12 +21,18 @@ enum class Precision { Double, Float };
 // consistently oriented, has positive volume, no zero-area triangles, no two
 // vertices that rounding merges, and no self-intersections.
 void check_printable(const Mesh& m, Precision precision);
+// The same for round_for_export's result, without testing again for what its
+// repair found absent.
+void check_printable(const Mesh& m, Precision precision, const struct RoundingRepair& repair);
 
 // What round_for_export changed.
 struct RoundingRepair {
   std::size_t welded = 0;   // vertices merged into another
   std::size_t dropped = 0;  // triangles removed (collapsed, a coincident opposite pair, a needle)
   std::size_t cleaned = 0;  // rounds of needle and cap removal (for flat or crossing triangles)
+  // The mesh returned was found free of flat and crossing triangles as it
+  // is (so check_printable need not look for crossings again).
+  bool clean = false;
 };
 
 // The mesh as a file of `precision` will hold it: coordinates rounded,
