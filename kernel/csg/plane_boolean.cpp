@@ -26,6 +26,7 @@
 
 #include "csg/plane_bvh.h"
 #include "csg/plane_mesh.h"
+#include "csg/small_vec.h"
 
 namespace versor::plane {
 namespace {
@@ -440,7 +441,7 @@ struct Tree {
     std::uint32_t op;
     std::int32_t w;
   };
-  using Winding = std::vector<Entry>;  // sorted by op, no zero entries
+  using Winding = SmallVec<Entry, 3>;  // sorted by op, no zero entries
 
   bool inside(const Winding& w) const {
     return w.empty() ? false : eval(0, w.data(), w.data() + w.size());
@@ -683,8 +684,8 @@ struct Cell {
   std::uint32_t edge;
   std::uint32_t leaf;  // its BSP node
   Box3 box;
-  Tree::Winding front;             // windings just in front of it
-  std::vector<Tree::Entry> cover;  // coplanar operands covering it: +1 same way, -1 opposite
+  Tree::Winding front;  // windings just in front of it
+  Tree::Winding cover;  // coplanar operands covering it: +1 same way, -1 opposite
   bool known = false;
   std::int8_t keep = 0;  // +1 as the face, -1 flipped, 0 not kept
 };
@@ -732,6 +733,12 @@ void cell_box(const Scene& sc, Sub& sub, std::uint32_t c) {
 
 void start_sub(const Scene& sc, Sub& sub) {
   const std::uint32_t f = sub.face, n = sc.count(f);
+  // (Room for about one split per candidate: growing copies.)
+  const std::size_t m = sub.cands.size();
+  sub.he.reserve(n + 4 * m);
+  sub.cells.reserve(m + 1);
+  sub.bsp.reserve(2 * m + 1);
+  sub.local.reserve(m);
   sub.he.resize(n);
   for (std::uint32_t k = 0; k < n; ++k) {
     sub.he[k] = {
@@ -765,8 +772,11 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
 // Splits cell c by plane ref x when x crosses its inside; false when not.
 bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
   const Plane& sf = sc.planes[sc.support[sub.face]];
-  std::vector<std::uint32_t> loop;
-  std::vector<int> sign;
+  // (Scratch kept per thread: this runs for every cell a plane may cross.)
+  thread_local std::vector<std::uint32_t> loop, walk;
+  thread_local std::vector<int> sign, walk_sign;
+  loop.clear();
+  sign.clear();
   for (std::uint32_t h = sub.cells[c].edge;;) {
     loop.push_back(h);
     sign.push_back(side_ref(point_of(sc, sub, sub.he[h].v), sc, x));
@@ -778,8 +788,8 @@ bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
   if (!has_pos || !has_neg) return false;
   // New corners where x crosses an edge strictly.
   const std::size_t m = loop.size();
-  std::vector<std::uint32_t> walk;  // half-edges in order, new ones included
-  std::vector<int> walk_sign;
+  walk.clear();  // half-edges in order, new ones included
+  walk_sign.clear();
   for (std::size_t i = 0; i < m; ++i) {
     walk.push_back(loop[i]);
     walk_sign.push_back(sign[i]);
@@ -795,8 +805,8 @@ bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
   }
   // Exactly two corners lie on x now: a (before the positive run) and b
   // (before the negative run).
-  loop = std::move(walk);
-  sign = std::move(walk_sign);
+  loop.swap(walk);
+  sign.swap(walk_sign);
   const std::size_t n = loop.size();
   std::size_t ia = n, ib = n;
   for (std::size_t i = 0; i < n; ++i) {
@@ -842,7 +852,8 @@ bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
 // of a node's plane from all of them cannot be touched.
 void insert(const Scene& sc, Sub& sub, std::uint32_t x, const Box3& box,
             const std::vector<const Point*>& pts) {
-  std::vector<std::uint32_t> todo{0};
+  thread_local std::vector<std::uint32_t> todo;
+  todo.assign(1, 0);
   while (!todo.empty()) {
     const std::uint32_t n = todo.back();
     todo.pop_back();
@@ -864,7 +875,7 @@ void insert(const Scene& sc, Sub& sub, std::uint32_t x, const Box3& box,
 
 void subdivide(const Scene& sc, Sub& sub) {
   start_sub(sc, sub);
-  std::vector<const Point*> pts;
+  thread_local std::vector<const Point*> pts;
   for (const Cand& c : sub.cands) {
     const std::uint32_t g = c.g;
     if (!c.coplanar) {
@@ -1050,7 +1061,8 @@ void classify(const Engine& en, Sub& sub) {
   const Scene& sc = en.sc;
   const std::uint32_t f = sub.face;
   sub.cells[0].known = true;
-  std::vector<std::uint32_t> todo{0};
+  thread_local std::vector<std::uint32_t> todo;
+  todo.assign(1, 0);
   while (!todo.empty()) {
     const std::uint32_t c = todo.back();
     todo.pop_back();
@@ -1107,7 +1119,7 @@ void classify(const Engine& en, Sub& sub) {
 // flipped, 0 not at all. Of coincident pieces only the first operand's is
 // kept.
 std::int8_t decide(const Tree& tree, std::uint32_t op, const Tree::Winding& front,
-                   const std::vector<Tree::Entry>& cover) {
+                   const Tree::Winding& cover) {
   for (const Tree::Entry& c : cover)
     if (c.op < op) return 0;
   Tree::Winding back = front;
