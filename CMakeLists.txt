@@ -40,6 +40,7 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)
+include(cmake/install.cmake)  # cmake --install: the kernel, its headers, versor, versor.d.lua
 
 if(VERSOR_BUILD_BENCH)
   find_package(benchmark REQUIRED)

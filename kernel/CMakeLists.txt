@@ -2,8 +2,9 @@
 # command line. Public headers: include/versor/. CGAL and OpenMesh stay in the
 # .cpp files listed under "heavy" so their headers are compiled as few times
 # as possible and never reach a user of the kernel; lib3mf and libzip stay in
-# io/threemf.cpp.
-add_library(versor_kernel
+# io/threemf.cpp. A shared library, so that a program using the installed
+# kernel (find_package(versor): versor::kernel) needs none of them to link.
+add_library(versor_kernel SHARED
   core/budget.cpp
   core/error.cpp
   core/parallel.cpp
@@ -16,10 +17,11 @@ add_library(versor_kernel
   geometry/polygon.cpp
   geometry/primitives.cpp
   geometry/extrude.cpp
+  geometry/printable.cpp
+  geometry/color.cpp
   model/node.cpp
   model/shape.cpp
   model/eval.cpp
-  model/color.cpp
   csg/plan.cpp
   csg/minkowski.cpp
   csg/clip_clipper.cpp
@@ -39,7 +41,7 @@ add_library(versor_kernel
   regress/compare.cpp
   # heavy: CGAL
   geometry/triangulate_cgal.cpp
-  model/validate_cgal.cpp
+  geometry/validate_cgal.cpp
   csg/solid_cgal.cpp
   csg/coplanar_cgal.cpp
   csg/hull_cgal.cpp
@@ -49,9 +51,16 @@ add_library(versor_kernel
   meshops/subdivide_openmesh.cpp
   meshops/decimate_openmesh.cpp
 )
-target_include_directories(versor_kernel PUBLIC include PRIVATE .)
+add_library(versor::kernel ALIAS versor_kernel)
+target_include_directories(versor_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:include>
+                                         PRIVATE .)
 target_compile_features(versor_kernel PUBLIC cxx_std_20)
 target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING
                                             OpenMeshCore OpenMeshTools PkgConfig::LIB3MF
                                             PkgConfig::LIBZIP)
-set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME kernel
+                                               VERSION ${PROJECT_VERSION}
+                                               SOVERSION ${PROJECT_VERSION_MAJOR})
+# Calls inside the library need not go through the PLT: nothing interposes them.
+target_compile_options(versor_kernel PRIVATE -fno-semantic-interposition)

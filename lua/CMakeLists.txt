@@ -11,7 +11,8 @@ add_library(versor_lua
   test_command.cpp
   limit_options.cpp
 )
-target_include_directories(versor_lua PUBLIC .)
+# Private headers (bindings.h, script.h, ...): not on any user's include path.
+target_include_directories(versor_lua PRIVATE .)
 target_compile_features(versor_lua PUBLIC cxx_std_20)
 target_link_libraries(versor_lua PUBLIC versor_kernel PkgConfig::LUA PRIVATE versor_warnings CLI11::CLI11)
 target_compile_definitions(versor_lua PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")

@@ -8,14 +8,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <versor/budget.h>
 #include <versor/export.h>
+#include <versor/regress.h>
 #include <versor/shape.h>
 
-#include "testing.h"
 
 namespace versor::lua {
 
@@ -59,6 +60,13 @@ struct Param {
   std::string help;
 };
 
+// What expect() and tolerance{} leave for `versor test` (bind_testing.cpp).
+struct ScriptTesting {
+  // Set by tolerance{...}: the defaults with those keys changed.
+  std::optional<Tolerance> tolerance;
+  std::size_t expectations = 0;  // expect() checks that held
+};
+
 struct ScriptResult {
   bool ok = false;
   // "file.lua:LINE: message" and a traceback, or the limit hit and where.
@@ -72,7 +80,7 @@ struct ScriptResult {
   // What the run was limited by (its deadline, --max-triangles): the returned
   // shapes are evaluated and written under it, so the time limit covers them.
   Budget budget;
-  ScriptTesting testing;  // what expect() and tolerance{} leave, for versor test (testing.h)
+  ScriptTesting testing;  // what expect() and tolerance{} leave, for versor test
 };
 
 ScriptResult run_script(const ScriptOptions& options);

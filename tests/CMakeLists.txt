@@ -25,6 +25,8 @@ add_executable(versor_tests
   test_command_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main)
+# The Lua layer's private headers, for its tests.
+target_include_directories(versor_tests PRIVATE ${PROJECT_SOURCE_DIR}/lua)
 target_compile_definitions(versor_tests PRIVATE
   VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -77,6 +79,20 @@ add_test(NAME api.params
 add_test(NAME api.params_listed COMMAND versor ${CMAKE_CURRENT_SOURCE_DIR}/api/params.lua --params)
 set_tests_properties(api.params_listed PROPERTIES PASS_REGULAR_EXPRESSION
                      "teeth = 20  -- number of teeth\nexpect_teeth = 20")
+
+# Includes point down the layers of kernel/ (math below geometry below csg,
+# meshops, io and regress, below model; README "Layout"), public headers
+# hold no private or CGAL/OpenMesh header, lua/ uses only public ones.
+add_test(NAME layers.includes COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+
+# cmake --install into a temporary prefix, and a program outside the project
+# built against it with find_package(versor).
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 
 # The script regression suite, as a user runs it from their project folder:
 # every script under scripts/regression/ (the bundled examples included, by

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "csg/surface_mesh.h"
+#include "geometry/surface_mesh.h"
 
 namespace versor {
 

@@ -15,7 +15,7 @@
 #include <utility>
 
 #include "csg/exact_mesh.h"
-#include "csg/surface_mesh.h"
+#include "geometry/surface_mesh.h"
 
 namespace versor {
 namespace {

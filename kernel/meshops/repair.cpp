@@ -1,9 +1,9 @@
 // Repair of imported meshes: weld, drop degenerate and duplicate triangles,
 // orient, fill small holes, then hold the result to the export contract.
 #include <versor/error.h>
-#include <versor/export.h>
 #include <versor/meshops.h>
 #include <versor/polygon.h>
+#include <versor/printable.h>
 
 #include <algorithm>
 #include <array>

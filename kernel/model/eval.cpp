@@ -8,7 +8,7 @@
 
 #include "model/node.h"
 #include "model/site.h"
-#include "model/validate.h"
+#include "geometry/validate.h"
 
 namespace versor {
 Mesh to_mesh(const Shape& s, const Budget& budget) {

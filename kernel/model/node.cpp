@@ -7,7 +7,7 @@
 #include <versor/eval.h>
 #include <versor/parallel.h>
 
-#include "model/validate.h"
+#include "geometry/validate.h"
 
 namespace versor {
 

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "csg/surface_mesh.h"
-#include "model/validate.h"
+#include "geometry/surface_mesh.h"
+#include "geometry/validate.h"
 
 namespace versor {
 namespace {

@@ -1,5 +1,5 @@
-// Geometric validity checks that need CGAL (private to the kernel; the
-// implementation is the only CGAL translation unit of model/).
+// Geometric validity checks that need CGAL (private to the kernel;
+// geometry/validate_cgal.cpp).
 #pragma once
 
 #include <cstddef>
