@@ -6,6 +6,7 @@ add_executable(versor_tests
   error_test.cpp
   parallel_test.cpp
   quaternion_test.cpp
+  vec_test.cpp
   matrix_test.cpp
   transform_test.cpp
   styles_test.cpp
@@ -20,7 +21,7 @@ add_executable(versor_tests
   meshops_test.cpp
   parts_test.cpp
   meshops_lua_test.cpp
-  lua_test.cpp
+  runner_test.cpp
   api_test.cpp
   test_command_test.cpp
 )

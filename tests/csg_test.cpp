@@ -490,7 +490,7 @@ namespace {
 // A quarter turn is an exact permutation (no 2.2e-16 residues), so a cube
 // turned 90° about a pivot meets its neighbour face to face exactly and the
 // union merges to one 10×20×10 box of 12 triangles.
-TEST(Booleans, QuarterTurnsMeetExactly) {
+TEST(Boolean, QuarterTurnsMeetExactly) {
   for (const Vec3 axis : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
     for (int k = -4; k <= 4; ++k) {
       const Mat4 r = Mat4::rotation(Quat::from_axis_angle(axis, 90.0 * k));

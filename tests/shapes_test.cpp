@@ -298,7 +298,7 @@ TEST(Polyhedron, CubeFromQuadsAndFirstBadFace) {
       "polyhedron faces wind inward (clockwise seen from outside): reverse each face's points");
 }
 
-TEST(Limits, HugeTessellationsAreRefusedBeforeAllocating) {
+TEST(Sphere, HugeTessellationsAreRefusedBeforeAllocating) {
   try {
     Shape::sphere(1, {.fn = 1e5});
     FAIL();

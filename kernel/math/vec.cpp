@@ -1,6 +1,7 @@
+#include <versor/error.h>
 #include <versor/vec.h>
 
-#include <cstdio>
+#include <charconv>
 
 namespace versor {
 
@@ -9,11 +10,15 @@ double round_to_float(double v) {
   return f;
 }
 
+void vec3_index_error(int i) {
+  fail(ErrorCode::InvalidArgument, "a Vec3 has components 0, 1 and 2, not " + std::to_string(i));
+}
+
 std::string format_number(double v) {
   if (v == 0) v = 0;  // -0 prints as 0
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  std::string s = buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  std::string s(buf, r.ptr);
   return s == "-0" ? "0" : s;
 }
 

@@ -18,11 +18,19 @@ constexpr double cross(Vec2 a, Vec2 b) {
   return a.x * b.y - a.y * b.x;
 }
 
+// Throws Error(InvalidArgument): `i` is no index of a Vec3 (0, 1, 2).
+[[noreturn]] void vec3_index_error(int i);
+
 struct Vec3 {
   double x = 0, y = 0, z = 0;
 
-  constexpr double operator[](int i) const { return i == 0 ? x : i == 1 ? y : z; }
-  constexpr double& operator[](int i) { return i == 0 ? x : i == 1 ? y : z; }
+  // x, y, z by index 0, 1, 2; any other index throws (vec3_index_error).
+  constexpr double operator[](int i) const {
+    return i == 0 ? x : i == 1 ? y : i == 2 ? z : (vec3_index_error(i), z);
+  }
+  constexpr double& operator[](int i) {
+    return i == 0 ? x : i == 1 ? y : i == 2 ? z : (vec3_index_error(i), z);
+  }
 
   friend constexpr Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
   friend constexpr Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -58,8 +66,9 @@ inline Vec3 round_to_float(Vec3 v) {
   return {round_to_float(v.x), round_to_float(v.y), round_to_float(v.z)};
 }
 
-// Fixed, locale-free text: "(1, -0.57735, 2.5)", six significant digits,
-// -0 shown as 0. The same numbers always print the same way.
+// Fixed, locale-free text (std::to_chars, not printf): "(1, -0.57735, 2.5)",
+// six significant digits as %.6g in the C locale, -0 shown as 0. The same
+// numbers always print the same way, whatever the process's locale.
 std::string to_string(Vec3 v);
 std::string format_number(double v);
 

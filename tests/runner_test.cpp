@@ -294,7 +294,7 @@ TEST(Runner, BrokenMeshFilesFailCleanlyThroughImport) {
 
 // Each binding, with asserted results. The script fails (exit 1) on the
 // first wrong value, naming its line.
-TEST(Bindings, ShapesRecordsQuaternionsAndMatrices) {
+TEST(Runner, BindingsOfShapesRecordsQuaternionsAndMatrices) {
   test::TempDir dir;
   const Script s(dir, "api.lua", R"LUA(
 local function near(a, b, tol) return math.abs(a - b) <= (tol or 1e-12) end
@@ -384,7 +384,7 @@ print("bindings ok")
   EXPECT_EQ(r.out, "bindings ok\n");
 }
 
-TEST(Bindings, PrimitivesExtrusionsAndDefaults) {
+TEST(Runner, BindingsOfPrimitivesExtrusionsAndDefaults) {
   test::TempDir dir;
   const Script s(dir, "shapes.lua", R"LUA(
 local function near(a, b, tol) return math.abs(a - b) <= (tol or 1e-9) * math.max(1, math.abs(b)) end
