@@ -89,8 +89,13 @@ add_test(NAME layers.includes COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE
 
 # cmake --install into a temporary prefix, and a program outside the project
 # built against it with find_package(versor).
+# (A sanitizer build's library needs the consumer built with the same flags.)
+set(consumer_flags "")
+if(VERSOR_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME install.find_package
-         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} "-DFLAGS=${consumer_flags}"
                  -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)

@@ -1,6 +1,7 @@
 # Installs the build into a fresh prefix and builds a program outside the
 # project against it (tests/install/), the way a library user would:
-#   cmake -DBUILD=<build dir> -DCONSUMER=<tests/install> -DWORK=<scratch dir> -P install_check.cmake
+#   cmake -DBUILD=<build dir> -DCONSUMER=<tests/install> -DWORK=<scratch dir>
+#         [-DFLAGS=<compiler and linker flags>] -P install_check.cmake
 cmake_minimum_required(VERSION 3.20)
 
 file(REMOVE_RECURSE ${WORK})
@@ -30,7 +31,7 @@ if(private)
 endif()
 
 run(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/consumer -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK}/consumer)
 run(${WORK}/consumer/consumer ${WORK}/cut.stl)
 if(NOT out MATCHES "^volume 7, closed\n[0-9]+ triangles, volume 7, bounds \\(0, 0, 0\\) to \\(2, 2, 2\\)")
