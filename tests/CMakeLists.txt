@@ -6,6 +6,7 @@ add_executable(versor_tests
   error_test.cpp
   parallel_test.cpp
   quaternion_test.cpp
+  vec_test.cpp
   matrix_test.cpp
   transform_test.cpp
   styles_test.cpp
@@ -20,7 +21,7 @@ add_executable(versor_tests
   meshops_test.cpp
   parts_test.cpp
   meshops_lua_test.cpp
-  lua_test.cpp
+  runner_test.cpp
   api_test.cpp
   test_command_test.cpp
   plane_test.cpp
@@ -28,8 +29,9 @@ add_executable(versor_tests
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
                                            CGAL::CGAL gmpxx gmp)
-# The engine's unit tests reach its private headers (kernel/csg/plane_*.h).
-target_include_directories(versor_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel)
+# The Lua layer's private headers, for its tests; the engine's unit tests
+# reach its private headers too (kernel/csg/plane_*.h).
+target_include_directories(versor_tests PRIVATE ${PROJECT_SOURCE_DIR}/lua ${PROJECT_SOURCE_DIR}/kernel)
 target_compile_definitions(versor_tests PRIVATE
   VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -82,6 +84,25 @@ add_test(NAME api.params
 add_test(NAME api.params_listed COMMAND versor ${CMAKE_CURRENT_SOURCE_DIR}/api/params.lua --params)
 set_tests_properties(api.params_listed PROPERTIES PASS_REGULAR_EXPRESSION
                      "teeth = 20  -- number of teeth\nexpect_teeth = 20")
+
+# Includes point down the layers of kernel/ (math below geometry below csg,
+# meshops, io and regress, below model; README "Layout"), public headers
+# hold no private or CGAL/OpenMesh header, lua/ uses only public ones.
+add_test(NAME layers.includes COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+
+# cmake --install into a temporary prefix, and a program outside the project
+# built against it with find_package(versor).
+# (A sanitizer build's library needs the consumer built with the same flags.)
+set(consumer_flags "")
+if(VERSOR_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} "-DFLAGS=${consumer_flags}"
+                 -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 
 # The script regression suite, as a user runs it from their project folder:
 # every script under scripts/regression/ (the bundled examples included, by

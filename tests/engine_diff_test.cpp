@@ -28,7 +28,7 @@
 
 #include "csg/plane_mesh.h"
 #include "engine_cases.h"
-#include "model/validate.h"
+#include "geometry/validate.h"
 
 namespace versor {
 namespace {

@@ -18,7 +18,7 @@
 
 #include "csg/exact_mesh.h"
 #include "csg/plane_mesh.h"
-#include "csg/surface_mesh.h"
+#include "geometry/surface_mesh.h"
 
 namespace versor {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "csg/engine.h"
 #include "csg/plane_mesh.h"
+#include "geometry/validate.h"
 #include "model/site.h"
-#include "model/validate.h"
 
 namespace versor {
 
