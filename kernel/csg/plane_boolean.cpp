@@ -24,6 +24,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "csg/flat_map.h"
 #include "csg/plane_bvh.h"
 #include "csg/plane_mesh.h"
 #include "csg/small_vec.h"
@@ -1135,9 +1136,9 @@ std::int8_t decide(const Tree& tree, std::uint32_t op, const Tree::Winding& fron
 // A kept polygon: corners (global point refs) and the plane ref of each edge.
 struct Poly {
   std::uint32_t support;  // plane ref
-  std::vector<std::uint32_t> v, plane;
-  std::vector<std::uint32_t> slot;  // a whole face's: each edge's scene slot
-  std::vector<char> seam;           // each edge: on the seam (matched by its points)
+  SmallVec<std::uint32_t, 6> v, plane;
+  SmallVec<std::uint32_t, 6> slot;  // each edge's scene slot (a whole face's), or kNone
+  SmallVec<char, 8> seam;           // each edge: on the seam (matched by its points)
   std::uint32_t face = kNone;       // a whole face: the scene face
   bool split = false;               // cut from a face that meets other operands
 };
@@ -1523,11 +1524,14 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     const std::uint32_t g = slot_face[t];
     return sub_of[g] != kNone || kept[g] != kept[f];
   };
+  std::vector<std::vector<Poly>> pieces(subs.size());
+  parallel_for(
+      subs.size(), [&](std::size_t i) { emit_cells(sc, subs[i], base[i], pieces[i]); }, budget);
   std::vector<Poly> polys;
   std::vector<std::uint32_t> interior;  // untouched faces off the seam
   for (std::uint32_t f = 0; f < faces; ++f) {
     if (sub_of[f] != kNone) {
-      emit_cells(sc, subs[sub_of[f]], base[sub_of[f]], polys);
+      for (Poly& p : pieces[sub_of[f]]) polys.push_back(std::move(p));
       continue;
     }
     if (!kept[f]) continue;
@@ -1556,43 +1560,51 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<std::uint32_t> weld(total, kNone);
   std::vector<std::uint32_t> rep;  // welded id -> global ref
   {
-    const double q = 1.0 / 1024;
-    std::unordered_map<Grid3, std::vector<std::uint32_t>, GridHash> cells;
-    auto key = [&](const Point& p, const double off[3]) {
-      return Grid3{static_cast<std::int64_t>(std::floor(p.ax / q + off[0])),
-                   static_cast<std::int64_t>(std::floor(p.ay / q + off[1])),
-                   static_cast<std::int64_t>(std::floor(p.az / q + off[2]))};
+    std::size_t corners = 0;
+    for (const Poly& p : polys) corners += p.v.size();
+    // Cells of 1/1024 grid units: a point's approximation is far closer than
+    // 1e-3 units to the point, so equal points hash into the same cell or
+    // into neighbours within that distance.
+    const double q = 1.0 / 1024, slack = 1e-3;
+    FlatMap cells(corners);
+    std::vector<std::uint32_t> chain;  // welded id -> the next in its cell
+    auto cell_key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+      const std::uint64_t k = static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ULL ^
+                              static_cast<std::uint64_t>(y) * 0xc2b2ae3d27d4eb4fULL ^
+                              static_cast<std::uint64_t>(z) * 0x165667b19e3779f9ULL;
+      return k == FlatMap::kEmpty ? k - 1 : k;  // (cells that share a key only share a list)
     };
-    const double zero[3] = {0, 0, 0};
     auto hashed = [&](std::uint32_t v) {
       if (weld[v] != kNone) return weld[v];
       const Point& pt = point(v);
-      std::uint32_t found = kNone;
-      // The cells the point could be in, given its approximation's error.
-      for (int corner = 0; corner < 8 && found == kNone; ++corner) {
-        double off[3];
-        for (int k = 0; k < 3; ++k) off[k] = (corner >> k & 1) ? 1e-3 : -1e-3;
-        const Grid3 kk = key(pt, off);
-        bool repeat = false;
-        for (int c2 = 0; c2 < corner && !repeat; ++c2) {
-          double o2[3];
-          for (int k = 0; k < 3; ++k) o2[k] = (c2 >> k & 1) ? 1e-3 : -1e-3;
-          repeat = key(pt, o2) == kk;
-        }
-        if (repeat) continue;
-        const auto it = cells.find(kk);
-        if (it == cells.end()) continue;
-        for (const std::uint32_t id : it->second) {
-          if (same_point(point(rep[id]), pt)) {
-            found = id;
-            break;
-          }
-        }
+      const double c[3] = {pt.ax / q, pt.ay / q, pt.az / q};
+      std::int64_t lo[3], hi[3];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = static_cast<std::int64_t>(std::floor(c[k] - slack));
+        hi[k] = static_cast<std::int64_t>(std::floor(c[k] + slack));
       }
+      std::uint32_t found = kNone;
+      for (std::int64_t x = lo[0]; x <= hi[0] && found == kNone; ++x)
+        for (std::int64_t y = lo[1]; y <= hi[1] && found == kNone; ++y)
+          for (std::int64_t z = lo[2]; z <= hi[2] && found == kNone; ++z) {
+            const std::uint32_t* head = cells.find(cell_key(x, y, z));
+            for (std::uint32_t id = head ? *head : kNone; id != kNone; id = chain[id]) {
+              if (same_point(point(rep[id]), pt)) {
+                found = id;
+                break;
+              }
+            }
+          }
       if (found == kNone) {
         found = static_cast<std::uint32_t>(rep.size());
         rep.push_back(v);
-        cells[key(pt, zero)].push_back(found);
+        bool fresh = false;
+        std::uint32_t& head = cells.get(cell_key(static_cast<std::int64_t>(std::floor(c[0])),
+                                                 static_cast<std::int64_t>(std::floor(c[1])),
+                                                 static_cast<std::int64_t>(std::floor(c[2]))),
+                                        found, fresh);
+        chain.push_back(fresh ? kNone : head);
+        head = found;
       }
       return weld[v] = found;
     };
@@ -1615,19 +1627,28 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   };
   // T-junctions: a corner of one polygon inside a seam edge of another.
   {
-    std::unordered_map<std::uint64_t, std::uint32_t> directed;
+    std::size_t seam_edges = 0;
     for (const Poly& p : polys)
-      for (std::size_t i = 0; i < p.v.size(); ++i)
-        if (p.seam[i]) ++directed[edge_key(p.v[i], p.v[(i + 1) % p.v.size()])];
+      for (const char e : p.seam) seam_edges += e != 0;
+    FlatMap directed(seam_edges);
+    for (const Poly& p : polys) {
+      for (std::uint32_t i = 0; i < p.v.size(); ++i) {
+        bool fresh = false;
+        if (p.seam[i]) directed.get(edge_key(p.v[i], p.v[(i + 1) % p.v.size()]), 1, fresh);
+      }
+    }
+    auto matched = [&](std::uint32_t a, std::uint32_t b) {
+      return directed.find(edge_key(b, a)) != nullptr;
+    };
     // Candidates: every corner of a polygon cut from a split face (where
     // operands touch, two sheets may meet along an edge whose vertices only
     // one of them has), and both ends of every unmatched seam edge.
     std::vector<char> candidate(rep.size(), 0);
     for (const Poly& p : polys) {
-      for (std::size_t i = 0; i < p.v.size(); ++i) {
+      for (std::uint32_t i = 0; i < p.v.size(); ++i) {
         if (!p.seam[i]) continue;
         const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
-        if (p.split || !directed.count(edge_key(b, a))) candidate[a] = candidate[b] = 1;
+        if (p.split || !matched(a, b)) candidate[a] = candidate[b] = 1;
       }
     }
     std::vector<std::uint32_t> loose;
@@ -1639,58 +1660,85 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     Bvh index;
     index.build(loose_box);
-    for (Poly& p : polys) {
-      std::vector<std::uint32_t> nv, np, ns;
-      std::vector<char> nseam;
-      bool changed = false;
-      for (std::size_t i = 0; i < p.v.size(); ++i) {
-        const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
-        nv.push_back(a);
-        np.push_back(p.plane[i]);
-        ns.push_back(p.slot[i]);
-        nseam.push_back(p.seam[i]);
-        if (!p.seam[i] || (!p.split && directed.count(edge_key(b, a)))) continue;
-        const Point &pa = point(rep[a]), &pb = point(rep[b]);
-        int axis = 0;
-        double best = -1;
-        for (int k = 0; k < 3; ++k) {
-          const double d = std::fabs(pa.approx(k) - pb.approx(k));
-          if (d > best) best = d, axis = k;
-        }
-        Box3 eb = Box3::around(&pa.ax);
-        eb.add(&pb.ax);
-        eb = eb.grown(margin_for(eb));
-        std::vector<std::uint32_t> on;
-        index.query(eb, [&](std::uint32_t j) {
-          const std::uint32_t c = loose[j];
-          if (c == a || c == b) return;
-          const Point& pc = point(rep[c]);
-          if (side_ref(pc, sc, p.support) != 0 || side_ref(pc, sc, p.plane[i]) != 0) return;
-          const int sa = compare_coord(pc, pa, axis), sb = compare_coord(pc, pb, axis);
-          if (sa == 0 || sb == 0 || sa == sb) return;
-          on.push_back(c);
-        });
-        if (on.empty()) continue;
+    // The corners strictly inside edge i of p, in order along it (appended to `on`).
+    auto inside_edge = [&](const Poly& p, std::uint32_t i, std::vector<std::uint32_t>& on) {
+      const std::size_t first = on.size();
+      const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
+      const Point &pa = point(rep[a]), &pb = point(rep[b]);
+      int axis = 0;
+      double best = -1;
+      for (int k = 0; k < 3; ++k) {
+        const double d = std::fabs(pa.approx(k) - pb.approx(k));
+        if (d > best) best = d, axis = k;
+      }
+      Box3 eb = Box3::around(&pa.ax);
+      eb.add(&pb.ax);
+      eb = eb.grown(margin_for(eb));
+      const double ab[3] = {pb.ax - pa.ax, pb.ay - pa.ay, pb.az - pa.az};
+      const double len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+      const double margin = 1e-3 + 1e-9 * (std::fabs(pa.ax) + std::fabs(pa.ay) + std::fabs(pa.az) +
+                                           std::fabs(pb.ax) + std::fabs(pb.ay) + std::fabs(pb.az));
+      index.query(eb, [&](std::uint32_t j) {
+        const std::uint32_t c = loose[j];
+        if (c == a || c == b) return;
+        const Point& pc = point(rep[c]);
+        // Clearly off the segment's line (in doubles, with a margin far above
+        // their error): no exact test needed.
+        const double ac[3] = {pc.ax - pa.ax, pc.ay - pa.ay, pc.az - pa.az};
+        const double cx = ac[1] * ab[2] - ac[2] * ab[1], cy = ac[2] * ab[0] - ac[0] * ab[2],
+                     cz = ac[0] * ab[1] - ac[1] * ab[0];
+        if (cx * cx + cy * cy + cz * cz > margin * margin * len2) return;
+        if (side_ref(pc, sc, p.support) != 0 || side_ref(pc, sc, p.plane[i]) != 0) return;
+        const int sa = compare_coord(pc, pa, axis), sb = compare_coord(pc, pb, axis);
+        if (sa == 0 || sb == 0 || sa == sb) return;
+        on.push_back(c);
+      });
+      if (on.size() > first + 1) {
         const int dir = compare_coord(pb, pa, axis);
-        std::sort(on.begin(), on.end(), [&](std::uint32_t x, std::uint32_t y) {
-          return compare_coord(point(rep[x]), point(rep[y]), axis) * dir < 0;
-        });
-        for (const std::uint32_t c : on) {
-          nv.push_back(c);
-          np.push_back(p.plane[i]);
-          ns.push_back(kNone);  // a new edge: no slot of its face
-          nseam.push_back(1);
-        }
-        stats.t_junctions += on.size();
-        changed = true;
+        std::sort(on.begin() + static_cast<std::ptrdiff_t>(first), on.end(),
+                  [&](std::uint32_t x, std::uint32_t y) {
+                    return compare_coord(point(rep[x]), point(rep[y]), axis) * dir < 0;
+                  });
       }
-      if (changed) {
-        p.v = std::move(nv);
-        p.plane = std::move(np);
-        p.slot = std::move(ns);
-        p.seam = std::move(nseam);
-      }
-    }
+    };
+    std::atomic<std::size_t> junctions{0};
+    parallel_for(
+        (polys.size() + 63) / 64,
+        [&](std::size_t chunk) {
+          thread_local std::vector<std::uint32_t> on, at;  // corners found, and their edges
+          for (std::size_t k = chunk * 64; k < std::min(polys.size(), chunk * 64 + 64); ++k) {
+            Poly& p = polys[k];
+            on.clear();
+            at.clear();
+            for (std::uint32_t i = 0; i < p.v.size(); ++i) {
+              if (!p.seam[i] || (!p.split && matched(p.v[i], p.v[(i + 1) % p.v.size()]))) continue;
+              inside_edge(p, i, on);
+              at.resize(on.size(), i);
+            }
+            if (on.empty()) continue;
+            Poly q;
+            q.support = p.support;
+            q.face = p.face;
+            q.split = p.split;
+            std::size_t j = 0;
+            for (std::uint32_t i = 0; i < p.v.size(); ++i) {
+              q.v.push_back(p.v[i]);
+              q.plane.push_back(p.plane[i]);
+              q.slot.push_back(p.slot[i]);
+              q.seam.push_back(p.seam[i]);
+              for (; j < on.size() && at[j] == i; ++j) {
+                q.v.push_back(on[j]);
+                q.plane.push_back(p.plane[i]);
+                q.slot.push_back(kNone);  // a new edge: no slot of its face
+                q.seam.push_back(1);
+              }
+            }
+            junctions += on.size();
+            p = std::move(q);
+          }
+        },
+        budget);
+    stats.t_junctions += junctions;
   }
 
   // Assemble: seam polygons, then the faces off the seam, as they are.
@@ -1726,7 +1774,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<std::uint32_t> seam_slots;                         // output slots of seam edges
   for (const Poly& p : polys) {
     out->support.push_back(plane_id(p.support));
-    for (std::size_t i = 0; i < p.v.size(); ++i) {
+    for (std::uint32_t i = 0; i < p.v.size(); ++i) {
       const auto o = static_cast<std::uint32_t>(out->corner.size());
       if (p.slot[i] != kNone) out_slot[p.slot[i]] = o;
       if (p.seam[i]) seam_slots.push_back(o);
@@ -1773,12 +1821,13 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
   }
   {
-    std::unordered_map<std::uint64_t, std::uint32_t> by_edge;
-    by_edge.reserve(seam_slots.size());
+    FlatMap by_edge(seam_slots.size());
     for (const std::uint32_t o : seam_slots) {
       if (out->across[o] != kNone) continue;
       const std::uint64_t k = edge_key(out->corner[o], out->corner[out_next(o)]);
-      if (!by_edge.emplace(k, o).second) {
+      bool fresh = false;
+      by_edge.get(k, o, fresh);
+      if (!fresh) {
         const Expression::Node& root = expression.nodes.front();
         fail(ErrorCode::Geometry,
              std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
@@ -1787,13 +1836,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                  to_string(out->world(made[out->corner[o]])) + ")");
       }
     }
-    for (const auto& [k, o] : by_edge) {
-      const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k);
-      const auto back = by_edge.find(edge_key(b, a));
-      if (back == by_edge.end())
+    for (const std::uint32_t o : seam_slots) {
+      if (out->across[o] != kNone) continue;  // linked through the scene, or below
+      const std::uint32_t a = out->corner[o], b = out->corner[out_next(o)];
+      const std::uint32_t* back = by_edge.find(edge_key(b, a));
+      if (!back)
         throw Unsupported("an edge of the result has no partner (near " +
                           to_string(out->world(made[a])) + ")");
-      out->across[o] = back->second;
+      out->across[o] = *back;
+      out->across[*back] = o;
     }
   }
   for (const Point& p : made) out->box.add(out->world(p));

@@ -55,6 +55,18 @@ class SmallVec {
   const T& operator[](std::uint32_t i) const { return data()[i]; }
   T& back() { return data()[size_ - 1]; }
   void clear() { size_ = 0; }
+  void assign(std::uint32_t n, const T& v) {
+    if (n > cap_) {
+      size_ = 0;
+      grow(n);
+    }
+    T* d = data();
+    for (std::uint32_t i = 0; i < n; ++i) d[i] = v;
+    size_ = n;
+  }
+  void reserve(std::uint32_t n) {
+    if (n > cap_) grow(n);
+  }
 
   void push_back(const T& v) {
     if (size_ == cap_) grow(size_ + 1);
