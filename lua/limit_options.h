@@ -13,18 +13,22 @@ namespace versor::lua {
 class LimitOptions {
  public:
   // Adds the "limits" option group to `app`: --max-instructions,
-  // --max-memory (MiB), --max-seconds, --max-triangles, --max-depth, each
+  // --max-memory (MiB), --max-seconds, --max-triangles, --max-depth,
+  // --max-print (MiB), --max-geometry (MiB), each
   // defaulting to the value in `limits`; and --engine.
   LimitOptions(CLI::App& app, Limits& limits);
   LimitOptions(const LimitOptions&) = delete;  // CLI11 holds the address of memory_mib_
   LimitOptions& operator=(const LimitOptions&) = delete;
 
-  // After parsing: --max-memory from MiB, and --engine, into `limits`.
+  // After parsing: --max-memory, --max-print and --max-geometry from MiB, and --engine, into
+  // `limits`.
   void apply() const;
 
  private:
   Limits& limits_;
   double memory_mib_;
+  double print_mib_;
+  double geometry_mib_;
   std::string engine_ = "plane";
 };
 

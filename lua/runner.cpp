@@ -2,7 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <filesystem>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -179,7 +181,17 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     err << "versor: " << e.what() << "\nRun 'versor --help' for usage.\n";
     return 2;
   }
-  return run(o, out, err);
+  try {
+    return run(o, out, err);
+  } catch (const std::bad_alloc&) {
+    // Geometry too large for this machine: a message, not an abort.
+    err << o.script.script.string()
+        << ": out of memory while building the model (make it smaller, or lower --max-memory "
+           "and --max-triangles to stop such runs sooner)\n";
+  } catch (const std::exception& e) {
+    err << o.script.script.string() << ": " << e.what() << '\n';
+  }
+  return 1;
 }
 
 }  // namespace versor::lua

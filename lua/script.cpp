@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -31,7 +32,8 @@ struct Guard {
   lua_State* L = nullptr;
   std::size_t used = 0;
   std::uint64_t instructions = 0;
-  std::string hit;  // the first limit reached, with its place: it outlives pcall
+  std::size_t printed = 0;  // bytes print() wrote
+  std::string hit;          // the first limit reached, with its place: it outlives pcall
 };
 
 // "file.lua:12: " of the innermost Lua function running, or "".
@@ -96,19 +98,67 @@ void hook(lua_State* L, lua_Debug*) {
     raise_limit(L, g, limit_text("call depth", std::to_string(g.limits.depth), "--max-depth"));
 }
 
-// Lua's print, writing to the session's stream.
+// Bytes as the MiB a flag took: "0.01 MiB", "16 MiB".
+std::string mib_text(std::size_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g MiB", static_cast<double>(bytes) / (1 << 20));
+  return text;
+}
+
+Guard& guard_of(lua_State* L) {
+  void* ud = nullptr;
+  lua_getallocf(L, &ud);
+  return *static_cast<Guard*>(ud);
+}
+
+// Lua's print, writing to the session's stream, at most limits.printed
+// bytes a run: a line that would pass the limit is not written.
 int print(lua_State* L) {
   std::ostream& out = *session(L).out;
+  Guard& g = guard_of(L);
   const int n = lua_gettop(L);
+  std::size_t total = n > 0 ? static_cast<std::size_t>(n) : 1;  // tabs and the newline
+  luaL_checkstack(L, n, "too many arguments to print");
   for (int i = 1; i <= n; ++i) {
     std::size_t len;
-    const char* s = luaL_tolstring(L, i, &len);
+    luaL_tolstring(L, i, &len);  // left on the stack, above the arguments
+    total += len;
+  }
+  if (total > g.limits.printed - std::min(g.printed, g.limits.printed)) {
+    raise_limit(L, g, limit_text("print output", mib_text(g.limits.printed), "--max-print"));
+  }
+  g.printed += total;
+  for (int i = 1; i <= n; ++i) {
+    std::size_t len;
+    const char* s = lua_tolstring(L, n + i, &len);
     if (i > 1) out << '\t';
     out.write(s, static_cast<std::streamsize>(len));
-    lua_pop(L, 1);
   }
   out << '\n';
   return 0;
+}
+
+// setmetatable, refusing a __gc field: Lua runs finalizers with hooks off
+// (and at lua_close, after the script), where no limit could stop one that
+// loops.
+int safe_setmetatable(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const bool has_gc = lua_rawget(L, 2) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (has_gc) {
+      luaL_where(L, 1);
+      lua_pushliteral(L,
+                      "setmetatable: a metatable with __gc is not allowed (finalizers run "
+                      "outside the script's limits)");
+      lua_concat(L, 2);
+      return lua_error(L);
+    }
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
 }
 
 // As lua.c's msghandler: a message plus a traceback.
@@ -137,49 +187,111 @@ std::string file_safe(std::string name) {
   return name;
 }
 
-// The values the chunk returned, at first..top, as named shapes.
-std::string collect(lua_State* L, int first, std::vector<NamedShape>& out) {
+// Protected, under the hook: the values the chunk returned (the whole
+// stack) as a list of {name or false, shape, which value, 0 for a named
+// field and 1 for the array part}. Only Lua values live here, as a
+// metamethod (__len, __index, a key's __tostring) may raise an error or run
+// into a limit; the first upvalue is the chunk's name, for messages.
+int gather(lua_State* L) {
   const int top = lua_gettop(L);
-  auto add = [&](const Shape& s, std::string name) {
-    if (name.empty()) name = s.name();
-    out.push_back({name.empty() ? name : file_safe(std::move(name)), s});
+  const char* chunk = lua_tostring(L, lua_upvalueindex(1));
+  lua_createtable(L, top, 0);
+  const int out = top + 1;
+  lua_Integer count = 0;
+  // Appends {name at name_index (0: false), the shape at shape_index, i,
+  // part}; both indices absolute.
+  auto add = [&](int name_index, int shape_index, int i, int part) {
+    lua_createtable(L, 4, 0);
+    if (name_index) {
+      lua_pushvalue(L, name_index);
+    } else {
+      lua_pushboolean(L, 0);
+    }
+    lua_rawseti(L, -2, 1);
+    lua_pushvalue(L, shape_index);
+    lua_rawseti(L, -2, 2);
+    lua_pushinteger(L, i);
+    lua_rawseti(L, -2, 3);
+    lua_pushinteger(L, part);
+    lua_rawseti(L, -2, 4);
+    lua_rawseti(L, out, ++count);
   };
-  for (int i = first; i <= top; ++i) {
-    if (lua_isnil(L, i) && top == first) return {};
-    if (const Shape* s = test<Shape>(L, i)) {
-      add(*s, {});
+  for (int i = 1; i <= top; ++i) {
+    if (lua_isnil(L, i) && top == 1) break;
+    if (test<Shape>(L, i)) {
+      add(0, i, i, 1);
       continue;
     }
     if (!lua_istable(L, i)) {
-      return std::string("the script returned a ") + luaL_typename(L, i) +
-             " where a shape or a table of shapes was expected";
+      return luaL_error(
+          L, "%s: the script returned a %s where a shape or a table of shapes was expected", chunk,
+          luaL_typename(L, i));
     }
-    // A table: named fields sorted by name, then the array part in order.
-    std::vector<std::pair<std::string, Shape>> named;
+    // Named fields (sorted by name later), then the array part in order.
     lua_pushnil(L);
     while (lua_next(L, i) != 0) {
-      const Shape* s = test<Shape>(L, -1);
+      const bool shape = test<Shape>(L, -1) != nullptr;
       const bool key_is_name = lua_type(L, -2) == LUA_TSTRING;
-      const bool key_is_index = lua_isinteger(L, -2);
-      if (!s || (!key_is_name && !key_is_index)) {
+      if (!shape || (!key_is_name && !lua_isinteger(L, -2))) {
+        const char* type = luaL_typename(L, -1);
         lua_pushvalue(L, -2);
-        std::string key = luaL_tolstring(L, -1, nullptr);
-        std::string type = luaL_typename(L, -3);
-        lua_pop(L, 4);
-        return "the returned table holds a " + type + " at [" + key + "], not a shape";
+        const char* key = luaL_tolstring(L, -1, nullptr);
+        return luaL_error(L, "%s: the returned table holds a %s at [%s], not a shape", chunk, type,
+                          key);
       }
-      if (key_is_name) named.emplace_back(lua_tostring(L, -2), *s);
+      if (key_is_name) add(lua_gettop(L) - 1, lua_gettop(L), i, 0);
       lua_pop(L, 1);
     }
-    std::sort(named.begin(), named.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (auto& [name, s] : named) add(s, name);
     const lua_Integer n = luaL_len(L, i);
+    const Guard& g = guard_of(L);
     for (lua_Integer k = 1; k <= n; ++k) {
+      // A huge length with a table __index runs no instruction the hook sees.
+      if ((k & 4095) == 0 && Clock::now() > g.deadline) {
+        {  // the string is gone before lua_error unwinds
+          const std::string text =
+              std::string(chunk) + ": " +
+              limit_text("time", format_number(g.limits.seconds) + " s", "--max-seconds");
+          lua_pushlstring(L, text.data(), text.size());
+        }
+        return lua_error(L);
+      }
       lua_geti(L, i, k);
-      if (const Shape* s = test<Shape>(L, -1)) add(*s, {});
+      if (test<Shape>(L, -1)) add(0, lua_gettop(L), i, 1);
       lua_pop(L, 1);
     }
+  }
+  return 1;
+}
+
+// The list gather() left at the top of the stack, as named shapes.
+void named_shapes(lua_State* L, std::vector<NamedShape>& out) {
+  struct Item {
+    lua_Integer value, part;
+    std::string name;
+    Shape shape;
+  };
+  std::vector<Item> items;
+  const int list = lua_gettop(L);
+  for (lua_Integer k = 1; lua_rawgeti(L, list, k) == LUA_TTABLE; ++k) {
+    const int item = lua_gettop(L);
+    lua_rawgeti(L, item, 1);
+    lua_rawgeti(L, item, 2);
+    lua_rawgeti(L, item, 3);
+    lua_rawgeti(L, item, 4);
+    const char* name = lua_type(L, item + 1) == LUA_TSTRING ? lua_tostring(L, item + 1) : "";
+    items.push_back(
+        {lua_tointeger(L, item + 3), lua_tointeger(L, item + 4), name, *test<Shape>(L, item + 2)});
+    lua_settop(L, item - 1);
+  }
+  lua_settop(L, list - 1);
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    if (a.value != b.value) return a.value < b.value;
+    if (a.part != b.part) return a.part < b.part;
+    return a.part == 0 && a.name < b.name;
+  });
+  for (Item& it : items) {
+    std::string name = it.name.empty() ? it.shape.name() : std::move(it.name);
+    out.push_back({name.empty() ? name : file_safe(std::move(name)), std::move(it.shape)});
   }
   // Unnamed shapes among several: "part1", "part2", ... by position.
   if (out.size() > 1) {
@@ -187,7 +299,6 @@ std::string collect(lua_State* L, int first, std::vector<NamedShape>& out) {
       if (out[k].name.empty()) out[k].name = "part" + std::to_string(k + 1);
     }
   }
-  return {};
 }
 
 int session_gc(lua_State* L) {
@@ -238,6 +349,9 @@ void open_versor(lua_State* L, std::ostream& out) {
   //    defaults{}, the budget, where print writes).
   open_session(L, out);
   lua_register(L, "print", guarded<print>);
+  lua_getglobal(L, "setmetatable");
+  lua_pushcclosure(L, safe_setmetatable, 1);
+  lua_setglobal(L, "setmetatable");
   // 3. The API, one part each; every part makes its own metatables once.
   open_math(L);
   open_shapes(L);
@@ -286,6 +400,11 @@ ScriptResult run_script(const ScriptOptions& o) {
   result.budget.notes = [seen = std::make_shared<NoteLog>()](const std::string& line) {
     seen->write(line);
   };
+  // The script's shapes count against --max-geometry while it runs.
+  auto geometry = std::make_shared<GeometryMemory>();
+  geometry->limit = o.limits.geometry;
+  geometry->hint = "raise it with --max-geometry";
+  const GeometryScope counting(geometry);
   Guard guard;
   guard.limits = o.limits;
   guard.deadline = result.budget.deadline;
@@ -298,6 +417,13 @@ ScriptResult run_script(const ScriptOptions& o) {
   }
   guard.L = L;
   lua_sethook(L, hook, LUA_MASKCOUNT, kHookEvery);
+  // Shapes the script let go of are freed before the geometry limit refuses
+  // a new one; never after the state is closed.
+  geometry->reclaim = [L] { lua_gc(L, LUA_GCCOLLECT); };
+  struct Unhook {
+    GeometryMemory& g;
+    ~Unhook() { g.reclaim = nullptr; }
+  } unhook{*geometry};
 
   static std::ostream null_stream(nullptr);
   open_versor(L, o.out ? *o.out : null_stream);
@@ -328,9 +454,20 @@ ScriptResult run_script(const ScriptOptions& o) {
       result.error = chunk + ": " + result.error;
     return result;
   }
-  // The script is done: lift the instruction and depth limits for the
-  // runner's own calls (the time limit still holds for evaluation).
-  lua_sethook(L, nullptr, 0, 0);
+  // The script is done; collecting what it returned may still run its Lua
+  // code (metamethods), under the same hook and budget, protected.
+  const int returned = lua_gettop(L) - handler;
+  lua_pushstring(L, chunk.c_str());
+  lua_pushcclosure(L, gather, 1);
+  lua_insert(L, handler + 1);
+  if (lua_pcall(L, returned, 1, handler) != LUA_OK || !guard.hit.empty()) {
+    result.ok = false;
+    result.error = !guard.hit.empty()    ? guard.hit
+                   : lua_tostring(L, -1) ? lua_tostring(L, -1)
+                                         : "collecting the returned shapes failed";
+    return result;
+  }
+  named_shapes(L, result.shapes);
 
   for (const std::string& where : s.push_sites) {
     result.error += (result.error.empty() ? "" : "\n") + where + " push() without a matching pop()";
@@ -344,8 +481,6 @@ ScriptResult run_script(const ScriptOptions& o) {
         " has no parameter '" + o.defines[i].name + "' (" +
         (known.empty() ? std::string("it calls no param()") : "its parameters: " + known) + ")";
   }
-  if (const std::string bad = collect(L, handler + 1, result.shapes); !bad.empty())
-    result.error += (result.error.empty() ? "" : "\n") + chunk + ": " + bad;
   result.ok = result.error.empty();
   return result;
 }

@@ -17,7 +17,6 @@
 #include <versor/regress.h>
 #include <versor/shape.h>
 
-
 namespace versor::lua {
 
 // Limits for untrusted scripts. The defaults are far above what a normal
@@ -28,6 +27,9 @@ struct Limits {
   double seconds = 120;                         // wall time, kernel work included: --max-seconds
   std::size_t triangles = 50'000'000;           // all written meshes together: --max-triangles
   int depth = 10'000;                           // Lua call depth: --max-depth
+  std::size_t printed = std::size_t{16} << 20;  // bytes print() writes: --max-print (MiB)
+  // Bytes the script's shapes hold (meshes, tree nodes): --max-geometry (MiB).
+  std::size_t geometry = std::size_t{3} << 30;
   // Not a limit, but set the same way for both commands: the exact boolean
   // engine (--engine plane|cgal).
   Budget::Engine engine = Budget::Engine::Plane;

@@ -12,6 +12,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -193,6 +194,8 @@ Outcome check_guarded(const Job& job, bool update, const Limits& limits) {
     o = check(job, update, limits);
   } catch (const Error& e) {
     o = verdict(Verdict::Error, located(e, job.script.generic_string()));
+  } catch (const std::bad_alloc&) {
+    o = verdict(Verdict::Error, job.script.generic_string() + ": out of memory");
   } catch (const std::exception& e) {
     o = verdict(Verdict::Error, job.script.generic_string() + ": " + e.what());
   }

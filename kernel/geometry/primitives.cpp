@@ -1,10 +1,12 @@
 #include <versor/error.h>
 #include <versor/geometry.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "geometry/budget.h"
 
@@ -223,6 +225,7 @@ Mesh polyhedron_mesh(const std::vector<Vec3>& points,
   // Directed edge -> the face that uses it, for the first-bad-face messages.
   std::unordered_map<std::uint64_t, std::size_t> owner;
   auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
+  std::vector<std::uint32_t> sorted;
   for (std::size_t k = 0; k < faces.size(); ++k) {
     const auto& f = faces[k];
     if (f.size() < 3)
@@ -232,10 +235,12 @@ Mesh polyhedron_mesh(const std::vector<Vec3>& points,
         face_error(k, "index " + std::to_string(f[i] + 1) + " is out of range (" +
                           std::to_string(points.size()) + " points)");
       }
-      for (std::size_t j = 0; j < i; ++j) {
-        if (f[j] == f[i]) face_error(k, "repeats point " + std::to_string(f[i] + 1));
-      }
     }
+    // Sorted, not pairwise: a face may have hundreds of thousands of points.
+    sorted.assign(f.begin(), f.end());
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto r = std::adjacent_find(sorted.begin(), sorted.end()); r != sorted.end())
+      face_error(k, "repeats point " + std::to_string(*r + 1));
     for (std::size_t i = 0; i < f.size(); ++i) {
       const std::uint32_t a = f[i], b = f[(i + 1) % f.size()];
       const auto [it, fresh] = owner.emplace(key(a, b), k);

@@ -34,7 +34,8 @@ bool flat(const Mesh& m, const Triangle& t) {
 // needles and caps under 32 units in the last place of the largest
 // coordinate are removed; that only collapses edges onto an endpoint and
 // flips edges, so every point stays a rounded input point.
-void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair) {
+void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair,
+                           const Budget& budget) {
   double magnitude = 1;
   for (const Vec3& v : m.vertices)
     magnitude = std::max({magnitude, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
@@ -44,7 +45,7 @@ void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair)
     if (!check_manifold(m).ok()) return;
     const bool damaged = std::any_of(m.triangles.begin(), m.triangles.end(),
                                      [&](const Triangle& t) { return flat(m, t); }) ||
-                         find_self_intersections(m).pairs > 0;
+                         find_self_intersections(m, budget).pairs > 0;
     if (!damaged) {
       repair.clean = true;
       return;
@@ -64,7 +65,8 @@ void check_printable(const Mesh& input, Precision precision) {
   check_printable(input, precision, RoundingRepair{});
 }
 
-void check_printable(const Mesh& input, Precision precision, const RoundingRepair& repair) {
+void check_printable(const Mesh& input, Precision precision, const RoundingRepair& repair,
+                     const Budget& budget) {
   if (input.triangles.empty())
     fail(ErrorCode::Geometry, "nothing to write: the mesh has no triangles");
   Mesh m = input;
@@ -102,7 +104,7 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
   }
 
   if (repair.clean) return;  // round_for_export found no crossing in this very mesh
-  const SelfIntersections si = find_self_intersections(m);
+  const SelfIntersections si = find_self_intersections(m, budget);
   if (si.pairs > 0) {
     fail(ErrorCode::Geometry, "mesh intersects itself after rounding to " +
                                   precision_name(precision) + ": " + std::to_string(si.pairs) +
@@ -110,7 +112,8 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
   }
 }
 
-Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report) {
+Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report,
+                      const Budget& budget) {
   Mesh m;
   m.vertices.reserve(input.vertices.size());
   std::vector<std::uint32_t> order(input.vertices.size());
@@ -185,7 +188,7 @@ Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* re
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (!drop[i]) m.triangles.push_back(kept[i]);
   drop_unused_vertices(m);
-  clean_rounding_damage(m, precision, repair);
+  clean_rounding_damage(m, precision, repair, budget);
   if (report) *report = repair;
   return m;
 }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 
 namespace versor {
@@ -15,7 +16,11 @@ struct SelfIntersections {
 };
 
 // The mesh must be a closed 2-manifold by index (check_manifold().ok()).
-SelfIntersections find_self_intersections(const Mesh& m);
+// Parts whose boxes are apart (each connected part of the mesh, grown by the
+// parts whose boxes touch it) are tested on their own, in parallel, and the
+// budget is checked between them: a thousand disjoint spheres are a thousand
+// small tests, and a deadline stops them.
+SelfIntersections find_self_intersections(const Mesh& m, const Budget& budget = {});
 
 // Collapses needles (an edge shorter than `tolerance` and 4 times shorter
 // than the longest) onto an endpoint and flips caps (an angle over 160°,

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -168,6 +170,128 @@ struct Lib3mfRelease {
 };
 using Handle = std::unique_ptr<NMR::PLib3MFBase, Lib3mfRelease>;
 
+// ---- placements counted before lib3mf reads --------------------------------
+//
+// lib3mf's reader walks every component placement of each build item while
+// it parses (exponentially, for objects that each place the next twice), so
+// the count must be known before the package reaches it: the model parts are
+// scanned for their objects, components and build items.
+
+// The value of attribute `name` in the tag text, or "" (either quote).
+std::string_view attribute(std::string_view tag, std::string_view name) {
+  for (std::size_t at = tag.find(name); at != std::string_view::npos; at = tag.find(name, at + 1)) {
+    const bool starts = at > 0 && (tag[at - 1] == ' ' || tag[at - 1] == '\t' ||
+                                   tag[at - 1] == '\n' || tag[at - 1] == '\r');
+    std::size_t k = at + name.size();
+    while (k < tag.size() && (tag[k] == ' ' || tag[k] == '\t' || tag[k] == '\n')) ++k;
+    if (!starts || k >= tag.size() || tag[k] != '=') continue;
+    ++k;
+    while (k < tag.size() && (tag[k] == ' ' || tag[k] == '\t' || tag[k] == '\n')) ++k;
+    if (k >= tag.size() || (tag[k] != '"' && tag[k] != '\'')) continue;
+    const std::size_t end = tag.find(tag[k], k + 1);
+    if (end == std::string_view::npos) return {};
+    return tag.substr(k + 1, end - k - 1);
+  }
+  return {};
+}
+
+// Objects placed by the build of one model part's XML, saturating at
+// `limit` + 1; a component cycle counts as over the limit too.
+std::size_t placements(std::string_view xml, std::size_t limit) {
+  struct Object {
+    std::vector<std::string> children;
+  };
+  std::map<std::string, Object> objects;
+  std::vector<std::string> items;
+  Object* current = nullptr;
+  for (std::size_t at = xml.find('<'); at != std::string_view::npos; at = xml.find('<', at + 1)) {
+    const std::size_t end = xml.find('>', at);
+    if (end == std::string_view::npos) break;
+    std::string_view tag = xml.substr(at + 1, end - at - 1);
+    const bool closing = !tag.empty() && tag.front() == '/';
+    if (closing) tag.remove_prefix(1);
+    std::size_t name_end = 0;
+    while (name_end < tag.size() && tag[name_end] != ' ' && tag[name_end] != '\t' &&
+           tag[name_end] != '\n' && tag[name_end] != '\r' && tag[name_end] != '/')
+      ++name_end;
+    std::string_view name = tag.substr(0, name_end);
+    if (const std::size_t colon = name.find(':'); colon != std::string_view::npos)
+      name.remove_prefix(colon + 1);
+    if (name == "object") {
+      current = closing ? nullptr : &objects[std::string(attribute(tag, "id"))];
+      if (!closing && !tag.empty() && tag.back() == '/') current = nullptr;
+    } else if (name == "component" && !closing && current) {
+      current->children.emplace_back(attribute(tag, "objectid"));
+    } else if (name == "item" && !closing) {
+      items.emplace_back(attribute(tag, "objectid"));
+    }
+  }
+  // Placements of each object, memoized; 0 marks one being counted.
+  std::map<std::string, std::size_t> count;
+  const std::size_t over = limit + 1;
+  std::function<std::size_t(const std::string&)> of = [&](const std::string& id) -> std::size_t {
+    const auto known = count.find(id);
+    if (known != count.end()) return known->second == 0 ? over : known->second;
+    const auto o = objects.find(id);
+    if (o == objects.end() || o->second.children.empty()) return count[id] = 1;
+    count[id] = 0;
+    std::size_t n = 1;  // the object itself
+    for (const std::string& child : o->second.children) n = std::min(over, n + of(child));
+    return count[id] = n;
+  };
+  std::size_t total = 0;
+  for (const std::string& item : items) total = std::min(over, total + of(item));
+  return total;
+}
+
+// Fails when the package's build places more than limits.max_objects
+// objects (every model part counted; unreadable packages are left to lib3mf).
+void check_placements(const std::string& bytes, const std::string& name, const ReadLimits& limits) {
+  zip_error_t error;
+  zip_error_init(&error);
+  zip_source_t* source = zip_source_buffer_create(bytes.data(), bytes.size(), 0, &error);
+  if (!source) {
+    zip_error_fini(&error);
+    return;
+  }
+  zip_t* archive = zip_open_from_source(source, ZIP_RDONLY, &error);
+  zip_error_fini(&error);
+  if (!archive) {
+    zip_source_free(source);
+    return;
+  }
+  std::size_t total = 0;
+  const zip_int64_t entries = zip_get_num_entries(archive, 0);
+  for (zip_int64_t i = 0; i < entries && total <= limits.max_objects; ++i) {
+    const auto index = static_cast<zip_uint64_t>(i);
+    const char* entry = zip_get_name(archive, index, 0);
+    zip_stat_t st;
+    if (!entry || zip_stat_index(archive, index, 0, &st) != 0) continue;
+    const std::string_view n(entry);
+    if (n.size() < 6 || n.substr(n.size() - 6) != ".model") continue;
+    if (!(st.valid & ZIP_STAT_SIZE) || st.size > limits.max_bytes) {
+      zip_close(archive);
+      fail(ErrorCode::Limit, name + ": its part " + std::string(n) +
+                                 " unpacks to more than the limit of " +
+                                 std::to_string(limits.max_bytes) + " bytes");
+    }
+    std::string xml(st.size, '\0');
+    zip_file_t* f = zip_fopen_index(archive, index, 0);
+    if (!f) continue;
+    const zip_int64_t got = zip_fread(f, xml.data(), st.size);
+    zip_fclose(f);
+    if (got < 0) continue;
+    xml.resize(static_cast<std::size_t>(got));
+    total = std::min(limits.max_objects + 1, total + placements(xml, limits.max_objects));
+  }
+  zip_close(archive);
+  if (total > limits.max_objects) {
+    fail(ErrorCode::Limit, name + ": its components place more than the limit of " +
+                               std::to_string(limits.max_objects) +
+                               " objects (nested components that repeat objects over and over)");
+  }
+}
+
 class Reader {
  public:
   Reader(std::string name, const ReadLimits& limits) : name_(std::move(name)), limits_(limits) {}
@@ -180,6 +304,7 @@ class Reader {
     check(NMR::lib3mf_model_queryreader(model, "3mf", &reader), model, "no 3MF reader");
     const Handle reader_handle(reader);
     check(NMR::lib3mf_reader_setstrictmodeactive(reader, true), reader, "strict mode");
+    check_placements(bytes, name_, limits_);
     check(NMR::lib3mf_reader_readfrombuffer(reader, reinterpret_cast<BYTE*>(bytes.data()),
                                             bytes.size()),
           reader, "");
@@ -320,6 +445,11 @@ class Reader {
   void add_object(NMR::PLib3MFModelObjectResource* object, const Affine3& place, Mesh& out,
                   int depth) {
     if (depth > 32) fail(ErrorCode::Format, name_ + ": components nest more than 32 deep");
+    if (++objects_ > limits_.max_objects) {
+      fail(ErrorCode::Limit, name_ + ": its components place more than the limit of " +
+                                 std::to_string(limits_.max_objects) +
+                                 " objects (nested components that repeat objects over and over)");
+    }
     BOOL is_mesh = false, is_components = false;
     check(NMR::lib3mf_object_ismeshobject(object, &is_mesh), object, "object");
     check(NMR::lib3mf_object_iscomponentsobject(object, &is_components), object, "object");
@@ -328,7 +458,8 @@ class Reader {
       check(NMR::lib3mf_meshobject_getvertexcount(object, &nv), object, "vertices");
       check(NMR::lib3mf_meshobject_gettrianglecount(object, &nt), object, "triangles");
       total_triangles_ += nt;
-      if (total_triangles_ > limits_.max_triangles) {
+      total_vertices_ += nv;
+      if (total_triangles_ > limits_.max_triangles || total_vertices_ > limits_.max_triangles) {
         fail(ErrorCode::Limit, name_ + ": more than the limit of " +
                                    std::to_string(limits_.max_triangles) + " triangles");
       }
@@ -387,6 +518,8 @@ class Reader {
   Handle model_;
   double scale_ = 1;
   std::size_t total_triangles_ = 0;
+  std::size_t total_vertices_ = 0;  // held to the triangle limit too
+  std::size_t objects_ = 0;         // objects placed, components included
 };
 
 }  // namespace

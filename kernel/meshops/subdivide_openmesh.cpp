@@ -10,6 +10,7 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -136,6 +137,13 @@ template <template <class, class> class Scheme>
 Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what) {
   TriMesh t = meshops_detail::to_trimesh(m, what);
   Scheme<TriMesh, double> scheme;
+  // OpenMesh's weight table covers valences below 50 and is read unchecked;
+  // a vertex of higher valence (a sphere's pole at fn = 64) would read past
+  // it. Both schemes keep the old vertices' valences and give new ones 6, so
+  // a table as long as the input's highest valence serves every step.
+  std::size_t highest = 0;
+  for (const auto v : t.vertices()) highest = std::max(highest, std::size_t{t.valence(v)});
+  scheme.init_weights(std::max<std::size_t>(50, highest + 1));
   scheme.attach(t);
   scheme(static_cast<std::size_t>(iterations));
   scheme.detach();

@@ -7,9 +7,9 @@
 #include <cstdint>
 
 #include "csg/plane_mesh.h"
+#include "geometry/validate.h"
 #include "model/node.h"
 #include "model/site.h"
-#include "geometry/validate.h"
 
 namespace versor {
 Mesh to_mesh(const Shape& s, const Budget& budget) {
@@ -69,9 +69,10 @@ Solid to_solid(const Shape& s, const Budget& budget) {
       Mesh placed = transformed(leaf->mesh(budget), m);
       Solid rounded = Solid::from_mesh(placed);
       if (keeps_large_faces_flat(placed, own.face_patches(), rounded.face_patches()) &&
-          find_self_intersections(placed).pairs == 0)
+          find_self_intersections(placed, budget).pairs == 0)
         return rounded;
-    } catch (const Error&) {
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::Limit) throw;
       // rounding broke it: the exact image below
     }
   }

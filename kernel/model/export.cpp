@@ -35,8 +35,8 @@ void write_parts(const std::filesystem::path& path, MeshFormat format,
 Part prepared(const NamedShape& s, Precision precision, const Budget& budget) {
   return at_site(s.shape, [&] {
     RoundingRepair repair;
-    Mesh m = round_for_export(to_mesh(s.shape, budget), precision, &repair);
-    check_printable(m, precision, repair);
+    Mesh m = round_for_export(to_mesh(s.shape, budget), precision, &repair, budget);
+    check_printable(m, precision, repair, budget);
     return Part{s.name.empty() ? s.shape.name() : s.name, s.shape.color(), std::move(m)};
   });
 }

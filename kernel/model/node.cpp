@@ -3,8 +3,10 @@
 #include "model/node.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <optional>
+#include <utility>
 
 #include <versor/eval.h>
 #include <versor/parallel.h>
@@ -16,10 +18,11 @@
 
 namespace versor {
 
-Solid MeshNode::solid(const Budget&) const {
-  std::call_once(once_, [this] {
+Solid MeshNode::solid(const Budget& budget) const {
+  std::call_once(once_, [&] {
     Solid s = Solid::from_mesh(*mesh_);
-    const SelfIntersections si = trusted_ ? SelfIntersections{} : find_self_intersections(*mesh_);
+    const SelfIntersections si =
+        trusted_ ? SelfIntersections{} : find_self_intersections(*mesh_, budget);
     if (si.pairs > 0) {
       fail(ErrorCode::Geometry,
            kind_ + " intersects itself (" + std::to_string(si.pairs) +
@@ -32,14 +35,101 @@ Solid MeshNode::solid(const Budget&) const {
   return *solid_;
 }
 
-const Mesh& MeshNode::checked_mesh() const {
-  solid({});
+const Mesh& MeshNode::checked_mesh(const Budget& budget) const {
+  solid(budget);
   return *mesh_;
+}
+
+namespace {
+
+// The shapes a node destructor let go of while an outer one on this thread
+// is still releasing: destroying a shape whose node is the last holder of a
+// long chain would otherwise recurse once a link, through shared_ptr
+// destructors, and overflow the stack.
+thread_local std::vector<Shape>* releasing = nullptr;
+
+// Drops `shapes`, and the chains below them, one node at a time.
+void release(std::vector<Shape>& shapes) noexcept {
+  if (releasing) {
+    for (Shape& s : shapes) releasing->push_back(std::move(s));
+    shapes.clear();
+    return;
+  }
+  std::vector<Shape> pending = std::move(shapes);
+  releasing = &pending;
+  while (!pending.empty()) {
+    // Its node's destructor, if this was the last holder, appends its own
+    // operands to `pending` instead of destroying them in place.
+    const Shape last = std::move(pending.back());
+    pending.pop_back();
+  }
+  releasing = nullptr;
+}
+
+thread_local std::shared_ptr<GeometryMemory> installed;
+
+}  // namespace
+
+GeometryScope::GeometryScope(std::shared_ptr<GeometryMemory> memory)
+    : saved_(std::exchange(installed, std::move(memory))) {}
+
+GeometryScope::~GeometryScope() {
+  installed = std::move(saved_);
+}
+
+Node::~Node() {
+  if (account_) account_->used -= charged_;
+}
+
+void Node::charge(std::size_t bytes, const char* what) {
+  if (!installed) return;
+  GeometryMemory& g = *installed;
+  std::size_t before = g.used.fetch_add(bytes);
+  if (before + bytes > g.limit && g.reclaim) {
+    g.used -= bytes;
+    g.reclaim();
+    before = g.used.fetch_add(bytes);
+  }
+  if (before + bytes > g.limit) {
+    g.used -= bytes;
+    auto mib = [](std::size_t b) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3g", static_cast<double>(b) / (1 << 20));
+      return std::string(text);
+    };
+    fail(ErrorCode::Limit, "geometry memory limit of " + mib(g.limit) + " MiB reached: " + what +
+                               " needs " + mib(bytes) + " MiB more, beside " + mib(before) +
+                               " MiB held" + (g.hint.empty() ? "" : " (" + g.hint + ")"));
+  }
+  account_ = installed;
+  charged_ = bytes;
+}
+
+BooleanNode::~BooleanNode() {
+  release(operands_);
+}
+
+std::string MatrixNode::kind() const {
+  std::size_t count = 1;
+  const Shape* inner = &child_;
+  while (const auto* m = dynamic_cast<const MatrixNode*>(&inner->node())) {
+    ++count;
+    inner = &m->child_;
+  }
+  if (count == 1) return "matrix of (" + child_.describe() + ")";
+  return std::to_string(count) + " matrices of (" + inner->describe() + ")";
+}
+
+MatrixNode::~MatrixNode() {
+  std::vector<Shape> child;
+  child.push_back(std::move(child_));
+  release(child);
 }
 
 BooleanNode::BooleanNode(BoolOp op, std::vector<Shape> operands)
     : op_(op), operands_(std::move(operands)) {
   if (operands_.empty()) fail(ErrorCode::InvalidArgument, "a boolean needs at least one shape");
+  charge(sizeof(*this) + operands_.capacity() * sizeof(Shape), "this boolean");
   for (const Shape& s : operands_) {
     if (s.dim() != Dim::Three) {
       fail(ErrorCode::InvalidArgument,
@@ -186,7 +276,9 @@ class PlaneTree {
                         it.slot, &mn->child_});
       } else {
         const auto* mesh_node = dynamic_cast<const MeshNode*>(it.node);
-        auto get = [&] { return mesh_node ? mesh_node->checked_mesh() : it.node->mesh(budget_); };
+        auto get = [&] {
+          return mesh_node ? mesh_node->checked_mesh(budget_) : it.node->mesh(budget_);
+        };
         const Mesh m = it.shape ? at_site(*it.shape, get) : get();
         meshes_.push_back(it.map == identity ? m : transformed(m, it.map));
         const PlanarFaces* faces = nullptr;

@@ -24,7 +24,7 @@ namespace versor {
 // which a node hands on to everything it evaluates.
 class Node {
  public:
-  virtual ~Node() = default;
+  virtual ~Node();  // gives back what charge() counted
   virtual Dim dim() const = 0;
   virtual std::string kind() const = 0;
   virtual Mesh mesh(const Budget&) const {
@@ -35,6 +35,16 @@ class Node {
   }
   // The exact solid in the node's frame; booleans compute it, others convert mesh().
   virtual Solid solid(const Budget& budget) const { return Solid::from_mesh(mesh(budget)); }
+
+ protected:
+  // Counts `bytes` against the geometry memory installed on this thread
+  // (GeometryScope, shape.h), if any; throws Error(Limit) naming `what` when
+  // they would pass its limit.
+  void charge(std::size_t bytes, const char* what);
+
+ private:
+  std::shared_ptr<GeometryMemory> account_;
+  std::size_t charged_ = 0;
 };
 
 // A solid: primitives, extrusions, polyhedra, imported meshes. `trusted`
@@ -46,7 +56,12 @@ class MeshNode final : public Node {
       : kind_(std::move(kind)),
         mesh_(std::make_shared<const Mesh>(std::move(mesh))),
         trusted_(trusted),
-        faces_(std::move(faces)) {}
+        faces_(std::move(faces)) {
+    std::size_t bytes = sizeof(*this) + mesh_->vertices.capacity() * sizeof(Vec3) +
+                        mesh_->triangles.capacity() * sizeof(Triangle);
+    for (const auto& f : faces_) bytes += f.capacity() * sizeof(f[0]);
+    charge(bytes, "this solid");
+  }
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override { return kind_; }
   Mesh mesh(const Budget&) const override { return *mesh_; }
@@ -55,7 +70,7 @@ class MeshNode final : public Node {
   Solid solid(const Budget&) const override;
   // The same check; the mesh itself (for the plane engine, which snaps it
   // where it is placed).
-  const Mesh& checked_mesh() const;
+  const Mesh& checked_mesh(const Budget& budget) const;
   // Its faces as planar polygons, three at each corner (geometry.h), or
   // none.
   const PlanarFaces& planar_faces() const { return faces_; }
@@ -87,6 +102,8 @@ class PolygonNode final : public Node {
 class BooleanNode final : public Node {
  public:
   BooleanNode(BoolOp op, std::vector<Shape> operands);
+  // Without recursion: `s = s + x` a million times is a million-deep chain.
+  ~BooleanNode() override;
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override;
   Mesh mesh(const Budget& budget) const override { return solid(budget).to_mesh(); }
@@ -116,9 +133,15 @@ class BooleanNode final : public Node {
 // once: a boolean below it stays exact.
 class MatrixNode final : public Node {
  public:
-  MatrixNode(Shape child, const Mat4& m) : child_(std::move(child)), m_(m) {}
-  Dim dim() const override { return child_.dim(); }
-  std::string kind() const override { return "matrix of (" + child_.describe() + ")"; }
+  // The dimension is kept: asking the child each time would walk a chain of
+  // matrix nodes (mirrors of mirrors) once a link.
+  MatrixNode(Shape child, const Mat4& m) : child_(std::move(child)), m_(m), dim_(child_.dim()) {
+    charge(sizeof(*this), "this transform");
+  }
+  ~MatrixNode() override;  // without recursion, as ~BooleanNode
+  Dim dim() const override { return dim_; }
+  // "matrix of (child)", or "N matrices of (child)" over a chain of them.
+  std::string kind() const override;
   Mesh mesh(const Budget& budget) const override;
   Polygon2 polygon(const Budget& budget) const override;
   Solid solid(const Budget& budget) const override;
@@ -127,6 +150,7 @@ class MatrixNode final : public Node {
   friend class PlaneTree;
   Shape child_;
   Mat4 m_;
+  Dim dim_;
   mutable std::once_flag once_;
   mutable std::optional<Solid> solid_;
 };

@@ -58,6 +58,10 @@ void write_obj(std::ostream& out, const Mesh& m);
 struct ReadLimits {
   std::size_t max_bytes = std::size_t{1} << 31;  // 2 GiB; bytes of input
   std::size_t max_triangles = 50'000'000;        // after triangulating polygons
+  // Objects a 3MF's build expands to, every component placement counted: a
+  // small file nesting objects that each place the next twice would expand
+  // exponentially.
+  std::size_t max_objects = 1'000'000;
 };
 
 // Binary or ASCII STL, told apart by content (a binary file whose header

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 
 namespace versor {
@@ -17,8 +18,9 @@ enum class Precision { Double, Float };
 // vertices that rounding merges, and no self-intersections.
 void check_printable(const Mesh& m, Precision precision);
 // The same for round_for_export's result, without testing again for what its
-// repair found absent.
-void check_printable(const Mesh& m, Precision precision, const struct RoundingRepair& repair);
+// repair found absent. The budget is checked in the test for crossings.
+void check_printable(const Mesh& m, Precision precision, const struct RoundingRepair& repair,
+                     const Budget& budget = {});
 
 // What round_for_export changed.
 struct RoundingRepair {
@@ -39,6 +41,7 @@ struct RoundingRepair {
 // largest coordinate are removed (edges collapsed onto an endpoint or
 // flipped; no point is made or moved). The result still goes through
 // check_printable, which reports what this cannot fix.
-Mesh round_for_export(const Mesh& m, Precision precision, RoundingRepair* report = nullptr);
+Mesh round_for_export(const Mesh& m, Precision precision, RoundingRepair* report = nullptr,
+                      const Budget& budget = {});
 
 }  // namespace versor

@@ -7,7 +7,10 @@
 // budget to evaluate them under (versor/budget.h; the default limits nothing).
 #pragma once
 
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -140,6 +143,30 @@ class Shape {
   std::optional<Color> color_;
   std::string name_;
   std::string site_;
+};
+
+// The memory the shapes of one script hold (their leaves' meshes and the
+// nodes of their trees), against a limit. A front end makes one a run and
+// installs it, with a GeometryScope, on the thread that runs the script:
+// a shape made there beyond the limit throws Error(Limit) naming `hint`.
+struct GeometryMemory {
+  std::atomic<std::size_t> used{0};
+  std::size_t limit = SIZE_MAX;
+  std::string hint;  // "raise it with --max-geometry"
+  // Called once before a shape is refused, on the thread that makes it: a
+  // front end frees what its garbage still holds.
+  std::function<void()> reclaim;
+};
+
+class GeometryScope {
+ public:
+  explicit GeometryScope(std::shared_ptr<GeometryMemory> memory);
+  ~GeometryScope();
+  GeometryScope(const GeometryScope&) = delete;
+  GeometryScope& operator=(const GeometryScope&) = delete;
+
+ private:
+  std::shared_ptr<GeometryMemory> saved_;
 };
 
 }  // namespace versor

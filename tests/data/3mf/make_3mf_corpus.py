@@ -70,6 +70,15 @@ def main():
         '<build><item objectid="1"/></build>'))
     package("missing_object.3mf", model(
         '<resources></resources><build><item objectid="7"/></build>'))
+    # "Billion laughs": 31 objects, each placing the next twice, over a
+    # tetrahedron: 2^31 placements from about a kilobyte.
+    laughs = '<object id="1" type="model">' + TETRA + '</object>'
+    for i in range(2, 33):
+        laughs += ('<object id="%d" type="model"><components>'
+                   '<component objectid="%d"/><component objectid="%d" '
+                   'transform="1 0 0 0 1 0 0 0 1 2 0 0"/></components></object>' % (i, i - 1, i - 1))
+    package("laughs.3mf", model('<resources>' + laughs + '</resources>'
+                                '<build><item objectid="32"/></build>'))
     with open(os.path.join(HERE, "components_inch.3mf"), "rb") as f:
         whole = f.read()
     with open(os.path.join(HERE, "truncated.3mf"), "wb") as f:
