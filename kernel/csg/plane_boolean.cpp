@@ -7,6 +7,8 @@
 #include <versor/budget.h>
 #include <versor/error.h>
 #include <versor/parallel.h>
+#include <versor/timings.h>
+#include <versor/vec.h>
 
 #include <algorithm>
 #include <array>
@@ -220,10 +222,19 @@ void add_mesh(Scene& sc, const Mesh& m) {
   const std::uint32_t first = sc.faces();
   for (const Triangle& t : m.triangles) {
     const std::uint32_t a = vmap[t[0]], b = vmap[t[1]], c = vmap[t[2]];
-    if (a == b || b == c || a == c) continue;
     const Grid3 &ga = coords[t[0]], &gb = coords[t[1]], &gc = coords[t[2]];
-    const Plane s = plane_through(ga, gb, gc);
-    if (s.degenerate()) continue;  // three points on a line: no area, no face
+    const Plane s = a == b || b == c || a == c ? Plane() : plane_through(ga, gb, gc);
+    if (s.degenerate()) {
+      // No area on the grid. Where the triangle had some, the grid is too
+      // coarse for this model's detail (a feature under 2^-31 of its
+      // extent): snapping would fold the operand, and the other engine,
+      // which does not snap, takes the model.
+      const Vec3 &p = m.vertices[t[0]], &q = m.vertices[t[1]], &r = m.vertices[t[2]];
+      if (norm(cross(q - p, r - p)) > 0)
+        throw Unsupported("a triangle near " + to_string(p) +
+                          " is smaller than the grid this model's extent allows (2^-31 of it)");
+      continue;  // no area to begin with: no face
+    }
     const int axis = s.dominant_axis();
     sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
     sc.support.push_back(sc.add_plane(s));
@@ -388,7 +399,18 @@ void add_solid(Scene& sc, const PlaneMesh& pm) {
   }
   // Each corner where its planes (rescaled) meet; grid points rescaled.
   const auto point_base = static_cast<std::uint32_t>(sc.points.size());
-  for (const Corner& c : pm.points) {
+  const std::shared_ptr<const std::vector<Point>> kept = same ? pm.cache.take() : nullptr;
+  if (kept && kept->size() == pm.points.size()) {
+    for (const Point& p : *kept) {
+      sc.points.push_back(p);
+      if (!p.grid) {
+        for (std::uint32_t& d : sc.points.back().def) d += plane_base;
+      }
+    }
+  }
+  for (std::size_t n = kept && kept->size() == pm.points.size() ? pm.points.size() : 0;
+       n < pm.points.size(); ++n) {
+    const Corner& c = pm.points[n];
     if (c.grid) {
       Grid3 g;
       for (int i = 0; i < 3; ++i) {
@@ -941,11 +963,17 @@ struct Engine {
   SceneLease lease;
   Scene& sc = *lease;
   Tree tree;
-  // A hierarchy of each operand's faces (local indices), and one of the
-  // operands' boxes.
-  std::vector<const Bvh*> op_bvh;
-  std::deque<Bvh> own_bvh;
+  // A hierarchy of the operands' boxes; of each operand's faces that lie in
+  // another operand's box (`near`, local indices into near_faces[k]); and,
+  // for rays, of all of each operand's faces (local indices), made only when
+  // enough rays are cast to pay for it (an earlier result cut by a small
+  // shape is mostly far from it: building its whole hierarchy at every step
+  // of a chain made the step's time grow with the result).
   Bvh ops_bvh;
+  std::vector<Bvh> near;
+  std::vector<std::vector<std::uint32_t>> near_faces;
+  std::vector<Bvh> all;
+  std::vector<char> has_all;  // all[k] was built
   mutable std::atomic<std::size_t> rays{0};
 
   // The windings at a perturbed point, by a ray along +x.
@@ -970,7 +998,19 @@ struct Engine {
     };
     ops_bvh.ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t k) {
       const std::uint32_t first = sc.op_begin[k];
-      op_bvh[k]->ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t j) { visit(first + j); });
+      if (has_all[k]) {
+        all[k].ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t j) { visit(first + j); });
+        return;
+      }
+      Box3 q;  // (as Bvh::ray_x)
+      q.lo[0] = v.ax - margin;
+      q.hi[0] = 1e300;
+      q.lo[1] = v.ay - margin;
+      q.hi[1] = v.ay + margin;
+      q.lo[2] = v.az - margin;
+      q.hi[2] = v.az + margin;
+      for (std::uint32_t g = first; g < sc.op_begin[k + 1]; ++g)
+        if (sc.box[g].overlaps(q)) visit(g);
     });
     ++rays;
     return w;
@@ -1269,6 +1309,7 @@ const Stats& last_stats() {
 
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                                           const Expression& expression, const Budget& budget) {
+  const StageTimer timer(Stage::Boolean);
   stats = {};
   auto t0 = Clock::now();
   Engine en;
@@ -1351,41 +1392,59 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
   }
   en.ops_bvh.build(sc.op_box);
-  for (std::uint32_t k = 0; k < ops; ++k) {
-    Bvh& b = en.own_bvh.emplace_back();
-    b.build(
-        std::vector<Box3>(sc.box.begin() + sc.op_begin[k], sc.box.begin() + sc.op_begin[k + 1]));
-    en.op_bvh.push_back(&b);
-  }
-  // Each face against the faces of the other operands whose boxes it
-  // overlaps.
-  std::vector<std::vector<Cand>> cands(faces);
-  std::vector<char> active(faces, 0);  // inside another operand's box
-  parallel_for((faces + 255) / 256,
+  // The faces inside another operand's box: only they can meet a face of
+  // another operand (whose box lies in its operand's).
+  std::vector<char> active(faces, 0);
+  parallel_for((faces + 1023) / 1024,
                [&](std::size_t chunk) {
-                 const std::uint32_t lo = static_cast<std::uint32_t>(chunk * 256);
-                 const std::uint32_t hi = std::min(faces, lo + 256);
+                 const auto lo = static_cast<std::uint32_t>(chunk * 1024);
+                 const std::uint32_t hi = std::min(faces, lo + 1024);
                  for (std::uint32_t f = lo; f < hi; ++f) {
-                   bool near = false;
+                   const std::uint32_t own = sc.op[f];
+                   en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) { active[f] |= k != own; });
+                 }
+               },
+               budget);
+  en.near.resize(ops);
+  en.near_faces.resize(ops);
+  std::vector<std::uint32_t> near_list;  // every active face, in order
+  for (std::uint32_t k = 0; k < ops; ++k) {
+    std::vector<Box3> boxes;
+    for (std::uint32_t f = sc.op_begin[k]; f < sc.op_begin[k + 1]; ++f) {
+      if (!active[f]) continue;
+      en.near_faces[k].push_back(f);
+      near_list.push_back(f);
+      boxes.push_back(sc.box[f]);
+    }
+    en.near[k].build(boxes);
+  }
+  // Each such face against the faces of the other operands whose boxes it
+  // overlaps.
+  std::vector<std::vector<Cand>> cands(near_list.size());
+  parallel_for((near_list.size() + 255) / 256,
+               [&](std::size_t chunk) {
+                 const std::size_t lo = chunk * 256, hi = std::min(near_list.size(), lo + 256);
+                 for (std::size_t i = lo; i < hi; ++i) {
+                   const std::uint32_t f = near_list[i];
                    en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
                      if (k == sc.op[f]) return;
-                     near = true;
-                     const std::uint32_t first = sc.op_begin[k];
-                     en.op_bvh[k]->query(sc.box[f], [&](std::uint32_t j) {
+                     en.near[k].query(sc.box[f], [&](std::uint32_t j) {
                        Cand c{};
-                       if (classify_pair(sc, f, first + j, c)) cands[f].push_back(c);
+                       if (classify_pair(sc, f, en.near_faces[k][j], c)) cands[i].push_back(c);
                      });
                    });
-                   active[f] = near;
-                   std::sort(cands[f].begin(), cands[f].end(),
+                   std::sort(cands[i].begin(), cands[i].end(),
                              [](const Cand& x, const Cand& y) { return x.g < y.g; });
                  }
                },
                budget);
   std::vector<std::uint32_t> split_faces;
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if (!cands[f].empty()) split_faces.push_back(f);
-    stats.candidate_pairs += cands[f].size();
+  std::vector<std::uint32_t> cand_of;  // split_faces[i]'s index in cands
+  for (std::size_t i = 0; i < near_list.size(); ++i) {
+    if (cands[i].empty()) continue;
+    split_faces.push_back(near_list[i]);
+    cand_of.push_back(static_cast<std::uint32_t>(i));
+    stats.candidate_pairs += cands[i].size();
   }
   stats.split_faces = split_faces.size();
   stats.candidates_ms = ms_since(t0);
@@ -1396,7 +1455,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<std::uint32_t> sub_of(faces, kNone);
   for (std::size_t i = 0; i < split_faces.size(); ++i) {
     subs[i].face = split_faces[i];
-    subs[i].cands = std::move(cands[split_faces[i]]);
+    subs[i].cands = std::move(cands[cand_of[i]]);
     sub_of[split_faces[i]] = static_cast<std::uint32_t>(i);
   }
   parallel_for(
@@ -1450,6 +1509,20 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<std::uint32_t> roots;
   for (std::uint32_t f = 0; f < faces; ++f)
     if (find(f) == f) roots.push_back(f);
+  // A ray tests every face of an operand without a hierarchy; building one
+  // costs some tens of such tests a face: worth it for more rays than that.
+  en.all.resize(ops);
+  en.has_all.assign(ops, 0);
+  if (roots.size() > 32) {
+    parallel_for(
+        ops,
+        [&](std::size_t k) {
+          en.all[k].build(std::vector<Box3>(sc.box.begin() + sc.op_begin[k],
+                                            sc.box.begin() + sc.op_begin[k + 1]));
+          en.has_all[k] = 1;
+        },
+        budget);
+  }
   parallel_for(
       roots.size(),
       [&](std::size_t i) {
@@ -1768,6 +1841,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     } else {
       out->points.push_back(
           {{plane_id(2 * p.def[0]), plane_id(2 * p.def[1]), plane_id(2 * p.def[2])}, false});
+      made.back().def = out->points.back().at;
     }
   }
   std::vector<std::uint32_t> out_slot(sc.corner.size(), kNone);  // scene slot -> output slot
@@ -1862,6 +1936,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     out->volume = v / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
   }
+  out->cache.keep(std::move(made));
   stats.output_faces = out->faces();
   stats.output_ms = ms_since(t0);
   // One line of figures per evaluation, for bench/ (VERSOR_ENGINE_STATS=1).

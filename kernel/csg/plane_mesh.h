@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,36 @@ struct Corner {
   bool grid;
 };
 
+// The points of a PlaneMesh with their coordinates, as the evaluation that
+// made the mesh had them (each point's `def` indexes the mesh's planes).
+// Meeting three planes again costs as much as a small boolean: a chain of
+// booleans spent a quarter of its time there. The next evaluation that takes
+// the mesh as an operand takes them (once: memory stays with the newest
+// result), and to_mesh reads them; without them both meet the planes again.
+class PointCache {
+ public:
+  PointCache() = default;
+  PointCache(const PointCache&) {}  // (a copy makes its own)
+  PointCache& operator=(const PointCache&) { return *this; }
+  void keep(std::vector<Point> points) {
+    auto p = std::make_shared<const std::vector<Point>>(std::move(points));
+    const std::lock_guard<std::mutex> g(m_);
+    points_ = std::move(p);
+  }
+  std::shared_ptr<const std::vector<Point>> take() const {
+    const std::lock_guard<std::mutex> g(m_);
+    return std::move(points_);
+  }
+  std::shared_ptr<const std::vector<Point>> peek() const {
+    const std::lock_guard<std::mutex> g(m_);
+    return points_;
+  }
+
+ private:
+  mutable std::mutex m_;
+  mutable std::shared_ptr<const std::vector<Point>> points_;
+};
+
 struct PlaneMesh {
   Grid grid;
   std::vector<Corner> points;
@@ -56,6 +87,7 @@ struct PlaneMesh {
   std::vector<std::uint32_t> across;  // per corner: the corner of the face running its edge back
   Box box;                            // world coordinates, of the rounded points
   double volume = 0;                  // enclosed (world units), from the rounded points
+  PointCache cache;                   // the points with their coordinates, for a while
 
   std::size_t faces() const { return support.size(); }
   // The planes with their filters' doubles, and the points with their

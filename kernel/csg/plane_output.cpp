@@ -131,6 +131,7 @@ std::vector<Plane> PlaneMesh::made_planes() const {
 }
 
 std::vector<Point> PlaneMesh::made_points(const std::vector<Plane>& made) const {
+  if (const auto kept = cache.peek()) return *kept;
   std::vector<Point> out;
   out.reserve(points.size());
   for (const Corner& c : points) {
