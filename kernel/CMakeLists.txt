@@ -8,6 +8,7 @@ add_library(versor_kernel SHARED
   core/budget.cpp
   core/error.cpp
   core/parallel.cpp
+  core/timings.cpp
   math/vec.cpp
   math/quaternion.cpp
   math/matrix.cpp

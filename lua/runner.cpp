@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,6 +14,7 @@
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
+#include <versor/timings.h>
 
 #include "bindings.h"
 #include "convert.h"
@@ -29,6 +32,7 @@ struct Options {
   std::string output;
   std::vector<std::string> defines;  // name=value
   bool list_params = false;
+  bool timings = false;  // print where the time went
 };
 
 bool is_directory_target(const std::string& output) {
@@ -59,8 +63,18 @@ std::vector<fs::path> targets(const std::string& output, const fs::path& script,
   return out;
 }
 
+// "812.3 ms in all: booleans 540.1 ms (3), ...".
+std::string timings_line(std::chrono::steady_clock::time_point start) {
+  const double all =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f ms", all);
+  return std::string(buf) + " in all: " + describe(stage_totals());
+}
+
 int run(Options& o, std::ostream& out, std::ostream& err) {
   o.script.out = &out;
+  o.script.err = &err;
   o.script.dry_run = o.list_params;
   if (!o.output.empty()) {
     o.script.output_dir =
@@ -147,6 +161,8 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
                  "set a param(): name=value (numbers, true/false, "
                  "strings, vectors as [1,2,3])");
   app.add_flag("--params", o.list_params, "list the script's parameters and exit");
+  app.add_flag("--timings", o.timings,
+               "print where the time went (booleans, meshes, checks, writing) on standard error");
   app.add_flag("--ascii", o.script.ascii_stl, "write ASCII STL instead of binary");
   app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
@@ -179,7 +195,12 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     err << "versor: " << e.what() << "\nRun 'versor --help' for usage.\n";
     return 2;
   }
-  return run(o, out, err);
+  if (!o.timings) return run(o, out, err);
+  reset_stage_totals();  // (a process may run several: the tests do)
+  const auto start = std::chrono::steady_clock::now();
+  const int status = run(o, out, err);
+  err << "timings: " << timings_line(start) << '\n';
+  return status;
 }
 
 }  // namespace versor::lua

@@ -250,12 +250,14 @@ namespace {
 // Notes already written this run, so a fallback repeated in a loop is said once.
 class NoteLog {
  public:
+  explicit NoteLog(std::ostream* to) : to_(to ? *to : std::cerr) {}
   void write(const std::string& line) {
     const std::lock_guard lock(mutex_);
-    if (seen_.insert(line).second) std::cerr << line << '\n';
+    if (seen_.insert(line).second) to_ << line << '\n';
   }
 
  private:
+  std::ostream& to_;
   std::mutex mutex_;
   std::set<std::string> seen_;
 };
@@ -283,7 +285,7 @@ ScriptResult run_script(const ScriptOptions& o) {
   result.budget.triangles_hint = "raise it with --max-triangles";
   result.budget.engine = o.limits.engine;
   // Notes (an engine's fallback) go to standard error, each once a run.
-  result.budget.notes = [seen = std::make_shared<NoteLog>()](const std::string& line) {
+  result.budget.notes = [seen = std::make_shared<NoteLog>(o.err)](const std::string& line) {
     seen->write(line);
   };
   Guard guard;

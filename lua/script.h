@@ -17,7 +17,6 @@
 #include <versor/regress.h>
 #include <versor/shape.h>
 
-
 namespace versor::lua {
 
 // Limits for untrusted scripts. The defaults are far above what a normal
@@ -53,6 +52,7 @@ struct ScriptOptions {
   Limits limits;
   bool ascii_stl = false;       // export() of .stl files
   std::ostream* out = nullptr;  // print(); nullptr: discarded
+  std::ostream* err = nullptr;  // notes (an engine's fallback), each once; nullptr: std::cerr
 };
 
 // One param() the script called.

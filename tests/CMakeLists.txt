@@ -26,6 +26,7 @@ add_executable(versor_tests
   test_command_test.cpp
   plane_test.cpp
   engine_diff_test.cpp
+  engine_cli_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
                                            CGAL::CGAL gmpxx gmp)

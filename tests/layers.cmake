@@ -18,7 +18,7 @@ set(rank_regress 3)
 set(rank_model 4)
 
 # The folder each public header belongs to.
-foreach(h error budget parallel)
+foreach(h error budget parallel timings)
   set(owner_${h} core)
 endforeach()
 foreach(h vec quaternion matrix transform affine)

@@ -3,6 +3,7 @@
 #include <versor/budget.h>
 #include <versor/csg.h>
 #include <versor/error.h>
+#include <versor/timings.h>
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -250,6 +251,7 @@ const std::vector<std::uint32_t>& Solid::face_patches() const {
 }
 
 Mesh Solid::to_mesh() const {
+  const StageTimer timer(Stage::Mesh);
   if (impl_->plane) return plane::to_mesh(*impl_->plane);
   if (impl_->leaf) return *impl_->leaf;
   if (!impl_->has_cgal()) return {};
@@ -305,6 +307,7 @@ namespace {
 
 std::optional<Solid> corefine(const Solid& a, const Solid& b, BoolOp op, bool pinched_ok,
                               const Budget& budget) {
+  const StageTimer timer(Stage::Boolean);
   if (a.empty() || b.empty()) {
     switch (op) {
       case BoolOp::Union:

@@ -2,6 +2,7 @@
 // and the check a mesh must pass before any file holds it.
 #include <versor/error.h>
 #include <versor/printable.h>
+#include <versor/timings.h>
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +66,7 @@ void check_printable(const Mesh& input, Precision precision) {
 }
 
 void check_printable(const Mesh& input, Precision precision, const RoundingRepair& repair) {
+  const StageTimer timer(Stage::Check);
   if (input.triangles.empty())
     fail(ErrorCode::Geometry, "nothing to write: the mesh has no triangles");
   Mesh m = input;

@@ -4,6 +4,7 @@
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
+#include <versor/timings.h>
 
 #include <algorithm>
 #include <optional>
@@ -19,6 +20,7 @@ namespace {
 // parts, names and colours where the format has them.
 void write_parts(const std::filesystem::path& path, MeshFormat format,
                  const std::vector<Part>& parts, bool ascii_stl) {
+  const StageTimer timer(Stage::Write);
   const bool plain = parts.size() == 1 && !parts.front().color;
   if (format == MeshFormat::ThreeMf) return write_3mf(path, parts);
   if (format == MeshFormat::Obj && !plain) return write_obj(path, parts);  // and its .mtl
