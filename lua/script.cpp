@@ -105,17 +105,17 @@ std::string mib_text(std::size_t bytes) {
   return text;
 }
 
-Guard& guard_of(lua_State* L) {
+// The state's Guard, or null for a state run_script did not make.
+Guard* guard_of(lua_State* L) {
   void* ud = nullptr;
-  lua_getallocf(L, &ud);
-  return *static_cast<Guard*>(ud);
+  return lua_getallocf(L, &ud) == allocate ? static_cast<Guard*>(ud) : nullptr;
 }
 
 // Lua's print, writing to the session's stream, at most limits.printed
 // bytes a run: a line that would pass the limit is not written.
 int print(lua_State* L) {
   std::ostream& out = *session(L).out;
-  Guard& g = guard_of(L);
+  Guard* g = guard_of(L);
   const int n = lua_gettop(L);
   std::size_t total = n > 0 ? static_cast<std::size_t>(n) : 1;  // tabs and the newline
   luaL_checkstack(L, n, "too many arguments to print");
@@ -124,10 +124,10 @@ int print(lua_State* L) {
     luaL_tolstring(L, i, &len);  // left on the stack, above the arguments
     total += len;
   }
-  if (total > g.limits.printed - std::min(g.printed, g.limits.printed)) {
-    raise_limit(L, g, limit_text("print output", mib_text(g.limits.printed), "--max-print"));
+  if (g && total > g->limits.printed - std::min(g->printed, g->limits.printed)) {
+    raise_limit(L, *g, limit_text("print output", mib_text(g->limits.printed), "--max-print"));
   }
-  g.printed += total;
+  if (g) g->printed += total;
   for (int i = 1; i <= n; ++i) {
     std::size_t len;
     const char* s = lua_tolstring(L, n + i, &len);
@@ -243,7 +243,7 @@ int gather(lua_State* L) {
       lua_pop(L, 1);
     }
     const lua_Integer n = luaL_len(L, i);
-    const Guard& g = guard_of(L);
+    const Guard& g = *guard_of(L);  // gather runs in run_script's state only
     for (lua_Integer k = 1; k <= n; ++k) {
       // A huge length with a table __index runs no instruction the hook sees.
       if ((k & 4095) == 0 && Clock::now() > g.deadline) {

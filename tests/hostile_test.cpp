@@ -53,7 +53,8 @@ TEST(DeepChains, AMillionDeepChainIsBuiltEvaluatedAndDestroyedWithoutRecursion) 
   std::optional<Shape> m = c;
   for (int i = 0; i < 200'000; ++i) m = m->mirrored({1, 0, 0});
   EXPECT_EQ(m->dim(), Dim::Three);
-  EXPECT_EQ(m->kind().rfind("200000 matrices of (cube 1×2×3", 0), 0u) << m->kind().substr(0, 80);
+  EXPECT_EQ(m->kind().rfind("matrix of (199999 more matrices of (cube 1×2×3", 0), 0u)
+      << m->kind().substr(0, 80);
   m.reset();
   SUCCEED();
 }

@@ -117,7 +117,8 @@ std::string MatrixNode::kind() const {
     inner = &m->child_;
   }
   if (count == 1) return "matrix of (" + child_.describe() + ")";
-  return std::to_string(count) + " matrices of (" + inner->describe() + ")";
+  return "matrix of (" + std::to_string(count - 1) + " more matrices of (" + inner->describe() +
+         "))";
 }
 
 MatrixNode::~MatrixNode() {

@@ -140,7 +140,8 @@ class MatrixNode final : public Node {
   }
   ~MatrixNode() override;  // without recursion, as ~BooleanNode
   Dim dim() const override { return dim_; }
-  // "matrix of (child)", or "N matrices of (child)" over a chain of them.
+  // "matrix of (child)", or "matrix of (N more matrices of (child))" over a
+  // chain of them.
   std::string kind() const override;
   Mesh mesh(const Budget& budget) const override;
   Polygon2 polygon(const Budget& budget) const override;
