@@ -94,7 +94,8 @@ void Node::charge(std::size_t bytes, const char* what) {
     g.used -= bytes;
     auto mib = [](std::size_t b) {
       char text[32];
-      std::snprintf(text, sizeof text, "%.3g", static_cast<double>(b) / (1 << 20));
+      const double m = static_cast<double>(b) / (1 << 20);
+      std::snprintf(text, sizeof text, m >= 100 ? "%.0f" : "%.3g", m);
       return std::string(text);
     };
     fail(ErrorCode::Limit, "geometry memory limit of " + mib(g.limit) + " MiB reached: " + what +
