@@ -13,10 +13,12 @@ add_library(versor_kernel SHARED
   math/matrix.cpp
   math/transform.cpp
   math/affine.cpp
+  math/keyframes.cpp
   geometry/mesh.cpp
   geometry/polygon.cpp
   geometry/primitives.cpp
   geometry/extrude.cpp
+  geometry/sweep.cpp
   geometry/printable.cpp
   geometry/color.cpp
   model/node.cpp

@@ -1,10 +1,18 @@
 // quat, matrix and Transform values; the implicit matrix stack.
 #include <cstring>
 
+#include <versor/keyframes.h>
+
 #include "bindings.h"
 #include "convert.h"
 
 namespace versor::lua {
+
+template <>
+struct Bound<Keyframes> {
+  static constexpr const char* name = "versor.Keyframes";
+};
+
 namespace {
 
 // ---- quat -------------------------------------------------------------------
@@ -168,6 +176,116 @@ int transform_eq(lua_State* L) {
   return 1;
 }
 
+// A record at idx: a Transform, or a shape's record.
+Transform check_record(lua_State* L, int idx) {
+  if (const Shape* s = test<Shape>(L, idx)) return s->transform();
+  if (const Transform* t = test<Transform>(L, idx)) return *t;
+  return luaL_typeerror(L, idx, "transform record or shape"), Transform();
+}
+
+int transform_lerp(lua_State* L) {  // transform.lerp(a, b, t), a:interpolate(b, t)
+  push(L, lerp(check_record(L, 1), check_record(L, 2), luaL_checknumber(L, 3)));
+  return 1;
+}
+
+// transform.new{translate =, scale =, rotate =, center =}: rotate is a quat,
+// {angle, {axis}} or Euler angles {x =, y =, z =}; scale a number or a vector.
+int transform_new(lua_State* L) {
+  if (lua_isnoneornil(L, 1)) {
+    push(L, Transform());
+    return 1;
+  }
+  const ArgTable t(L, 1, {"translate", "scale", "rotate", "center"});
+  Vec3 scale{1, 1, 1};
+  if (t.push("scale") != LUA_TNIL) scale = check_scale_args(L, lua_gettop(L));
+  lua_pop(L, 1);
+  Quat q;
+  if (t.push("rotate") != LUA_TNIL) {
+    const int idx = lua_gettop(L);
+    if (lua_istable(L, idx) && luaL_len(L, idx) == 2) {  // {angle, {axis}}
+      lua_geti(L, idx, 1);
+      lua_geti(L, idx, 2);
+      q = Quat::from_axis_angle(check_vec3(L, -1), luaL_checknumber(L, -2));
+      lua_pop(L, 2);
+    } else {
+      q = check_rotation(L, idx);
+    }
+  }
+  lua_pop(L, 1);
+  push(L, Transform(t.vec3("translate").value_or(Vec3{}), scale, q,
+                    t.vec3("center").value_or(Vec3{})));
+  return 1;
+}
+
+// ---- keyframes ----------------------------------------------------------------
+
+// keyframes{{t = 0, shape_or_record}, {t = 0.5, ...}, ..., smooth = false}
+int keyframes_new(lua_State* L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  bool smooth = false;
+  lua_pushnil(L);
+  while (lua_next(L, 1) != 0) {  // only the keys and smooth =
+    lua_pop(L, 1);
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      if (std::strcmp(lua_tostring(L, -1), "smooth") != 0) {
+        return luaL_argerror(
+            L, 1,
+            lua_pushfstring(L, "unknown option '%s' (keyframes takes keys and smooth =)",
+                            lua_tostring(L, -1)));
+      }
+    } else if (!lua_isinteger(L, -1)) {
+      return luaL_argerror(L, 1, "keyframes takes a list of keys {t = ..., record} and smooth =");
+    }
+  }
+  if (lua_getfield(L, 1, "smooth") != LUA_TNIL) {
+    if (!lua_isboolean(L, -1)) return luaL_argerror(L, 1, "smooth must be true or false");
+    smooth = lua_toboolean(L, -1);
+  }
+  lua_pop(L, 1);
+  std::vector<Keyframe> keys;
+  const lua_Integer n = luaL_len(L, 1);
+  for (lua_Integer i = 1; i <= n; ++i) {
+    if (lua_geti(L, 1, i) != LUA_TTABLE) {
+      return luaL_argerror(L, 1,
+                           lua_pushfstring(L, "key %d must be a table {t = time, shape or record}",
+                                           static_cast<int>(i)));
+    }
+    const int key = lua_gettop(L);
+    if (lua_getfield(L, key, "t") != LUA_TNUMBER)
+      return luaL_argerror(L, 1,
+                           lua_pushfstring(L, "key %d needs t = a number", static_cast<int>(i)));
+    const double t = lua_tonumber(L, -1);
+    lua_geti(L, key, 1);
+    if (!test<Shape>(L, -1) && !test<Transform>(L, -1)) {
+      return luaL_argerror(L, 1,
+                           lua_pushfstring(L, "key %d needs a shape or a transform record, got %s",
+                                           static_cast<int>(i), luaL_typename(L, -1)));
+    }
+    keys.push_back({t, check_record(L, lua_gettop(L))});
+    lua_pop(L, 3);
+  }
+  push(L, Keyframes(std::move(keys), smooth));
+  return 1;
+}
+
+int keyframes_at(lua_State* L) {
+  push(L, check<Keyframes>(L, 1).at(luaL_checknumber(L, 2)));
+  return 1;
+}
+
+int keyframes_tostring(lua_State* L) {
+  const Keyframes& k = check<Keyframes>(L, 1);
+  lua_pushfstring(L, "keyframes (%d keys%s)", static_cast<int>(k.keys().size()),
+                  k.smooth() ? ", smooth" : "");
+  return 1;
+}
+
+const luaL_Reg keyframes_methods[] = {{"at", guarded<keyframes_at>}, {nullptr, nullptr}};
+
+int keyframes_index(lua_State* L) {
+  return method_of(L, "keyframes");
+}
+
 int transform_index(lua_State* L) {
   const Transform& t = check<Transform>(L, 1);
   const std::string key = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "";
@@ -191,6 +309,8 @@ int transform_index(lua_State* L) {
     }
   } else if (key == "matrix") {
     lua_pushcfunction(L, guarded<transform_matrix>);
+  } else if (key == "interpolate") {
+    lua_pushcfunction(L, guarded<transform_lerp>);
   } else {
     return no_field(L, "a Transform");
   }
@@ -322,6 +442,16 @@ void open_math(lua_State* L) {
                                      {"__tostring", guarded<transform_tostring>},
                                      {nullptr, nullptr}};
   new_metatable<Transform>(L, transform_meta);
+  const luaL_Reg transform_lib[] = {
+      {"lerp", guarded<transform_lerp>}, {"new", guarded<transform_new>}, {nullptr, nullptr}};
+  luaL_newlib(L, transform_lib);
+  lua_setglobal(L, "transform");
+
+  const luaL_Reg keyframes_meta[] = {{"__newindex", guarded<read_only>},
+                                     {"__tostring", guarded<keyframes_tostring>},
+                                     {nullptr, nullptr}};
+  new_metatable<Keyframes>(L, keyframes_meta, {keyframes_methods}, guarded<keyframes_index>);
+  lua_register(L, "keyframes", guarded<keyframes_new>);
 
   lua_register(L, "push", guarded<stack_push>);
   lua_register(L, "pop", guarded<stack_pop>);

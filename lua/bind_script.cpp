@@ -4,6 +4,7 @@
 #include <versor/export.h>
 #include <versor/paths.h>
 
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -38,7 +39,8 @@ void push_override(lua_State* L, const std::string& name, int def, const std::st
       if (lua_isinteger(L, def) && !lua_isinteger(L, -1)) {
         // An integer default stays an integer when the value is whole.
         lua_Integer i;
-        if (lua_numbertointeger(lua_tonumber(L, -1), &i)) {
+        const lua_Number v = lua_tonumber(L, -1);
+        if (v == std::floor(v) && lua_numbertointeger(v, &i)) {  // (it only checks the range)
           lua_pop(L, 1);
           lua_pushinteger(L, i);
         }
@@ -140,6 +142,16 @@ int param(lua_State* L) {
   return 1;
 }
 
+// time(): the animation time, param("t", 0): versor --frames N sets t to
+// 0, 1/N, ..., (N - 1)/N in the frames' runs (as OpenSCAD's $t).
+int time_param(lua_State* L) {
+  lua_settop(L, 0);
+  lua_pushliteral(L, "t");
+  lua_pushinteger(L, 0);
+  lua_pushliteral(L, "animation time in [0, 1): versor --frames N sets it");
+  return param(L);
+}
+
 // export(shape, "name.stl"): written now, inside the output folder.
 int export_shape(lua_State* L) {
   const Shape& shape = check<Shape>(L, 1);
@@ -167,6 +179,7 @@ int export_shape(lua_State* L) {
 
 void open_script(lua_State* L) {
   lua_register(L, "param", guarded<param>);
+  lua_register(L, "time", guarded<time_param>);
   lua_register(L, "export", guarded<export_shape>);
 }
 

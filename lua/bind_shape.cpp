@@ -411,6 +411,11 @@ Shape multiplied(lua_State* L, const Shape& s, int idx) {
   return s.multmatrix(check_affine(L, idx));
 }
 
+int shape_place(lua_State* L) {  // s:place(record): a Transform, or another shape's record
+  if (const Shape* other = test<Shape>(L, 2)) return ret(L, self(L).placed(other->transform()));
+  return ret(L, self(L).placed(check<Transform>(L, 2)));
+}
+
 int shape_multmatrix(lua_State* L) {
   return ret(L, multiplied(L, self(L), 2));
 }
@@ -485,6 +490,20 @@ int shape_with_center(lua_State* L) {
   return ret(L, self(L).with_center(check_vec3_args(L, 2)));
 }
 
+// scale = k or {kx, ky} of an extrusion or sweep; 1 when absent.
+Vec2 scale2_arg(lua_State* L, const ArgTable& t) {
+  Vec2 r{1, 1};
+  if (t.push("scale") == LUA_TNUMBER) {
+    const double k = lua_tonumber(L, -1);
+    r = {k, k};
+  } else if (!lua_isnil(L, -1)) {
+    const Vec3 k = check_scale_args(L, lua_gettop(L));
+    r = {k.x, k.y};
+  }
+  lua_pop(L, 1);
+  return r;
+}
+
 int shape_linear_extrude(lua_State* L) {  // (h) or {height =, twist =, slices =, scale =, center =}
   LinearExtrude o;
   o.resolution = resolution(L, nullptr);
@@ -500,14 +519,7 @@ int shape_linear_extrude(lua_State* L) {  // (h) or {height =, twist =, slices =
   o.center = t.boolean("center").value_or(false);
   o.twist = t.number("twist").value_or(0);
   o.slices = t.integer("slices");
-  if (t.push("scale") == LUA_TNUMBER) {
-    const double k = lua_tonumber(L, -1);
-    o.scale = {k, k};
-  } else if (!lua_isnil(L, -1)) {
-    const Vec3 k = check_scale_args(L, lua_gettop(L));
-    o.scale = {k.x, k.y};
-  }
-  lua_pop(L, 1);
+  o.scale = scale2_arg(L, t);
   o.resolution = resolution(L, &t);
   return ret(L, self(L).linear_extrude(o, budget(L)));
 }
@@ -523,6 +535,60 @@ int shape_rotate_extrude(lua_State* L) {  // () or {angle = 360, fn =, fa =, fs 
     o.angle = luaL_checknumber(L, 2);
   }
   return ret(L, self(L).rotate_extrude(o, budget(L)));
+}
+
+// sweep{profile = shape2d, path = {{x, y, z}, ...}, frames = "rmf" | "frenet" | "fixed",
+//       twist = degrees, scale = k | {kx, ky}, closed = false}
+int sweep(lua_State* L) {
+  const ArgTable t(L, 1, {"profile", "path", "frames", "twist", "scale", "closed"});
+  if (t.push("profile") == LUA_TNIL) luaL_argerror(L, 1, "sweep needs profile = a 2D shape");
+  const Shape profile = check<Shape>(L, lua_gettop(L));
+  lua_pop(L, 1);
+  if (t.push("path") == LUA_TNIL)
+    luaL_argerror(L, 1, "sweep needs path = a list of points or helix{...}");
+  const auto path = point_list<Vec3>(L, 1, "path");
+  lua_pop(L, 1);
+  Sweep o;
+  if (auto f = t.string("frames")) {
+    if (*f == "rmf") {
+      o.frames = FrameKind::Rmf;
+    } else if (*f == "frenet") {
+      o.frames = FrameKind::Frenet;
+    } else if (*f == "fixed") {
+      o.frames = FrameKind::Fixed;
+    } else {
+      luaL_argerror(
+          L, 1,
+          lua_pushfstring(L, "frames must be \"rmf\", \"frenet\" or \"fixed\", got \"%s\"",
+                          f->c_str()));
+    }
+  }
+  o.twist = t.number("twist").value_or(0);
+  o.closed = t.boolean("closed").value_or(false);
+  o.scale = scale2_arg(L, t);
+  return ret(L, profile.sweep(path, o, budget(L)));
+}
+
+// helix{r =, pitch =, turns = | height =, left = false, fn =, fa =, fs =, tol =}: a list of points
+int helix(lua_State* L) {
+  const ArgTable t(L, 1, {"r", "d", "pitch", "turns", "height", "left", "fn", "fa", "fs", "tol"});
+  Helix h;
+  h.r = radius_arg(L, &t, 1);
+  const auto pitch = t.number("pitch"), turns = t.number("turns"), height = t.number("height");
+  if (!pitch) luaL_argerror(L, 1, "helix needs pitch = the rise per turn");
+  if (turns.has_value() == height.has_value())
+    luaL_argerror(L, 1, "helix needs turns = or height =, one of them");
+  h.pitch = *pitch;
+  h.turns = turns ? *turns : *height / *pitch;
+  h.left = t.boolean("left").value_or(false);
+  h.resolution = resolution(L, &t);
+  const std::vector<Vec3> p = helix_points(h);
+  lua_createtable(L, static_cast<int>(p.size()), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    push_vec3(L, p[i]);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+  return 1;
 }
 
 int shape_volume(lua_State* L) {
@@ -586,6 +652,7 @@ const luaL_Reg shape_methods[] = {{"translate", guarded<shape_translate>},
                                   {"with_center", guarded<shape_with_center>},
                                   {"mirror", guarded<shape_mirror>},
                                   {"multmatrix", guarded<shape_multmatrix>},
+                                  {"place", guarded<shape_place>},
                                   {"color", guarded<shape_color>},
                                   {"name", guarded<shape_name>},
                                   {"linear_extrude", guarded<shape_linear_extrude>},
@@ -697,6 +764,8 @@ void open_shapes(lua_State* L) {
                               {"difference", guarded<nary<BoolOp::Difference>>},
                               {"intersection", guarded<nary<BoolOp::Intersection>>},
                               {"hull", guarded<hull>},
+                              {"sweep", guarded<sweep>},
+                              {"helix", guarded<helix>},
                               {"minkowski", guarded<minkowski>},
                               {"offset", guarded<offset>},
                               {"translate", guarded<global_translate>},

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <optional>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +14,7 @@
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
+#include <versor/parallel.h>
 
 #include "bindings.h"
 #include "convert.h"
@@ -29,6 +32,8 @@ struct Options {
   std::string output;
   std::vector<std::string> defines;  // name=value
   bool list_params = false;
+  std::optional<long long> frames;  // --frames N: -o is a pattern with one %d
+  long long frames_given = 0;
 };
 
 bool is_directory_target(const std::string& output) {
@@ -126,6 +131,72 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+// --frames N: the script runs N times, each in its own Lua state and in
+// parallel on the shared pool, with t = i/N (as OpenSCAD's $t), and frame i
+// goes through the same export as a single run to the -o pattern with %d
+// (or %0Wd) replaced by i. A failing frame is reported with its t; the others
+// are still written.
+int run_frames(const Options& o, std::ostream& out, std::ostream& err) {
+  const std::string script = o.script.script.string();
+  const long long n = *o.frames;
+  if (n < 1 || n > 100000) {
+    err << "versor: --frames " << n << ": the number of frames must be 1 to 100000\n";
+    return 1;
+  }
+  static const std::regex conversion("%(0?[0-9]*)d");
+  const auto count = std::distance(
+      std::sregex_iterator(o.output.begin(), o.output.end(), conversion), std::sregex_iterator());
+  std::smatch m;
+  std::regex_search(o.output, m, conversion);
+  const std::string rest = std::string(m.prefix()) + std::string(m.suffix());
+  if (o.output.empty() || count != 1 || rest.find('%') != std::string::npos) {
+    err << "versor: --frames needs -o with one frame number in it, such as out/frame_%03d.stl"
+        << (o.output.empty() ? std::string() : " (got '" + o.output + "')") << '\n';
+    return 1;
+  }
+  const std::string flags = m[1];
+  const int width = flags.empty() ? 0 : std::stoi(flags);
+  const std::string prefix = m.prefix(), suffix = m.suffix();
+  std::vector<std::string> outs(static_cast<std::size_t>(n)), errs(outs.size());
+  std::vector<int> status(outs.size(), 0);
+  parallel_for(
+      outs.size(),
+      [&](std::size_t i) {
+        Options f = o;
+        f.frames.reset();
+        std::string number = std::to_string(i);
+        if (static_cast<int>(number.size()) < width)
+          number.insert(0, static_cast<std::size_t>(width) - number.size(), '0');
+        f.output = prefix + number + suffix;
+        const double t = static_cast<double>(i) / static_cast<double>(n);
+        std::ostringstream text;
+        text.precision(17);
+        text << t;
+        std::erase_if(f.script.defines, [](const Define& d) { return d.name == "t"; });
+        f.script.defines.push_back({"t", text.str()});
+        std::error_code ec;
+        const fs::path parent = fs::path(f.output).parent_path();
+        if (!parent.empty()) fs::create_directories(parent, ec);
+        std::ostringstream fo, fe;
+        status[i] = run(f, fo, fe);
+        outs[i] = fo.str();
+        if (status[i] != 0)
+          errs[i] = "frame " + std::to_string(i) + " (t = " + text.str() + "): " + fe.str();
+      },
+      Budget{});
+  int failed = 0;
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    out << outs[i];
+    err << errs[i];
+    failed += status[i] != 0;
+  }
+  if (failed > 0) {
+    err << script << ": " << failed << " of " << n << " frames failed\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -147,6 +218,10 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
                  "set a param(): name=value (numbers, true/false, "
                  "strings, vectors as [1,2,3])");
   app.add_flag("--params", o.list_params, "list the script's parameters and exit");
+  CLI::Option* frames =
+      app.add_option("--frames", o.frames_given,
+                     "animation: run the script N times with t = 0, 1/N, ... (param(\"t\") or "
+                     "time()), in parallel, writing frame i to -o with its %d (or %03d) set to i");
   app.add_flag("--ascii", o.script.ascii_stl, "write ASCII STL instead of binary");
   app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
@@ -178,6 +253,10 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     }
     err << "versor: " << e.what() << "\nRun 'versor --help' for usage.\n";
     return 2;
+  }
+  if (frames->count() > 0) {
+    o.frames = o.frames_given;
+    return run_frames(o, out, err);
   }
   return run(o, out, err);
 }

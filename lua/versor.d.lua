@@ -424,3 +424,64 @@ function Matrix:apply(p) end
 
 ---@return Matrix
 function Matrix:inverse() end
+
+-- ---- continuous transformations: motion, keyframes, sweeps, helices, frames ------
+
+---@class Keyframes
+local Keyframes = {}
+
+transform = {}
+
+---The record a fraction t of the way from a to b: translation and center
+---linearly, scale geometrically, rotation by slerp on the shortest arc;
+---exactly a at 0 and b at 1. Shapes stand for their records.
+---@param a Transform|Shape
+---@param b Transform|Shape
+---@param t number
+---@return Transform
+function transform.lerp(a, b, t) end
+
+---A record from its fields (defaults: the identity).
+---@param args? {translate?: Vec3, scale?: number|Vec3, rotate?: Quat|{[1]: number, [2]: Vec3}|{x?: number, y?: number, z?: number}, center?: Vec3}
+---@return Transform
+function transform.new(args) end
+
+---@param b Transform|Shape
+---@param t number
+---@return Transform
+function Transform:interpolate(b, t) end
+
+---Keys {t = time, shape or record}, times increasing; smooth = true blends
+---rotations by squad and translation and log-scale by cubic Hermite curves
+---(continuous velocity through the keys).
+---@param keys table
+---@return Keyframes
+function keyframes(keys) end
+
+---The record at time t (the first key's before it, the last's after it).
+---@param t number
+---@return Transform
+function Keyframes:at(t) end
+
+---The shape moved by a record (after its own); a shape whose record does not
+---move it takes the record itself.
+---@param record Transform|Shape
+---@return Shape
+function Shape:place(record) end
+
+---A 2D profile swept along a path of points: frames "rmf" (rotation-minimising,
+---double reflection; default), "frenet" or "fixed"; twist in degrees and scale
+---over the path by arc length; closed = true joins the ends without a seam.
+---@param args {profile: Shape, path: Vec3[], frames?: "rmf"|"frenet"|"fixed", twist?: number, scale?: number|number[], closed?: boolean}
+---@return Shape
+function sweep(args) end
+
+---The points of a helix from (r, 0, 0) rising pitch per turn (right-handed
+---unless left = true); segments per turn as a circle of radius r.
+---@param args {r?: number, d?: number, pitch: number, turns?: number, height?: number, left?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Vec3[]
+function helix(args) end
+
+---The animation time: param("t", 0); `versor --frames N` sets it to i/N in frame i.
+---@return number
+function time() end

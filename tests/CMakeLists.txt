@@ -9,6 +9,9 @@ add_executable(versor_tests
   vec_test.cpp
   matrix_test.cpp
   transform_test.cpp
+  keyframes_test.cpp
+  sweep_test.cpp
+  motion_lua_test.cpp
   styles_test.cpp
   mesh_test.cpp
   shapes_test.cpp

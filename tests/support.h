@@ -81,6 +81,11 @@ inline Mat4 scaling(Vec3 s) {
   return m;
 }
 
+// The record's matrix T(t) T(c) R S T(-c), from the independent pieces above.
+inline Mat4 record_matrix(Vec3 t, Vec3 s, Vec3 axis, double degrees, Vec3 c) {
+  return translation(t) * translation(c) * rodrigues(axis, degrees) * scaling(s) * translation(-c);
+}
+
 inline ::testing::AssertionResult near(Vec3 a, Vec3 b, double tol) {
   if (norm(a - b) <= tol) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()

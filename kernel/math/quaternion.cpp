@@ -131,19 +131,21 @@ Quat slerp(Quat a, Quat b, double t) {
   if (!std::isfinite(t)) fail(ErrorCode::InvalidArgument, "slerp parameter is not finite");
   a = a.normalized();
   b = b.normalized();
-  double d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-  if (d < 0) {  // take the shorter way round
-    b = {-b.w, -b.x, -b.y, -b.z};
-    d = -d;
-  }
-  double ka, kb;
-  if (d > 0.9995) {  // nearly parallel: linear blend, renormalised below
-    ka = 1 - t;
-    kb = t;
-  } else {
-    const double theta = std::acos(d), s = std::sin(theta);
-    ka = std::sin((1 - t) * theta) / s;
-    kb = std::sin(t * theta) / s;
+  if (a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0)
+    b = {-b.w, -b.x, -b.y, -b.z};  // shorter way
+  if (t == 0) return a;
+  if (t == 1) return b;
+  // The angle between a and b as 4-vectors from the chord and the sum:
+  // accurate at every angle, where acos of the dot product loses half the
+  // digits near 0 (a linear blend there is off by the cube of the angle).
+  const Quat d{b.w - a.w, b.x - a.x, b.y - a.y, b.z - a.z};
+  const Quat p{b.w + a.w, b.x + a.x, b.y + a.y, b.z + a.z};
+  const double omega = 2 * std::atan2(d.norm(), p.norm());
+  double ka = 1 - t, kb = t;
+  if (omega > 1e-9) {
+    const double s = std::sin(omega);
+    ka = std::sin((1 - t) * omega) / s;
+    kb = std::sin(t * omega) / s;
   }
   return Quat{ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z}
       .normalized();

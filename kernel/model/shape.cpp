@@ -137,6 +137,20 @@ Shape Shape::rotate_extrude(const RotateExtrude& o, const Budget& budget) const 
           {}};
 }
 
+Shape Shape::sweep(const std::vector<Vec3>& path, const Sweep& o, const Budget& budget) const {
+  if (dim() != Dim::Two)
+    fail(ErrorCode::InvalidArgument, "sweep needs a 2D profile, got " + kind());
+  static constexpr const char* kinds[] = {"rmf", "frenet", "fixed"};
+  std::string kind = std::string("sweep ") + kinds[static_cast<int>(o.frames)] + " along " +
+                     std::to_string(path.size()) + " points" + (o.closed ? " closed" : "");
+  if (o.twist != 0) kind += " twist=" + format_number(o.twist);
+  kind += " of (" + describe() + ")";
+  // Checked for self-intersection when made, so it is trusted.
+  return {std::make_shared<MeshNode>(std::move(kind),
+                                     versor::sweep(to_polygon(*this, budget), path, o), true),
+          {}};
+}
+
 Shape Shape::boolean(BoolOp op, const std::vector<Shape>& operands, const Budget& budget) {
   if (operands.size() == 1) return operands.front();
   const bool flat = !operands.empty() && operands.front().dim() == Dim::Two;
@@ -226,6 +240,23 @@ Shape Shape::repaired(const Repair& o, RepairReport* report, const Budget& budge
 
 Shape Shape::hull(const std::vector<Shape>& shapes, const std::vector<Vec3>& points,
                   const Budget& budget) {
+  // 2D shapes (and points in z = 0) give a 2D hull, as in OpenSCAD.
+  const bool flat = !shapes.empty() &&
+                    std::all_of(shapes.begin(), shapes.end(),
+                                [](const Shape& s) { return s.dim() == Dim::Two; }) &&
+                    std::all_of(points.begin(), points.end(), [](Vec3 p) { return p.z == 0; });
+  if (flat) {
+    std::vector<Vec2> all;
+    for (Vec3 p : points) all.push_back({p.x, p.y});
+    for (const Shape& s : shapes)
+      for (const auto& ring : to_polygon(s, budget).rings)
+        all.insert(all.end(), ring.begin(), ring.end());
+    return {std::make_shared<PolygonNode>(
+                "hull of " + std::to_string(shapes.size()) + " 2D shapes" +
+                    (points.empty() ? "" : " and " + std::to_string(points.size()) + " points"),
+                convex_hull_2d(all)),
+            {}};
+  }
   std::vector<Vec3> all = points;
   for (const Shape& s : shapes) {
     if (s.dim() == Dim::Two) {
@@ -307,6 +338,14 @@ Shape Shape::placed(const Affine& a) const {
   Shape s = *this;
   for (const Step& step : a.steps()) s = s.then(step);
   return s;
+}
+
+Shape Shape::placed(const Transform& r) const {
+  if (record_.is_identity()) return with_record(r);  // the center alone does not move it
+  // T(t) T(c) R S T(-c) as world steps: scale about c, rotate about c, translate.
+  return then(Step::scale(r.scale(), r.center()))
+      .then(Step::rotate(r.rotation(), r.center()))
+      .then(Step::translate(r.translation()));
 }
 
 Shape Shape::with_site(std::string site) const {

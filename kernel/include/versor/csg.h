@@ -19,6 +19,7 @@
 #include <versor/budget.h>
 #include <versor/matrix.h>
 #include <versor/mesh.h>
+#include <versor/polygon.h>
 
 namespace versor {
 
@@ -84,5 +85,8 @@ Solid subtract_all(const Solid& from, std::vector<Solid> subtrahends, const Budg
 // Convex hull of points (CGAL convex_hull_3); Error(Geometry) when the points
 // are all coplanar (no volume).
 Mesh convex_hull(const std::vector<Vec3>& points);
+// Convex hull of points in the plane, one counter-clockwise ring without
+// collinear corners; Error(Geometry) when they all lie on one line.
+Polygon2 convex_hull_2d(const std::vector<Vec2>& points);
 
 }  // namespace versor

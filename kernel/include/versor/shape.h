@@ -20,6 +20,7 @@
 #include <versor/csg.h>
 #include <versor/geometry.h>
 #include <versor/meshops.h>
+#include <versor/sweep.h>
 #include <versor/transform.h>
 
 namespace versor {
@@ -57,6 +58,8 @@ class Shape {
   // record starts fresh.
   Shape linear_extrude(const LinearExtrude& options, const Budget& budget = {}) const;
   Shape rotate_extrude(const RotateExtrude& options, const Budget& budget = {}) const;
+  // The 2D shape swept along a path (sweep.h), its record applied first.
+  Shape sweep(const std::vector<Vec3>& path, const Sweep& options, const Budget& budget = {}) const;
 
   // @name Booleans, hulls, offsets
   // Union and intersection of all operands; difference: the first minus the
@@ -97,6 +100,10 @@ class Shape {
   Shape then(const Step& step) const;
   // The shape under an explicit matrix or the matrix stack: its steps in order.
   Shape placed(const Affine& a) const;
+  // The shape moved by a record (keyframes.h): r.matrix() after the shape's
+  // own record. A shape whose record does not move it takes r itself, so a
+  // part placed by k.at(t) carries exactly the interpolated record.
+  Shape placed(const Transform& r) const;
   // Reflection in the plane through the origin with this normal (nonzero).
   Shape mirrored(Vec3 normal) const;
   // Any affine map with a nonzero determinant (a flat image has no volume),
