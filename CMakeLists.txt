@@ -37,6 +37,14 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 # 3MF: lib3mf reads (and validates) packages; libzip writes them.
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# text(): fontconfig finds fonts, HarfBuzz shapes, FreeType reads outlines.
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+# SVG import: tinyxml2 parses the XML (no DTD, no entity expansion).
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+# surface(): PNG heightmaps through libpng's simplified reader.
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)

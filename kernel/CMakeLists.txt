@@ -22,6 +22,7 @@ add_library(versor_kernel SHARED
   model/node.cpp
   model/shape.cpp
   model/eval.cpp
+  model/projection.cpp
   csg/plan.cpp
   csg/plane_geom.cpp
   csg/plane_boolean.cpp
@@ -40,6 +41,10 @@ add_library(versor_kernel SHARED
   io/obj.cpp
   io/read_file.cpp
   io/threemf.cpp
+  io/font.cpp
+  io/outline.cpp
+  io/svg_read.cpp
+  io/heightmap.cpp
   meshops/smooth.cpp
   meshops/repair.cpp
   regress/compare.cpp
@@ -62,7 +67,9 @@ target_include_directories(versor_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_compile_features(versor_kernel PUBLIC cxx_std_20)
 target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING
                                             OpenMeshCore OpenMeshTools PkgConfig::LIB3MF
-                                            PkgConfig::LIBZIP)
+                                            PkgConfig::LIBZIP PkgConfig::FREETYPE
+                                            PkgConfig::HARFBUZZ PkgConfig::FONTCONFIG
+                                            PkgConfig::TINYXML2 PkgConfig::LIBPNG)
 set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME kernel
                                                VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -6,6 +6,8 @@ add_library(versor_lua
   bind_meshops.cpp
   bind_script.cpp
   bind_testing.cpp
+  bind_require.cpp
+  bind_text.cpp
   script.cpp
   runner.cpp
   test_command.cpp

@@ -4,8 +4,10 @@
 #include <versor/eval.h>
 #include <versor/io.h>
 #include <versor/mesh.h>
+#include <versor/outline.h>
 #include <versor/paths.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -27,6 +29,8 @@ int ret(lua_State* L, Shape s) {
 
 // ---- constructors -------------------------------------------------------------
 
+}  // namespace
+
 Resolution resolution(lua_State* L, const ArgTable* t) {
   Resolution r = session(L).defaults;
   if (t) {
@@ -37,6 +41,8 @@ Resolution resolution(lua_State* L, const ArgTable* t) {
   }
   return r;
 }
+
+namespace {
 
 Vec3 size_value(lua_State* L, int idx, int arg) {
   if (lua_type(L, idx) == LUA_TNUMBER) {
@@ -278,6 +284,8 @@ int polyhedron(lua_State* L) {  // polyhedron{points = {{x, y, z}, ...}, faces =
 
 int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's folder
   const Session& s = session(L);
+  if (lua_istable(L, 1) || outline_format_from_extension(luaL_checkstring(L, 1)))
+    return import_outline(L);  // import("outline.svg"), import{"part.dxf", layer =} (bind_text.cpp)
   const std::string request = luaL_checkstring(L, 1);
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
@@ -313,15 +321,43 @@ void operand_list(lua_State* L, std::vector<Shape>& shapes, std::vector<Vec3>* p
                           luaL_typename(L, idx)));
     }
   };
-  if (lua_gettop(L) == 1 && lua_istable(L, 1) && !test<Shape>(L, 1)) {
-    const lua_Integer n = luaL_len(L, 1);
+  // A list inside the list is flattened (difference{plate, holes}); a point
+  // {x, y, z} of hull is a vector, not a list. Depth is bounded so that a
+  // table holding itself is an error, not a stack overflow.
+  auto is_list = [&](int idx) {
+    if (!lua_istable(L, idx) || test<Shape>(L, idx)) return false;
+    if (!points || !is_vector(L, idx)) return true;
+    const bool number = lua_geti(L, idx, 1) == LUA_TNUMBER;  // {x, y[, z]}: a point
+    lua_pop(L, 1);
+    return !number;
+  };
+  auto list = [&](auto&& self, int idx, int arg, int depth) -> void {
+    if (depth > 64)
+      luaL_argerror(L, arg, "shape lists nested deeper than 64 (a list holding itself?)");
+    luaL_checkstack(L, 2, "shape list");
+    const lua_Integer n = luaL_len(L, idx);
     for (lua_Integer i = 1; i <= n; ++i) {
-      lua_geti(L, 1, i);
-      take(lua_gettop(L), 1);
+      lua_geti(L, idx, i);
+      const int top = lua_gettop(L);
+      if (is_list(top)) {
+        self(self, top, arg, depth + 1);
+      } else {
+        take(top, arg);
+      }
       lua_pop(L, 1);
     }
+  };
+  if (lua_gettop(L) == 1 && lua_istable(L, 1) && !test<Shape>(L, 1)) {
+    list(list, 1, 1, 0);
   } else {
-    for (int i = 1; i <= lua_gettop(L); ++i) take(i, i);
+    const int top = lua_gettop(L);
+    for (int i = 1; i <= top; ++i) {
+      if (is_list(i)) {
+        list(list, i, i, 1);
+      } else {
+        take(i, i);
+      }
+    }
   }
   if (shapes.empty() && (!points || points->empty())) luaL_argerror(L, 1, "no shapes given");
 }
@@ -375,6 +411,57 @@ int offset(lua_State* L) {
     o.join = t.boolean("chamfer").value_or(false) ? Join::Square : Join::Miter;
   }
   return ret(L, s.offset(o, resolution(L, &t), budget(L)));
+}
+
+// auto = true / false / {bx, by, bz} at idx (nil: all false).
+std::array<bool, 3> autosize_arg(lua_State* L, int idx, int arg) {
+  std::array<bool, 3> a{false, false, false};
+  if (lua_isnoneornil(L, idx)) return a;
+  if (lua_isboolean(L, idx)) {
+    a.fill(lua_toboolean(L, idx));
+    return a;
+  }
+  if (!lua_istable(L, idx) || luaL_len(L, idx) < 2 || luaL_len(L, idx) > 3)
+    luaL_argerror(L, arg, "auto must be true, false or {x, y, z} of booleans");
+  for (int i = 0; i < luaL_len(L, idx); ++i) {
+    if (lua_geti(L, idx, i + 1) != LUA_TBOOLEAN)
+      luaL_argerror(L, arg, "auto must be true, false or {x, y, z} of booleans");
+    a[static_cast<std::size_t>(i)] = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+  }
+  return a;
+}
+
+// resize{s, {x, y, z}, auto =}, resize{s, newsize =, auto =}, s:resize({x, y, z}[, auto]),
+// s:resize{newsize =, auto =}: OpenSCAD's resize (Shape::resized).
+int resize(lua_State* L) {
+  const Shape* method = test<Shape>(L, 1);
+  const int t_idx = method ? 2 : 1;
+  auto has = [&](const char* key) {
+    const bool found = lua_istable(L, t_idx) && lua_getfield(L, t_idx, key) != LUA_TNIL;
+    if (lua_istable(L, t_idx)) lua_pop(L, 1);
+    return found;
+  };
+  if (method && !has("newsize") && !has("auto")) {  // s:resize({x, y, z}[, auto])
+    const Vec3 size = check_vec3(L, 2);
+    return ret(L, method->resized(size, autosize_arg(L, 3, 3), budget(L)));
+  }
+  luaL_checktype(L, t_idx, LUA_TTABLE);
+  const ArgTable t(L, t_idx, {"newsize", "auto"}, method ? 0 : 2);
+  Shape s = method ? *method : [&] {
+    lua_geti(L, t_idx, 1);
+    Shape found = check<Shape>(L, lua_gettop(L));
+    lua_pop(L, 1);
+    return found;
+  }();
+  if (t.push("newsize", method ? 0 : 2) == LUA_TNIL)
+    luaL_argerror(L, t_idx, "resize needs the new size {x, y, z} (0 keeps an extent)");
+  const Vec3 size = check_vec3(L, -1);
+  lua_pop(L, 1);
+  t.push("auto");
+  const std::array<bool, 3> autosize = autosize_arg(L, lua_gettop(L), t_idx);
+  lua_pop(L, 1);
+  return ret(L, s.resized(size, autosize, budget(L)));
 }
 
 int defaults(lua_State* L) {  // defaults{fn =, fa =, fs =, tol =}
@@ -591,6 +678,7 @@ const luaL_Reg shape_methods[] = {{"translate", guarded<shape_translate>},
                                   {"linear_extrude", guarded<shape_linear_extrude>},
                                   {"rotate_extrude", guarded<shape_rotate_extrude>},
                                   {"offset", guarded<offset>},
+                                  {"resize", guarded<resize>},
                                   {"volume", guarded<shape_volume>},
                                   {"area", guarded<shape_area>},
                                   {"bounds", guarded<shape_bounds>},
@@ -681,7 +769,8 @@ void open_shapes(lua_State* L) {
                            {"__eq", guarded<shape_eq>},
                            {nullptr, nullptr}};
   // One methods table: the shape's own methods and the mesh operations.
-  new_metatable<Shape>(L, meta, {shape_methods, meshops_methods}, guarded<shape_index>);
+  new_metatable<Shape>(L, meta, {shape_methods, meshops_methods, text_methods},
+                       guarded<shape_index>);
 
   const luaL_Reg globals[] = {{"cube", guarded<cube>},
                               {"sphere", guarded<sphere>},
@@ -699,6 +788,7 @@ void open_shapes(lua_State* L) {
                               {"hull", guarded<hull>},
                               {"minkowski", guarded<minkowski>},
                               {"offset", guarded<offset>},
+                              {"resize", guarded<resize>},
                               {"translate", guarded<global_translate>},
                               {"rotate", guarded<global_rotate>},
                               {"scale", guarded<global_scale>},

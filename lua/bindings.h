@@ -27,6 +27,10 @@ struct Session {
   std::filesystem::path script_dir;                 // import() resolves against it
   std::vector<std::filesystem::path> import_roots;  // the folders import() may read
   bool allow_absolute_imports = false;
+  // require(): the script's folder, then --lib folders, then VERSOR_PATH's;
+  // the script's folder as its path was given, for tracebacks.
+  std::vector<std::filesystem::path> module_roots;
+  std::filesystem::path script_shown_dir;
   // Set by run_script: its options (defines, output folder, limits), the
   // result param() and export() add to, and which -D values were used.
   const ScriptOptions* options = nullptr;
@@ -40,6 +44,10 @@ Session& session(lua_State* L);
 inline const Budget& budget(lua_State* L) {
   return session(L).budget;
 }
+
+class ArgTable;
+// defaults{} with the fn =, fa =, fs =, tol = of `t` (when given) over them.
+Resolution resolution(lua_State* L, const ArgTable* t);
 
 // A rotation at idx: a quat value, Euler angles {x =, y =, z =} (or {x, y, z};
 // OpenSCAD's order: about x, then y, then z), or angle[, axis] (axis
@@ -59,6 +67,11 @@ extern const luaL_Reg meshops_methods[];
 // report: a mesh file import() would refuse, read as import() reads it
 // and repaired.
 extern const luaL_Reg meshops_functions[];
+// import("outline.svg"), import("part.dxf", {layer =}), import{"part.dxf", layer =, fn =, ...}:
+// a 2D shape (bind_text.cpp); import() of bind_shape.cpp hands these over.
+int import_outline(lua_State* L);
+// The Shape methods of bind_text.cpp: s:projection{cut =}.
+extern const luaL_Reg text_methods[];
 
 // Each open_* registers one part of the API. They run in the order
 // open_versor (script.cpp) gives, after the session exists; none depends on
@@ -68,6 +81,11 @@ void open_math(lua_State* L);     // quat, matrix, Transform, push/pop/translate
 void open_shapes(lua_State* L);   // Shape and its methods, constructors, booleans, place
 void open_script(lua_State* L);   // param, export
 void open_testing(lua_State* L);  // expect, tolerance (bind_testing.cpp)
+void open_require(lua_State* L);  // require (bind_require.cpp)
+void open_text(lua_State* L);     // text, font_list, projection (bind_text.cpp)
+// Session::module_roots for `script` (as given) and --lib `libs`, then VERSOR_PATH.
+void set_module_roots(Session& s, const std::filesystem::path& script,
+                      const std::vector<std::filesystem::path>& libs);
 // A whitelisted state with the whole API: the one place that says in which
 // order a state is set up (script.cpp).
 void open_versor(lua_State* L, std::ostream& out);

@@ -1,8 +1,12 @@
 #include "convert.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace versor::lua {
 
@@ -51,16 +55,89 @@ std::string call_site(lua_State* L) {
   return {};
 }
 
-int no_field(lua_State* L, const std::string& what) {
+// Pushes "file.lua:12: <what> has no field or method 'key' (did you mean ...?)".
+void push_no_field(lua_State* L, const std::string& what, const std::vector<std::string>& names) {
   const char* key = luaL_tolstring(L, 2, nullptr);
-  return luaL_error(L, "%s has no field or method '%s'", what.c_str(), key);
+  luaL_where(L, 1);
+  const std::string message = std::string(lua_tostring(L, -1)) + what +
+                              " has no field or method '" + key + "'" + did_you_mean(key, names);
+  lua_pop(L, 2);
+  lua_pushlstring(L, message.data(), message.size());
+}
+
+int no_field(lua_State* L, const std::string& what, const std::vector<std::string>& names) {
+  push_no_field(L, what, names);
+  return lua_error(L);  // (push_no_field's strings are gone: nothing to unwind)
+}
+
+namespace {
+
+// Optimal string alignment distance (Levenshtein plus swapping two
+// neighbours), case-insensitive: "cirlce" is 1 from "circle".
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  auto low = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = low(a[i - 1]) == low(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && low(a[i - 1]) == low(b[j - 2]) && low(a[i - 2]) == low(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& names) {
+  if (word.empty() || word.size() > 64) return {};
+  // Up to a third of the word may be wrong (at least 1, at most 3 edits).
+  const std::size_t allowed = std::clamp<std::size_t>(word.size() / 3, 1, 3);
+  std::size_t best = allowed + 1;
+  std::vector<std::string> found;
+  for (const std::string& name : names) {
+    if (name == word || name.size() > word.size() + allowed + 1) continue;
+    const std::size_t d = edit_distance(word, name);
+    if (d < best) {
+      best = d;
+      found.clear();
+    }
+    if (d == best && std::find(found.begin(), found.end(), name) == found.end())
+      found.push_back(name);
+  }
+  if (found.empty()) return {};
+  std::sort(found.begin(), found.end());
+  if (found.size() > 3) found.resize(3);
+  std::string out = " (did you mean ";
+  for (std::size_t i = 0; i < found.size(); ++i)
+    out += (i ? i + 1 == found.size() ? " or '" : ", '" : "'") + found[i] + "'";
+  return out + "?)";
+}
+
+std::vector<std::string> string_keys(lua_State* L, int idx) {
+  idx = lua_absindex(L, idx);
+  std::vector<std::string> names;
+  if (!lua_istable(L, idx)) return names;
+  lua_pushnil(L);
+  while (lua_next(L, idx) != 0) {
+    if (lua_type(L, -2) == LUA_TSTRING) names.emplace_back(lua_tostring(L, -2));
+    lua_pop(L, 1);
+  }
+  return names;
 }
 
 int method_of(lua_State* L, const std::string& what) {
   if (lua_type(L, 2) == LUA_TSTRING &&
       lua_getfield(L, lua_upvalueindex(1), lua_tostring(L, 2)) != LUA_TNIL)
     return 1;
-  return no_field(L, what);
+  {
+    const std::vector<std::string> names = string_keys(L, lua_upvalueindex(1));
+    push_no_field(L, what, names);
+  }  // the names are freed before Lua unwinds
+  return lua_error(L);
 }
 
 void push(lua_State* L, Shape s) {

@@ -11,7 +11,9 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include <versor/affine.h>
 #include <versor/error.h>
@@ -148,7 +150,13 @@ int release(lua_State* L) {
 // The one policy for a key that a bound value does not have: raises
 // "<what> has no field or method '<key>'" (the key at index 2). Every
 // __index ends here after its fields and methods.
-int no_field(lua_State* L, const std::string& what);
+// `names` (the fields and methods there are) gives a "did you mean" hint.
+int no_field(lua_State* L, const std::string& what, const std::vector<std::string>& names = {});
+// " (did you mean 'circle'?)" naming the closest of `names` to `word` (up to
+// three equally close), or "" when none is close.
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& names);
+// The string keys of the table at idx (none if it is not a table).
+std::vector<std::string> string_keys(lua_State* L, int idx);
 // For an __index closure made by new_metatable: pushes the method named by
 // the key at index 2 from the methods table (upvalue 1) and returns 1, or
 // raises no_field(what).

@@ -12,6 +12,7 @@
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
+#include <versor/outline.h>
 
 #include "bindings.h"
 #include "convert.h"
@@ -109,6 +110,20 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
     const std::vector<fs::path> paths = targets(o.output, o.script.script, r.shapes);
     ExportOptions e = export_options(o.script, r);
     auto write = [&](const fs::path& path, const std::vector<NamedShape>& shapes) {
+      if (const auto outline = outline_format_from_extension(path)) {  // .svg, .dxf: 2D
+        const Shape& s = shapes.front().shape;
+        if (s.dim() != Dim::Two) {
+          throw Error(ErrorCode::InvalidArgument,
+                      path.string() + " takes a 2D shape, and this one is 3D (" + s.kind() +
+                          "; projection{s} gives its outline)",
+                      s.site());
+        }
+        const Polygon2 p = to_polygon(s, r.budget);
+        write_outline(path, p, *outline);
+        out << "wrote " << path.string() << ": " << p.rings.size() << " rings, area "
+            << format_number(area(p)) << '\n';
+        return;
+      }
       const Exported done = export_parts(path, shapes, e);
       e.triangles_before += done.triangles;
       out << "wrote " << path.string() << ": " << done.summary << '\n';
@@ -140,7 +155,8 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   std::string script;
   app.add_option("script", script, "the Lua script to run")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", o.output,
-                 "write the returned solid here (.stl, .off, .obj, .3mf); several returned shapes "
+                 "write the returned solid here (.stl, .off, .obj, .3mf; .svg, .dxf for a 2D "
+                 "shape); several returned shapes "
                  "go to FILE-name.ext, all into one .3mf, or to DIR/name.stl when this ends with "
                  "'/'; export() writes in this folder");
   app.add_option("-D,--define", o.defines,
@@ -150,6 +166,9 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   app.add_flag("--ascii", o.script.ascii_stl, "write ASCII STL instead of binary");
   app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--lib", o.script.module_roots,
+                 "a folder require() searches after the script's own (before VERSOR_PATH)")
       ->check(CLI::ExistingDirectory);
   const LimitOptions limit_options(app, lim);
   try {
@@ -162,11 +181,13 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
         throw CLI::ValidationError("-D", "'" + d + "' is not name=value");
       o.script.defines.push_back({d.substr(0, eq), d.substr(eq + 1)});
     }
-    if (!o.output.empty() && !is_directory_target(o.output)) {
+    if (!o.output.empty() && !is_directory_target(o.output) &&
+        !outline_format_from_extension(o.output)) {
       if (!format_from_extension(o.output)) {
         throw CLI::ValidationError(
             "--output", "unsupported format '" + fs::path(o.output).extension().string() +
-                            "' for " + o.output + " (use .stl, .off, .obj or .3mf, or DIR/)");
+                            "' for " + o.output +
+                            " (use .stl, .off, .obj or .3mf, .svg or .dxf for 2D, or DIR/)");
       }
       if (o.script.ascii_stl && format_from_extension(o.output) != MeshFormat::Stl)
         throw CLI::ValidationError("--ascii", "--ascii is for .stl output only");

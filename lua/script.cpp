@@ -10,6 +10,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include <versor/vec.h>
 
@@ -117,6 +118,25 @@ int message_handler(lua_State* L) {
   if (msg == nullptr) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
     msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  }
+  {
+    // "attempt to call a nil value (global 'cirle')": name the globals that exist nearby.
+    const std::string_view text(msg);
+    const std::string_view mark = "(global '";
+    const auto at = text.find(mark);
+    const auto close = at == std::string_view::npos ? at : text.find('\'', at + mark.size());
+    if (close != std::string_view::npos && text.find("nil value") != std::string_view::npos) {
+      const std::string name(text.substr(at + mark.size(), close - at - mark.size()));
+      lua_pushglobaltable(L);
+      const std::string hint = did_you_mean(name, string_keys(L, -1));
+      lua_pop(L, 1);
+      if (!hint.empty()) {
+        const std::size_t end = std::min(close + 2, text.size());
+        const std::string with =
+            std::string(text.substr(0, end)) + hint + std::string(text.substr(end));
+        msg = lua_pushlstring(L, with.data(), with.size());
+      }
+    }
   }
   luaL_traceback(L, L, msg, 1);
   return 1;
@@ -243,6 +263,8 @@ void open_versor(lua_State* L, std::ostream& out) {
   open_shapes(L);
   open_script(L);
   open_testing(L);
+  open_require(L);
+  open_text(L);
 }
 
 namespace {
@@ -311,6 +333,7 @@ ScriptResult run_script(const ScriptOptions& o) {
   s.import_roots.push_back(fs::weakly_canonical(s.script_dir));
   for (const fs::path& dir : o.import_roots) s.import_roots.push_back(fs::weakly_canonical(dir));
   s.allow_absolute_imports = !o.import_roots.empty();
+  set_module_roots(s, o.script, o.module_roots);
 
   lua_pushcfunction(L, message_handler);
   const int handler = lua_gettop(L);

@@ -17,7 +17,6 @@
 #include <versor/regress.h>
 #include <versor/shape.h>
 
-
 namespace versor::lua {
 
 // Limits for untrusted scripts. The defaults are far above what a normal
@@ -50,6 +49,8 @@ struct ScriptOptions {
   // Folders import() may read besides the script's own (absolute paths are
   // then allowed inside them).
   std::vector<std::filesystem::path> import_roots;
+  // Folders require() searches after the script's own (--lib), before VERSOR_PATH's.
+  std::vector<std::filesystem::path> module_roots;
   Limits limits;
   bool ascii_stl = false;       // export() of .stl files
   std::ostream* out = nullptr;  // print(); nullptr: discarded

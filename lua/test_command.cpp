@@ -200,8 +200,9 @@ Outcome check_guarded(const Job& job, bool update, const Limits& limits) {
   return o;
 }
 
-// Every *.lua under the folders (following links to folders) and every file
-// named, sorted, once each. Empty and a message in `problem` on a bad path.
+// Every *.lua under the folders (following links to folders; not inside a
+// folder named lib, which holds modules) and every file named, sorted, once each. Empty and a
+// message in `problem` on a bad path.
 std::vector<fs::path> collect(const std::vector<std::string>& paths, std::string& problem) {
   std::vector<fs::path> found;
   for (const std::string& arg : paths) {
@@ -212,6 +213,11 @@ std::vector<fs::path> collect(const std::vector<std::string>& paths, std::string
                         fs::directory_options::skip_permission_denied;
       for (fs::recursive_directory_iterator it(p, opts, ec), end; !ec && it != end;
            it.increment(ec)) {
+        // A folder named lib holds require() modules, not test scripts.
+        if (it->is_directory(ec) && it->path().filename() == "lib") {
+          it.disable_recursion_pending();
+          continue;
+        }
         if (it->is_regular_file(ec) && it->path().extension() == ".lua")
           found.push_back(it->path().lexically_normal());
       }

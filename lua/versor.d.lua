@@ -58,6 +58,43 @@ function square(args, center) end
 ---@return Shape
 function polygon(args) end
 
+-- ---- OpenSCAD staples: text, projection, resize, require (issue 15) -----------
+
+---Text as a 2D shape (FreeType, HarfBuzz, fontconfig). size is roughly the
+---capital height (the em square is size / 0.72); font is a fontconfig name
+---("Liberation Sans:style=Bold"); holes (o, e, 8) are holes.
+---@param args string|{[1]: string, text?: string, size?: number, font?: string, halign?: "left"|"center"|"right", valign?: "baseline"|"top"|"center"|"bottom", spacing?: number, direction?: "ltr"|"rtl"|"ttb"|"btt", language?: string, script?: string, fn?: number, fa?: number, fs?: number, tol?: number}
+---@return Shape
+function text(args) end
+
+---The font families fontconfig finds, sorted.
+---@return string[]
+function font_list() end
+
+---A solid's shadow on z = 0, or (cut = true) its section by z = 0, as a 2D shape.
+---@param args {[1]: Shape, cut?: boolean}
+---@return Shape
+function projection(args) end
+
+---OpenSCAD's resize: scaled about the origin to the new bounding-box size;
+---0 keeps an extent, or with auto scales it by the largest given size's factor.
+---@param args {[1]: Shape, [2]?: Vec3|Vec2, newsize?: Vec3|Vec2, auto?: boolean|boolean[]}
+---@return Shape
+function resize(args) end
+
+---OpenSCAD's surface(): a heightmap as a closed solid, grid points 1 apart; a
+---PNG's height is 100 x luminance (top row at the largest y), a text file is
+---rows of numbers (first line at y = 0); the bottom is at min(0, lowest - 1).
+---@param args {file: string, center?: boolean, invert?: boolean, scale?: number|Vec3}
+---@return Shape
+function surface(args) end
+
+---Loads a Lua source module once per run: "lib.gears" is lib/gears.lua in the
+---script's folder, a --lib folder or a VERSOR_PATH folder (searched in that order).
+---@param name string
+---@return any
+function require(name) end
+
 -- ---- 3D shapes ---------------------------------------------------------------
 
 ---@param args number|number[]|{size?: number|Vec3, center?: boolean}
@@ -85,16 +122,19 @@ function torus(args, r) end
 ---@return Shape
 function polyhedron(args) end
 
----Reads STL, OFF or OBJ, relative to the script's folder.
----@param path string
+---Reads STL, OFF, OBJ or 3MF (a list of parts), relative to the script's folder;
+---SVG and DXF give a 2D shape (options: layer = a DXF layer; fn, fa, fs, tol for curves).
+---@param path string|{[1]: string, layer?: string, fn?: number, fa?: number, fs?: number, tol?: number}
+---@param options? {layer?: string, fn?: number, fa?: number, fs?: number, tol?: number}
 ---@return Shape
-function import(path) end
+function import(path, options) end
 
 ---@param args Resolution
 function defaults(args) end
 
 -- ---- booleans and operations -------------------------------------------------
 
+---Lists inside the list are flattened: union{a, {b, c}}.
 ---@param ... Shape|Shape[]
 ---@return Shape
 function union(...) end
@@ -284,6 +324,7 @@ function Shape:color(c, alpha) end
 ---@return Shape|string
 function Shape:name(name) end
 
+---scale = 0 extrudes to a point, {0, 1} or {1, 0} to an edge.
 ---@param args number|{height: number, twist?: number, slices?: integer, scale?: number|Vec2, center?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
 ---@return Shape
 function Shape:linear_extrude(args) end
@@ -295,6 +336,17 @@ function Shape:rotate_extrude(args) end
 ---@param args {r?: number, delta?: number, chamfer?: boolean, fn?: number, fa?: number, fs?: number, tol?: number}
 ---@return Shape
 function Shape:offset(args) end
+
+---OpenSCAD's resize (see resize).
+---@param size Vec3|Vec2|{newsize?: Vec3|Vec2, auto?: boolean|boolean[]}
+---@param auto? boolean|boolean[]
+---@return Shape
+function Shape:resize(size, auto) end
+
+---The shadow on z = 0, or with cut its section by z = 0 (see projection).
+---@param cut? boolean|{cut?: boolean}
+---@return Shape
+function Shape:projection(cut) end
 
 ---@return number
 function Shape:volume() end

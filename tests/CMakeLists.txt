@@ -26,6 +26,7 @@ add_executable(versor_tests
   test_command_test.cpp
   plane_test.cpp
   engine_diff_test.cpp
+  openscad_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
                                            CGAL::CGAL gmpxx gmp)
@@ -144,7 +145,10 @@ if(VERSOR_LIBFUZZER)
   target_compile_options(versor_kernel_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                                     -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_libraries(versor_kernel_fuzz PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING OpenMeshCore
-                                                   OpenMeshTools PkgConfig::LIB3MF PkgConfig::LIBZIP)
+                                                   OpenMeshTools PkgConfig::LIB3MF PkgConfig::LIBZIP
+                                                   PkgConfig::FREETYPE PkgConfig::HARFBUZZ
+                                                   PkgConfig::FONTCONFIG PkgConfig::TINYXML2
+                                                   PkgConfig::LIBPNG)
   # libFuzzer runs the files it is given once (a folder would start fuzzing).
   set(fuzz_inputs)
   foreach(dir IN LISTS VERSOR_FUZZ_DATA)
@@ -155,7 +159,9 @@ endif()
 
 # The 3MF reader's own corpus (zip packages; the text corpora are fed to it too).
 set(VERSOR_FUZZ_DATA_3MF ${CMAKE_CURRENT_SOURCE_DIR}/data/3mf ${VERSOR_FUZZ_DATA})
-foreach(reader stl off obj 3mf)
+# The outline readers' corpus (SVG and DXF; the mesh corpora are fed to them too).
+set(VERSOR_FUZZ_DATA_OUTLINE ${CMAKE_CURRENT_SOURCE_DIR}/data/outline ${VERSOR_FUZZ_DATA})
+foreach(reader stl off obj 3mf svg dxf)
   if(VERSOR_LIBFUZZER)
     add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp)
     target_compile_options(fuzz_${reader} PRIVATE ${VERSOR_FUZZ_FLAGS})
@@ -168,6 +174,8 @@ foreach(reader stl off obj 3mf)
     set(data ${VERSOR_FUZZ_DATA})
     if(reader STREQUAL "3mf")
       set(data ${VERSOR_FUZZ_DATA_3MF})
+    elseif(reader STREQUAL "svg" OR reader STREQUAL "dxf")
+      set(data ${VERSOR_FUZZ_DATA_OUTLINE})
     endif()
     add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${data})
   endif()

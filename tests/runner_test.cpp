@@ -109,9 +109,11 @@ TEST(Runner, UnknownNamedArgumentIsAnError) {
 TEST(Runner, SandboxHasNoFileOrProcessAccess) {
   test::TempDir dir;
   const Script s(dir, "sandbox.lua", R"(
-for _, name in ipairs{"os", "io", "load", "loadfile", "dofile", "require", "debug", "package"} do
+for _, name in ipairs{"os", "io", "load", "loadfile", "dofile", "debug", "package"} do
   assert(_G[name] == nil, name .. " is reachable")
 end
+-- require is Versor's own: source modules from the allowed folders only
+assert(type(require) == "function" and not pcall(require, "/etc/passwd"))
 assert(string and table and math and utf8, "whitelisted libraries are present")
 print("sandbox ok")
 )");

@@ -186,7 +186,8 @@ TEST(LinearExtrude, ScaleMakesAFrustum) {
   EXPECT_LT(rel(volume(m), stacked_ngons({4, 2}, {0, 6}, n).volume), 1e-12);
   expect_solid(m, 0);
   expect_solid(linear_extrude(c, {.height = 6, .twist = -45, .scale = {2, 0.5}}), 0);
-  EXPECT_THROW(linear_extrude(c, {.height = 6, .scale = {0, 1}}), Error);
+  EXPECT_THROW(linear_extrude(c, {.height = 6, .scale = {-1, 1}}), Error);
+  expect_solid(linear_extrude(c, {.height = 6, .scale = {0, 1}}), 0);  // to an edge (issue 15)
 }
 
 TEST(LinearExtrude, HoleKeepsAreaTimesHeight) {

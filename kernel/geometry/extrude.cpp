@@ -79,6 +79,81 @@ Mesh stack_layers(const std::vector<Triangle>& cap, std::uint32_t layers, bool c
   return m;
 }
 
+// An extrusion whose last layer is scaled to 0 in x, in y or in both (as
+// OpenSCAD's scale = 0 or {0, 1}): `m` holds slices + 1 layers of n points,
+// and the last layer lies on a line (x = 0 or y = 0) or at one point. Its
+// points are welded by position along that line; it gets no cap; and each
+// wall quad reaching it is split at every welded point between its two top
+// corners, so that the walls meet edge to edge along the line. The result is
+// checked: an outline whose boundary crosses the line's sweep more than twice
+// over (a U turned 90 degrees) would put three faces on one edge.
+Mesh collapse_top(const std::vector<Triangle>& cap, std::uint32_t n, std::uint32_t slices, Mesh m,
+                  Vec2 scale) {
+  const std::uint32_t top = slices * n;
+  // The coordinate along the line (0 for the point).
+  auto along = [&](std::uint32_t i) {
+    const Vec3 v = m.vertices[top + i];
+    return scale.x == 0 && scale.y == 0 ? 0.0 : scale.x == 0 ? v.y : v.x;
+  };
+  // Positions along the line that differ by rounding only (a circle's
+  // points at θ and 180° - θ) are one point: within 1e-9 of the extent.
+  std::vector<double> raw;
+  double extent = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    raw.push_back(along(i));
+    extent = std::max(extent, std::fabs(raw.back()));
+  }
+  std::sort(raw.begin(), raw.end());
+  raw.erase(std::unique(raw.begin(), raw.end()), raw.end());
+  const double eps = 1e-9 * std::max(extent, 1e-300);
+  std::vector<double> stops;                       // one value per welded point
+  std::vector<std::uint32_t> cluster(raw.size());  // raw value -> its stop
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    if (stops.empty() || raw[k] - stops.back() > eps) stops.push_back(raw[k]);
+    cluster[k] = static_cast<std::uint32_t>(stops.size() - 1);
+  }
+  const double z = m.vertices[top].z;
+  std::vector<std::uint32_t> welded(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    welded[i] = cluster[static_cast<std::size_t>(
+        std::lower_bound(raw.begin(), raw.end(), along(i)) - raw.begin())];
+  }
+  m.vertices.resize(top);
+  for (double u : stops)
+    m.vertices.push_back(scale.x == 0 && scale.y == 0 ? Vec3{0, 0, z}
+                         : scale.x == 0               ? Vec3{0, u, z}
+                                                      : Vec3{u, 0, z});
+  auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (a != b && b != c && a != c) m.triangles.push_back({a, b, c});
+  };
+  for (const Triangle& t : cap) add(t[0], t[2], t[1]);  // the first layer faces back
+  const auto walls = boundary(cap);
+  for (std::uint32_t k = 0; k + 1 < slices; ++k) {
+    for (const auto& [a, b] : walls) {
+      add(k * n + a, k * n + b, (k + 1) * n + b);
+      add(k * n + a, (k + 1) * n + b, (k + 1) * n + a);
+    }
+  }
+  const std::uint32_t k = slices - 1;
+  for (const auto& [a, b] : walls) {
+    const std::uint32_t ta = welded[a], tb = welded[b];
+    add(k * n + a, k * n + b, top + tb);
+    // From b's top corner back to a's, through every stop between them.
+    const int step = ta > tb ? 1 : -1;
+    for (std::uint32_t j = tb; j != ta; j = static_cast<std::uint32_t>(static_cast<int>(j) + step))
+      add(k * n + a, top + j, top + static_cast<std::uint32_t>(static_cast<int>(j) + step));
+  }
+  const ManifoldReport r = check_manifold(m);
+  if (!r.ok()) {
+    fail(ErrorCode::Geometry,
+         std::string("linear_extrude with scale ") +
+             (scale.x == 0 && scale.y == 0 ? "0" : "to a line") +
+             " of this outline does not close into a solid (the outline folds back over the "
+             "line it is scaled onto); scale it to a small positive size instead");
+  }
+  return m;
+}
+
 }  // namespace
 
 int extrude_slices(const Polygon2& p, const LinearExtrude& o) {
@@ -104,8 +179,9 @@ Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o) {
          "linear_extrude height must be positive, got " + format_number(h));
   }
   if (!std::isfinite(o.twist)) fail(ErrorCode::InvalidArgument, "twist must be finite");
-  if (!std::isfinite(o.scale.x) || !std::isfinite(o.scale.y) || !(o.scale.x > 0 && o.scale.y > 0)) {
-    fail(ErrorCode::InvalidArgument, "linear_extrude scale must be positive, got (" +
+  if (!std::isfinite(o.scale.x) || !std::isfinite(o.scale.y) ||
+      !(o.scale.x >= 0 && o.scale.y >= 0)) {
+    fail(ErrorCode::InvalidArgument, "linear_extrude scale must be positive or 0, got (" +
                                          format_number(o.scale.x) + ", " +
                                          format_number(o.scale.y) + ")");
   }
@@ -132,6 +208,7 @@ Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o) {
       }
     }
   }
+  if (o.scale.x == 0 || o.scale.y == 0) return collapse_top(cap, n, slices, std::move(m), o.scale);
   return stack_layers(
       cap, slices + 1, false, [n](std::uint32_t i, std::uint32_t k) { return k * n + i; },
       std::move(m));

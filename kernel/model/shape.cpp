@@ -3,6 +3,7 @@
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/shape.h>
+#include <versor/text.h>
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,20 @@ Shape Shape::polygon(const Polygon2& p) {
   std::string kind = "polygon " + std::to_string(point_count(n)) + " points" +
                      (n.rings.size() > 1 ? " " + std::to_string(n.rings.size()) + " rings" : "");
   return {std::make_shared<PolygonNode>(std::move(kind), std::move(n)), {}};
+}
+
+Shape Shape::text(const TextLayout& layout) {
+  TextOutlines t = text_outlines(layout);
+  std::string kind = "text \"" +
+                     (layout.text.size() > 40 ? layout.text.substr(0, 40) + "..." : layout.text) +
+                     "\" (" + t.family + ")";
+  return {std::make_shared<PolygonNode>(std::move(kind), boolean2d(t.glyphs, BoolOp::Union)), {}};
+}
+
+Shape Shape::outline(const std::vector<Polygon2>& polygons, const std::string& name) {
+  Polygon2 p = boolean2d(polygons, BoolOp::Union);
+  if (p.rings.empty()) fail(ErrorCode::Geometry, name + ": no closed outline in the drawing");
+  return {std::make_shared<PolygonNode>("import " + name, std::move(p)), {}};
 }
 
 Shape Shape::linear_extrude(const LinearExtrude& o, const Budget& budget) const {
@@ -276,6 +291,41 @@ Shape Shape::then(const Step& step) const {
   wrapped.color_ = color_;
   wrapped.name_ = name_;
   return wrapped;
+}
+
+Shape Shape::resized(Vec3 size, std::array<bool, 3> autosize, const Budget& budget) const {
+  const int axes = dim() == Dim::Two ? 2 : 3;
+  Vec3 extent;
+  if (dim() == Dim::Two) {
+    const Box2 b = bounds(to_polygon(*this, budget));
+    extent = b.empty ? Vec3{} : Vec3{b.max.x - b.min.x, b.max.y - b.min.y, 0};
+  } else {
+    const Box b = bounds(to_mesh(*this, budget));
+    extent = b.empty ? Vec3{} : b.max - b.min;
+  }
+  const char* names = "xyz";
+  int largest = 0;
+  for (int i = 0; i < axes; ++i) {
+    if (!std::isfinite(size[i]) || size[i] < 0) {
+      fail(ErrorCode::InvalidArgument, std::string("resize: the ") + names[i] +
+                                           " size must be a number >= 0 (0 keeps it), got " +
+                                           format_number(size[i]));
+    }
+    if (size[i] > 0 && !(extent[i] > 0)) {
+      fail(ErrorCode::InvalidArgument, std::string("resize: the shape has no extent in ") +
+                                           names[i] + ", so it cannot be resized to " +
+                                           format_number(size[i]) + " there");
+    }
+    if (size[i] > size[largest]) largest = i;
+  }
+  Vec3 k{1, 1, 1};
+  for (int i = 0; i < axes; ++i)
+    if (size[i] > 0) k[i] = size[i] / extent[i];
+  const double proportional = k[largest];
+  for (int i = 0; i < axes; ++i)
+    if (autosize[i] && size[i] == 0) k[i] = proportional;
+  if (k == Vec3{1, 1, 1}) return *this;
+  return then(Step::scale(k));
 }
 
 Shape Shape::mirrored(Vec3 n) const {

@@ -47,4 +47,26 @@ int run(const std::uint8_t* data, std::size_t size, const char* name, Read read)
   return 0;
 }
 
+// Runs `parse(text)` (an outline reader, versor/outline.h): the polygons that
+// come back have rings of 3 or more finite points; only a one-line
+// versor::Error naming the input may escape.
+template <typename Parse>
+int run_outline(const std::uint8_t* data, std::size_t size, const char* name, Parse parse) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    for (const auto& p : parse(text)) {
+      for (const auto& ring : p.rings) {
+        check(ring.size() >= 3, "a ring of fewer than 3 points");
+        for (const auto& v : ring) check(std::isfinite(v.x) && std::isfinite(v.y), "not finite");
+      }
+    }
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    check(message.find('\n') == std::string::npos, "the message has more than one line");
+    check(message.rfind(std::string(name) + ": ", 0) == 0,
+          "the message does not start with the name");
+  }
+  return 0;
+}
+
 }  // namespace versor::fuzz

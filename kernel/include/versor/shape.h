@@ -7,6 +7,7 @@
 // budget to evaluate them under (versor/budget.h; the default limits nothing).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -23,6 +24,8 @@
 #include <versor/transform.h>
 
 namespace versor {
+
+struct TextLayout;  // versor/text.h
 
 enum class Dim { Two = 2, Three = 3 };
 
@@ -52,6 +55,11 @@ class Shape {
   // Rings normalised (outer counter-clockwise, holes clockwise); crossing or
   // touching rings are an error.
   static Shape polygon(const Polygon2& p);
+  // text(): the glyphs of text_outlines (versor/text.h), united.
+  static Shape text(const TextLayout& layout);
+  // A 2D shape of drawn outlines (an SVG's elements, a DXF's rings): the
+  // union of the polygons, each even-odd; `name` is the file, for messages.
+  static Shape outline(const std::vector<Polygon2>& polygons, const std::string& name);
 
   // @name 2D -> 3D. The 2D shape's record is applied first; the solid's own
   // record starts fresh.
@@ -102,6 +110,14 @@ class Shape {
   // Any affine map with a nonzero determinant (a flat image has no volume),
   // its steps replayed as placed() does.
   Shape multmatrix(const Affine& a) const;
+  // OpenSCAD's projection of a solid: its shadow on z = 0 (the union of its
+  // faces projected), or with `cut` its section by the plane z = 0; a 2D shape.
+  Shape projection(bool cut, const Budget& budget = {}) const;
+  // OpenSCAD's resize: scaled about the origin (a world-frame step) so that
+  // its bounding box has `size`. A 0 keeps that extent, or, where `autosize`
+  // is set, scales it by the factor of the largest size given (auto = keep
+  // proportions). A 2D shape ignores z. Evaluates the shape for its bounds.
+  Shape resized(Vec3 size, std::array<bool, 3> autosize, const Budget& budget = {}) const;
 
   // @name Attributes: kept by transforms, dropped by booleans and other
   // operations that make a new solid from several shapes.
