@@ -96,8 +96,14 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
   try {
     if (o.output.empty()) {
       for (const NamedShape& s : r.shapes) {
-        out << (s.name.empty() ? "result" : s.name) << ": " << summary(to_mesh(s.shape, r.budget))
-            << " (not written: give -o FILE.stl)\n";
+        out << (s.name.empty() ? "result" : s.name) << ": ";
+        if (s.shape.dim() == Dim::Two) {  // a 2D result: its outline
+          const Polygon2 p = to_polygon(s.shape, r.budget);
+          out << p.rings.size() << " rings, area " << format_number(area(p))
+              << " (not written: give -o FILE.svg or FILE.dxf)\n";
+          continue;
+        }
+        out << summary(to_mesh(s.shape, r.budget)) << " (not written: give -o FILE.stl)\n";
       }
       return 0;
     }

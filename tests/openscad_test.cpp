@@ -372,6 +372,17 @@ near(text{"Hello", valign = "top"}:bounds().max[2], 0, 1e-12, "valign top")
 near(text{"Hello", valign = "bottom"}:bounds().min[2], 0, 1e-12, "valign bottom")
 local vc = text{"Hello", valign = "center"}:bounds()
 near(vc.min[2], -vc.max[2], 1e-12, "valign center")
+-- Hebrew goes right to left by itself (HarfBuzz takes the direction from the script):
+-- its first letter, shin, is then the rightmost
+local shalom = text{"\u{5E9}\u{5DC}\u{5D5}\u{5DD}", font = "DejaVu Sans"}:bounds()
+local shin = text{"\u{5E9}", font = "DejaVu Sans"}:bounds()
+local forced = text{"\u{5E9}\u{5DC}\u{5D5}\u{5DD}", font = "DejaVu Sans", direction = "ltr"}:bounds()
+near(shalom.max[1] - shin.max[1], shalom.max[1] - shalom.min[1] - (shin.max[1] - shin.min[1]), 0.2,
+     "shin at the right end")
+assert(math.abs(forced.min[1] - shin.min[1]) < 1e-9, "forced ltr: shin first, at the left")
+-- vertical: downwards from the origin
+local ttb = text{"AB", direction = "ttb"}:bounds()
+assert(ttb.max[2] <= 0 and ttb.min[2] < -2 * 7, "ttb goes down")
 -- right to left: the glyphs in the other order
 local rtl = text{"ab", direction = "rtl"}
 near(rtl:area(), text{"ba"}:area(), 1e-9, "rtl area")
@@ -555,6 +566,11 @@ TEST(Outline, WrittenAndReadBackKeepTheirArea) {
   test::write_file(dir / "plate.lua",
                    "return difference{square{30, 20}, circle{r = 4, center = {10, 10}, fn = 24}, "
                    "square{4, 4}:translate(20, 8, 0)}:translate(-5, 3, 0)");
+  // Without -o a 2D result is measured as an outline.
+  const auto measured = test::versor_cmd({(dir / "plate.lua").string()});
+  EXPECT_EQ(measured.status, 0) << measured.err;
+  EXPECT_TRUE(contains(measured.out, "result: 3 rings, area 534.307 ")) << measured.out;
+  EXPECT_TRUE(contains(measured.out, "give -o FILE.svg or FILE.dxf")) << measured.out;
   for (const std::string ext : {"svg", "dxf"}) {
     const fs::path out = dir / ("plate." + ext);
     const auto w = test::versor_cmd({(dir / "plate.lua").string(), "-o", out.string()});

@@ -237,7 +237,9 @@ TextOutlines text_outlines(const TextLayout& t) {
          "text: valign must be \"baseline\", \"top\", \"center\" or \"bottom\", got \"" + t.valign +
              "\"");
   }
-  const hb_direction_t direction = direction_from(t.direction);
+  // No direction: HarfBuzz takes it from the script (Hebrew and Arabic right to left).
+  const hb_direction_t asked =
+      t.direction.empty() ? HB_DIRECTION_INVALID : direction_from(t.direction);
   const int around = circle_segments(t.size, t.resolution);  // validates fn/fa/fs/tol
   const bool by_tol = t.resolution.fn <= 0 && t.resolution.tol > 0;
 
@@ -258,10 +260,11 @@ TextOutlines text_outlines(const TextLayout& t) {
   ft.buffer = hb_buffer_create();
   hb_buffer_add_utf8(ft.buffer, t.text.data(), static_cast<int>(t.text.size()), 0,
                      static_cast<int>(t.text.size()));
-  hb_buffer_set_direction(ft.buffer, direction);
+  if (asked != HB_DIRECTION_INVALID) hb_buffer_set_direction(ft.buffer, asked);
   if (!t.script.empty()) hb_buffer_set_script(ft.buffer, script_from(t.script));
   hb_buffer_set_language(ft.buffer, hb_language_from_string(t.language.c_str(), -1));
   hb_buffer_guess_segment_properties(ft.buffer);
+  const hb_direction_t direction = hb_buffer_get_direction(ft.buffer);
   hb_shape(ft.font, ft.buffer, nullptr, 0);
 
   unsigned count = 0;

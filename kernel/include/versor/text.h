@@ -24,7 +24,7 @@ struct TextLayout {
   std::string halign = "left";      // left, center, right: by the advance
   std::string valign = "baseline";  // baseline, top, center, bottom: by the outlines
   double spacing = 1;               // multiplies each glyph's advance
-  std::string direction = "ltr";    // ltr, rtl, ttb, btt
+  std::string direction;            // ltr, rtl, ttb, btt; empty: from the script
   std::string language = "en";      // BCP 47, for shaping
   std::string script;               // ISO 15924 ("latin", "arab"); empty: from the text
   // Each curve of an outline gets ceil(circle_segments(size) / 8) segments
