@@ -2,6 +2,8 @@
 #include <versor/error.h>
 #include <versor/eval.h>
 #include <versor/export.h>
+#include <versor/outline.h>
+#include <versor/outline.h>
 #include <versor/paths.h>
 
 #include <string>
@@ -146,6 +148,27 @@ int export_shape(lua_State* L) {
   const std::string request = luaL_checkstring(L, 2);
   Session& s = session(L);
   if (!s.options || s.options->dry_run) return 0;
+  if (const auto outline = outline_format_from_extension(request)) {  // .svg, .dxf: a 2D shape
+    if (shape.dim() != Dim::Two)
+      luaL_argerror(
+          L, 1, "an .svg or .dxf file takes a 2D shape (projection{s} gives a solid's outline)");
+    const Polygon2 p = to_polygon(shape, budget(L));
+    if (s.options->output_dir.empty()) {
+      if (s.out)
+        *s.out << "export " << request << ": area " << format_number(area(p))
+               << " (not written: give -o FILE or -o DIR/)\n";
+      return 0;
+    }
+    const auto path = resolve_output(request, s.options->output_dir);
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);  // inside the output folder
+    write_outline(path, p, *outline);
+    s.result->exported.push_back(path);
+    if (s.out)
+      *s.out << "wrote " << path.string() << ": " << p.rings.size() << " rings, area "
+             << format_number(area(p)) << '\n';
+    return 0;
+  }
   if (s.options->output_dir.empty()) {
     if (s.out) {
       *s.out << "export " << request << ": " << summary(to_mesh(shape, budget(L)))

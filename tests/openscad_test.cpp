@@ -591,6 +591,18 @@ assert(back:linear_extrude(1):genus() == 2, "two holes")
 return back)x");
     EXPECT_TRUE(r.ok) << ext << ": " << r.error;
   }
+  // export() writes outlines too, inside the output folder.
+  test::write_file(dir / "parts.lua",
+                   "export(square(3), 'flat/sq.dxf')\nexport(circle{r = 1, fn = 4}, 'c.svg')\n"
+                   "return cube(1)");
+  const auto ex = test::versor_cmd({(dir / "parts.lua").string(), "-o", (dir / "out/").string()});
+  ASSERT_EQ(ex.status, 0) << ex.err;
+  EXPECT_TRUE(fs::exists(dir / "out/flat/sq.dxf") && fs::exists(dir / "out/c.svg")) << ex.out;
+  const auto back = run(dir / "out", "back2.lua",
+                        kNear +
+                            "near((import('flat/sq.dxf') + import('c.svg'):translate(10, 0, 0))"
+                            ":area(), 9 + 2, 1e-9, 'export()ed outlines') return cube(1)");
+  EXPECT_TRUE(back.ok) << back.error;
   // A 3D shape to an outline file is refused, naming the line that made it.
   test::write_file(dir / "solid.lua", "local x = 1\nreturn cube(1)");
   const auto bad = test::versor_cmd({(dir / "solid.lua").string(), "-o", (dir / "s.svg").string()});
