@@ -164,7 +164,7 @@ Polygon2 parse_dxf(std::string_view text, const OutlineRead& options, const std:
   auto number = [&](const Entity& e, const std::string& v) {
     double d = 0;
     if (io_detail::parse_number(v, d) != io_detail::Parsed::Ok || !std::isfinite(d) ||
-        std::fabs(d) > 1e12) {
+        std::fabs(d) > 1e9) {
       line_error(name, e.line, e.type + " has a bad number " + io_detail::quote(v));
     }
     return d;

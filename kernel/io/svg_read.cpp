@@ -91,7 +91,7 @@ class Reader {
     const char* begin = s.data();
     if (*begin == '+') ++begin;
     const auto [end, ec] = std::from_chars(begin, s.data() + s.size(), out);
-    if (ec != std::errc() || !std::isfinite(out) || std::fabs(out) > 1e12) return false;
+    if (ec != std::errc() || !std::isfinite(out) || std::fabs(out) > 1e9) return false;
     s.remove_prefix(static_cast<std::size_t>(end - s.data()));
     return true;
   }

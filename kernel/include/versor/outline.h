@@ -41,8 +41,10 @@ struct OutlineRead {
 // height and viewBox (96 px to the inch without units, as CSS); y flipped so
 // the page's lower left corner is the origin. DXF: LWPOLYLINE, POLYLINE,
 // LINE, ARC and CIRCLE; lines and arcs are chained end to end into rings.
-// Throws Error(Io) for an unreadable file, Error(Geometry) for an outline
-// that does not close, naming the file.
+// Numbers must be finite and within ±1e9 (the 2D booleans' range, with room
+// for transforms). Throws Error(Io) for an unreadable file, Error(Format)
+// for malformed content, Error(Geometry) for an outline that does not close,
+// naming the file (and line).
 std::vector<Polygon2> read_outline(const std::filesystem::path& path, const OutlineRead& options);
 // The same from text in memory (`name` for messages): the fuzz entry points.
 std::vector<Polygon2> parse_svg(std::string_view text, const OutlineRead& options,
