@@ -54,6 +54,7 @@ struct ScriptOptions {
   Limits limits;
   bool ascii_stl = false;       // export() of .stl files
   std::ostream* out = nullptr;  // print(); nullptr: discarded
+  std::ostream* err = nullptr;  // notes (an engine's fallback), each once; nullptr: std::cerr
 };
 
 // One param() the script called.
