@@ -52,6 +52,8 @@ struct ScriptOptions {
   // Folders import() may read besides the script's own (absolute paths are
   // then allowed inside them).
   std::vector<std::filesystem::path> import_roots;
+  // Folders require() searches after the script's own (--lib), before VERSOR_PATH's.
+  std::vector<std::filesystem::path> module_roots;
   Limits limits;
   bool ascii_stl = false;       // export() of .stl files
   std::ostream* out = nullptr;  // print(); nullptr: discarded
