@@ -37,6 +37,7 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 # 3MF: lib3mf reads (and validates) packages; libzip writes them.
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(PNG REQUIRED)  # -o model.png (kernel/render/png.cpp)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)

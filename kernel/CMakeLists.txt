@@ -2,7 +2,7 @@
 # command line. Public headers: include/versor/. CGAL and OpenMesh stay in the
 # .cpp files listed under "heavy" so their headers are compiled as few times
 # as possible and never reach a user of the kernel; lib3mf and libzip stay in
-# io/threemf.cpp. A shared library, so that a program using the installed
+# io/threemf.cpp, libpng in render/png.cpp. A shared library, so that a program using the installed
 # kernel (find_package(versor): versor::kernel) needs none of them to link.
 add_library(versor_kernel SHARED
   core/budget.cpp
@@ -43,6 +43,8 @@ add_library(versor_kernel SHARED
   meshops/smooth.cpp
   meshops/repair.cpp
   regress/compare.cpp
+  render/raster.cpp
+  render/png.cpp
   # heavy: CGAL
   geometry/triangulate_cgal.cpp
   geometry/validate_cgal.cpp
@@ -62,7 +64,7 @@ target_include_directories(versor_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_compile_features(versor_kernel PUBLIC cxx_std_20)
 target_link_libraries(versor_kernel PRIVATE versor_warnings CGAL::CGAL PkgConfig::POLYCLIPPING
                                             OpenMeshCore OpenMeshTools PkgConfig::LIB3MF
-                                            PkgConfig::LIBZIP)
+                                            PkgConfig::LIBZIP PNG::PNG)
 set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME kernel
                                                VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR})

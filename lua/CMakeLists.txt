@@ -10,6 +10,7 @@ add_library(versor_lua
   runner.cpp
   test_command.cpp
   limit_options.cpp
+  watch.cpp
 )
 # Private headers (bindings.h, script.h, ...): not on any user's include path.
 target_include_directories(versor_lua PRIVATE .)

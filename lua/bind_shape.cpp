@@ -281,6 +281,7 @@ int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's
   const std::string request = luaL_checkstring(L, 1);
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
+  if (s.result) s.result->imported.push_back(file);
   if (format_from_extension(file) != MeshFormat::ThreeMf)
     return ret(L, Shape::from_mesh(read_mesh_file(file), request));
   // A 3MF holds parts: a list of shapes in file order, named and coloured.

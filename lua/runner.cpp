@@ -2,8 +2,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,12 +15,14 @@
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
+#include <versor/render.h>
 
 #include "bindings.h"
 #include "convert.h"
 #include "limit_options.h"
 #include "script.h"
 #include "test_command.h"
+#include "watch.h"
 
 namespace versor::lua {
 namespace {
@@ -26,57 +31,153 @@ namespace fs = std::filesystem;
 
 struct Options {
   ScriptOptions script;
-  std::string output;
+  std::vector<std::string> outputs;  // each -o, in order
   std::vector<std::string> defines;  // name=value
   bool list_params = false;
+  // Pictures: --size, --view, --camera, --ortho, --background, --no-outline.
+  std::string size, view, camera, background;
+  bool ortho = false, no_outline = false;
 };
 
 bool is_directory_target(const std::string& output) {
   return !output.empty() && (output.back() == '/' || fs::is_directory(output));
 }
 
-// Where each returned shape goes: -o FILE for one shape; FILE's stem plus
-// "-name" for several; DIR/name.stl (or the script's name) under -o DIR/.
-std::vector<fs::path> targets(const std::string& output, const fs::path& script,
-                              const std::vector<NamedShape>& shapes) {
-  std::vector<fs::path> out;
+// Whether one file of this extension holds every returned shape (3MF
+// objects, one picture of them all).
+bool holds_all(const std::string& output) {
+  if (is_image_file(output)) return true;
+  const auto format = format_from_extension(output);
+  return format && holds_parts(*format);
+}
+
+// Where each returned shape goes for one -o: FILE for one shape; FILE's stem
+// plus "-name" for several; DIR/name.stl (or the script's name) under -o DIR/;
+// every shape into one .3mf or .png.
+std::vector<ExportTarget> targets(const std::string& output, const fs::path& script,
+                                  const std::vector<NamedShape>& shapes) {
+  std::vector<ExportTarget> out;
   if (is_directory_target(output)) {
     for (const NamedShape& s : shapes)
-      out.push_back(fs::path(output) /
-                    ((s.name.empty() ? script.stem().string() : s.name) + ".stl"));
+      out.push_back(
+          {fs::path(output) / ((s.name.empty() ? script.stem().string() : s.name) + ".stl"), {s}});
     return out;
   }
   const fs::path file(output);
+  if (holds_all(output) || shapes.size() == 1) return {{file, shapes}};
   for (const NamedShape& s : shapes) {
-    if (shapes.size() == 1) {
-      out.push_back(file);
-    } else {
-      fs::path p = file;
-      p.replace_filename(file.stem().string() + "-" + s.name + file.extension().string());
-      out.push_back(p);
-    }
+    fs::path p = file;
+    p.replace_filename(file.stem().string() + "-" + s.name + file.extension().string());
+    out.push_back({p, {s}});
   }
   return out;
 }
 
-int run(Options& o, std::ostream& out, std::ostream& err) {
+// --size WxH, --view, --camera az,el[,dist], --background into `e`; "" or a
+// one-line message naming the flag.
+std::string picture_options(const Options& o, ExportOptions& e) {
+  RenderOptions& r = e.render;
+  if (!o.size.empty()) {
+    const auto x = o.size.find('x');
+    std::size_t end1 = 0, end2 = 0;
+    try {
+      if (x == std::string::npos) throw std::invalid_argument("no x");
+      r.width = std::stoi(o.size.substr(0, x), &end1);
+      r.height = std::stoi(o.size.substr(x + 1), &end2);
+    } catch (const std::exception&) {
+      end1 = std::string::npos;
+    }
+    if (end1 != x || x + 1 + end2 != o.size.size())
+      return "--size " + o.size + ": give the picture's size as WIDTHxHEIGHT, such as 800x600";
+  }
+  if (!o.view.empty()) {
+    const auto view = parse_view(o.view);
+    if (!view) {
+      return "--view " + o.view +
+             ": unknown view (use iso, front, back, left, right, top or bottom)";
+    }
+    r.camera = camera_for(*view);
+    e.camera_set = true;
+  }
+  if (!o.camera.empty()) {
+    std::vector<double> v;
+    std::size_t at = 0;
+    bool ok = true;
+    while (ok && at <= o.camera.size()) {
+      const auto comma = std::min(o.camera.find(',', at), o.camera.size());
+      try {
+        std::size_t used = 0;
+        const std::string part = o.camera.substr(at, comma - at);
+        v.push_back(std::stod(part, &used));
+        ok = used == part.size();
+      } catch (const std::exception&) {
+        ok = false;
+      }
+      at = comma + 1;
+    }
+    if (!ok || v.size() < 2 || v.size() > 3)
+      return "--camera " + o.camera + ": give azimuth,elevation[,distance] in degrees";
+    r.camera = {v[0], v[1], v.size() == 3 ? v[2] : 0};
+    e.camera_set = true;
+  }
+  if (!o.background.empty()) {
+    const auto c = o.background == "none" || o.background == "transparent"
+                       ? std::optional<Color>(Color{1, 1, 1, 0})
+                       : parse_color(o.background);
+    if (!c) {
+      return "--background " + o.background +
+             ": not a colour (a CSS name, #rrggbb, #rrggbbaa or none)";
+    }
+    r.background = *c;
+  }
+  r.ortho = o.ortho;
+  r.outline = !o.no_outline;
+  // The size and the camera apart, so the message names the flag at fault.
+  RenderOptions size;
+  size.width = r.width;
+  size.height = r.height;
+  RenderOptions camera;
+  camera.camera = r.camera;
+  try {
+    check_render_options(size);
+  } catch (const Error& err) {
+    return "--size " + o.size + ": " + err.what();
+  }
+  try {
+    check_render_options(camera);
+  } catch (const Error& err) {
+    return "--camera " + o.camera + ": " + err.what();
+  }
+  return {};
+}
+
+// One run of the script; `files` (when given) gets the script and the files
+// it imported, for versor watch.
+int run(Options& o, std::ostream& out, std::ostream& err, std::vector<fs::path>* files = nullptr) {
   o.script.out = &out;
   o.script.dry_run = o.list_params;
-  if (!o.output.empty()) {
+  if (const std::string bad = picture_options(o, o.script.export_options); !bad.empty()) {
+    err << "versor: " << bad << '\n';
+    return 1;
+  }
+  if (!o.outputs.empty()) {
+    const std::string& first = o.outputs.front();  // export() writes in its folder
     o.script.output_dir =
-        is_directory_target(o.output) ? fs::path(o.output) : fs::path(o.output).parent_path();
+        is_directory_target(first) ? fs::path(first) : fs::path(first).parent_path();
     if (o.script.output_dir.empty()) o.script.output_dir = ".";
-    if (is_directory_target(o.output) && !o.list_params) {
+  }
+  for (const std::string& output : o.outputs) {
+    if (is_directory_target(output) && !o.list_params) {
       std::error_code ec;  // made before the script runs, so export() can write there
-      fs::create_directories(o.output, ec);
+      fs::create_directories(output, ec);
       if (ec) {
-        err << "versor: cannot create the output folder " << o.output << ": " << ec.message()
-            << '\n';
+        err << "versor: cannot create the output folder " << output << ": " << ec.message() << '\n';
         return 1;
       }
     }
   }
   const ScriptResult r = run_script(o.script);
+  if (files) *files = r.imported;
   if (!r.ok) {
     err << r.error << '\n';
     return 1;
@@ -93,7 +194,7 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
   }
   const std::string script = o.script.script.string();
   try {
-    if (o.output.empty()) {
+    if (o.outputs.empty()) {
       for (const NamedShape& s : r.shapes) {
         out << (s.name.empty() ? "result" : s.name) << ": " << summary(to_mesh(s.shape, r.budget))
             << " (not written: give -o FILE.stl)\n";
@@ -102,23 +203,19 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
     }
     if (r.shapes.empty()) {
       if (!r.exported.empty()) return 0;
-      err << script << ": the script returned nothing, so there is nothing to write to " << o.output
-          << " (end the script with: return shape)\n";
+      err << script << ": the script returned nothing, so there is nothing to write to "
+          << o.outputs.front() << " (end the script with: return shape)\n";
       return 1;
     }
-    const std::vector<fs::path> paths = targets(o.output, o.script.script, r.shapes);
-    ExportOptions e = export_options(o.script, r);
-    auto write = [&](const fs::path& path, const std::vector<NamedShape>& shapes) {
-      const Exported done = export_parts(path, shapes, e);
-      e.triangles_before += done.triangles;
-      out << "wrote " << path.string() << ": " << done.summary << '\n';
-    };
-    const auto format = format_from_extension(o.output);
-    if (!is_directory_target(o.output) && format && holds_parts(*format)) {
-      write(o.output, r.shapes);  // one 3MF, every shape
-      return 0;
+    // Every -o from one evaluation; nothing is written unless all are ready.
+    std::vector<ExportTarget> all;
+    for (const std::string& output : o.outputs) {
+      for (ExportTarget& t : targets(output, o.script.script, r.shapes))
+        all.push_back(std::move(t));
     }
-    for (std::size_t i = 0; i < paths.size(); ++i) write(paths[i], {r.shapes[i]});
+    const std::vector<Exported> done = export_all(all, export_options(o.script, r));
+    for (std::size_t i = 0; i < all.size(); ++i)
+      out << "wrote " << all[i].path.string() << ": " << done[i].summary << '\n';
   } catch (const Error& e) {
     err << located(e, script) << '\n';
     return 1;
@@ -126,28 +223,42 @@ int run(Options& o, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  if (argc > 1 && std::string_view(argv[1]) == "test") return test_main(argc, argv, out, err);
-  Options o;
+// The command line into `o`; an exit status when the command is done
+// (--help, --version: 0; a mistake: 2), nothing when it should run.
+std::optional<int> parse(int argc, const char* const* argv, Options& o, std::ostream& out,
+                         std::ostream& err, bool watching) {
   Limits& lim = o.script.limits;
   CLI::App app{"Versor: runs a Lua modeling script and writes the solids it returns."};
-  app.name("versor");
+  app.name(watching ? "versor watch" : "versor");
   app.footer(
-      "versor test [DIR|FILE ...] runs the script regression suite: see versor test --help.");
+      "versor test [DIR|FILE ...] runs the script regression suite: see versor test --help.\n"
+      "versor watch SCRIPT [options as above] runs the script again whenever it or a file it "
+      "imports changes, one line a run, until Ctrl-C.");
   app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
   std::string script;
   app.add_option("script", script, "the Lua script to run")->required()->check(CLI::ExistingFile);
-  app.add_option("-o,--output", o.output,
-                 "write the returned solid here (.stl, .off, .obj, .3mf); several returned shapes "
-                 "go to FILE-name.ext, all into one .3mf, or to DIR/name.stl when this ends with "
-                 "'/'; export() writes in this folder");
+  app.add_option("-o,--output", o.outputs,
+                 "write the returned solid here (.stl, .off, .obj, .3mf, or a picture: .png); "
+                 "several returned shapes go to FILE-name.ext, all into one .3mf or .png, or to "
+                 "DIR/name.stl when this ends with '/'; give -o again for more files from the "
+                 "same run; export() writes in the first one's folder");
   app.add_option("-D,--define", o.defines,
                  "set a param(): name=value (numbers, true/false, "
                  "strings, vectors as [1,2,3])");
   app.add_flag("--params", o.list_params, "list the script's parameters and exit");
   app.add_flag("--ascii", o.script.ascii_stl, "write ASCII STL instead of binary");
+  auto* pictures = app.add_option_group("pictures", "for -o FILE.png");
+  pictures->add_option("--size", o.size, "picture size WIDTHxHEIGHT (default 800x600)");
+  pictures->add_option("--view", o.view,
+                       "iso (default), front, back, left, right, top or bottom (2D shapes alone: "
+                       "top)");
+  pictures->add_option("--camera", o.camera,
+                       "azimuth,elevation[,distance]: degrees about the model's center (0,0 "
+                       "looks from -y; 90,0 from +x) and model units from it");
+  pictures->add_flag("--ortho", o.ortho, "orthographic projection instead of perspective");
+  pictures->add_option("--background", o.background,
+                       "background colour: a CSS name, #rrggbb, #rrggbbaa or none (default white)");
+  pictures->add_flag("--no-outline", o.no_outline, "no dark lines at silhouettes and folds");
   app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
       ->check(CLI::ExistingDirectory);
@@ -162,15 +273,21 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
         throw CLI::ValidationError("-D", "'" + d + "' is not name=value");
       o.script.defines.push_back({d.substr(0, eq), d.substr(eq + 1)});
     }
-    if (!o.output.empty() && !is_directory_target(o.output)) {
-      if (!format_from_extension(o.output)) {
-        throw CLI::ValidationError(
-            "--output", "unsupported format '" + fs::path(o.output).extension().string() +
-                            "' for " + o.output + " (use .stl, .off, .obj or .3mf, or DIR/)");
+    bool stl = false;
+    for (const std::string& output : o.outputs) {
+      if (is_directory_target(output)) {
+        stl = true;
+        continue;
       }
-      if (o.script.ascii_stl && format_from_extension(o.output) != MeshFormat::Stl)
-        throw CLI::ValidationError("--ascii", "--ascii is for .stl output only");
+      if (!format_from_extension(output) && !is_image_file(output)) {
+        throw CLI::ValidationError(
+            "--output", "unsupported format '" + fs::path(output).extension().string() + "' for " +
+                            output + " (use .stl, .off, .obj, .3mf or .png, or DIR/)");
+      }
+      stl = stl || format_from_extension(output) == MeshFormat::Stl;
     }
+    if (o.script.ascii_stl && !o.outputs.empty() && !stl)
+      throw CLI::ValidationError("--ascii", "--ascii is for .stl output only");
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) {  // --help, --version
       app.exit(e, out, err);
@@ -179,6 +296,53 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     err << "versor: " << e.what() << "\nRun 'versor --help' for usage.\n";
     return 2;
   }
+  return std::nullopt;
+}
+
+// What captured output of one run says, on one line: its lines joined by "; ".
+std::string one_line(const std::string& text) {
+  std::string line;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) {
+    if (l.empty()) continue;
+    line += (line.empty() ? "" : "; ") + l;
+  }
+  return line;
+}
+
+int watch_main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  Options o;
+  if (const auto status = parse(argc - 1, argv + 1, o, out, err, true)) return *status;
+  const fs::path script = o.script.script;
+  return watch(
+      script,
+      [&] {
+        std::ostringstream run_out, run_err;
+        WatchedRun w;
+        Options each = o;
+        w.ok = run(each, run_out, run_err, &w.files) == 0;
+        w.files.insert(w.files.begin(), script);
+        if (w.ok) {
+          w.line = one_line(run_out.str());
+          if (w.line.empty()) w.line = "ran " + script.string();
+        } else {
+          // The message, without the traceback after it.
+          std::istringstream e(run_err.str());
+          std::getline(e, w.line);
+          w.line = "error: " + w.line;
+        }
+        return w;
+      },
+      out, err);
+}
+
+}  // namespace
+
+int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  if (argc > 1 && std::string_view(argv[1]) == "test") return test_main(argc, argv, out, err);
+  if (argc > 1 && std::string_view(argv[1]) == "watch") return watch_main(argc, argv, out, err);
+  Options o;
+  if (const auto status = parse(argc, argv, o, out, err, false)) return *status;
   return run(o, out, err);
 }
 

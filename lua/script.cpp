@@ -263,7 +263,7 @@ class NoteLog {
 }  // namespace
 
 ExportOptions export_options(const ScriptOptions& o, const ScriptResult& r) {
-  ExportOptions e;
+  ExportOptions e = o.export_options;
   e.ascii_stl = o.ascii_stl;
   e.triangle_limit = o.limits.triangles;
   e.triangles_before = r.triangles_written;

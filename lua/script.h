@@ -17,7 +17,6 @@
 #include <versor/regress.h>
 #include <versor/shape.h>
 
-
 namespace versor::lua {
 
 // Limits for untrusted scripts. The defaults are far above what a normal
@@ -51,7 +50,10 @@ struct ScriptOptions {
   // then allowed inside them).
   std::vector<std::filesystem::path> import_roots;
   Limits limits;
-  bool ascii_stl = false;       // export() of .stl files
+  bool ascii_stl = false;  // export() of .stl files
+  // How files are written beyond the above (pictures: size, camera, ...);
+  // export_options() fills in the rest.
+  ExportOptions export_options;
   std::ostream* out = nullptr;  // print(); nullptr: discarded
 };
 
@@ -79,7 +81,10 @@ struct ScriptResult {
   std::vector<NamedShape> shapes;
   std::vector<Param> params;                    // in the order of their first call
   std::vector<std::filesystem::path> exported;  // files export() wrote
-  std::size_t triangles_written = 0;            // by export(), for the triangle limit
+  // Files import() and repair_import() read, even when the run failed
+  // later (versor watch re-runs when one changes).
+  std::vector<std::filesystem::path> imported;
+  std::size_t triangles_written = 0;  // by export(), for the triangle limit
   // What the run was limited by (its deadline, --max-triangles): the returned
   // shapes are evaluated and written under it, so the time limit covers them.
   Budget budget;

@@ -26,9 +26,11 @@ add_executable(versor_tests
   test_command_test.cpp
   plane_test.cpp
   engine_diff_test.cpp
+  render_test.cpp
+  watch_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
-                                           CGAL::CGAL gmpxx gmp)
+                                           CGAL::CGAL gmpxx gmp PNG::PNG)
 # The Lua layer's private headers, for its tests; the engine's unit tests
 # reach its private headers too (kernel/csg/plane_*.h).
 target_include_directories(versor_tests PRIVATE ${PROJECT_SOURCE_DIR}/lua ${PROJECT_SOURCE_DIR}/kernel)

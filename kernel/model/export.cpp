@@ -6,7 +6,9 @@
 #include <versor/io.h>
 
 #include <algorithm>
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "model/site.h"
@@ -31,14 +33,160 @@ void write_parts(const std::filesystem::path& path, MeshFormat format,
   });
 }
 
-// The shape as the file will hold it: evaluated, rounded, checked.
-Part prepared(const NamedShape& s, Precision precision, const Budget& budget) {
-  return at_site(s.shape, [&] {
-    RoundingRepair repair;
-    Mesh m = round_for_export(to_mesh(s.shape, budget), precision, &repair);
-    check_printable(m, precision, repair);
-    return Part{s.name.empty() ? s.shape.name() : s.name, s.shape.color(), std::move(m)};
-  });
+// Each shape of a run evaluated once: its mesh as evaluated, as drawn (a
+// 2D shape's region triangulated in z = 0) and as each precision's files
+// hold it (rounded, checked).
+class Evaluations {
+ public:
+  explicit Evaluations(const Budget& budget) : budget_(budget) {}
+
+  // The solid of a 3D shape, rounded to `precision` and checked.
+  const Mesh& printable(const Shape& s, Precision precision) {
+    Entry& e = entry(s);
+    std::optional<Mesh>& m = e.rounded[precision == Precision::Float ? 1 : 0];
+    if (!m) {
+      const Mesh& raw = evaluated(e);
+      m = at_site(s, [&] {
+        RoundingRepair repair;
+        Mesh r = round_for_export(raw, precision, &repair);
+        check_printable(r, precision, repair);
+        return r;
+      });
+    }
+    return *m;
+  }
+
+  // What a picture draws of the shape.
+  const Mesh& drawn(const Shape& s) {
+    Entry& e = entry(s);
+    if (s.dim() == Dim::Three) return evaluated(e);
+    if (!e.flat) {
+      e.flat = at_site(s, [&] {
+        const Polygon2 region = to_polygon(s, budget_);
+        Mesh m;
+        for (const auto& ring : region.rings)
+          for (const Vec2& p : ring) m.vertices.push_back({p.x, p.y, 0});
+        if (!m.vertices.empty()) m.triangles = triangulate(region);
+        return m;
+      });
+    }
+    return *e.flat;
+  }
+
+ private:
+  struct Entry {
+    Shape shape;
+    std::optional<Mesh> raw, flat;
+    std::optional<Mesh> rounded[2];  // Double, Float
+  };
+
+  Entry& entry(const Shape& s) {
+    for (const auto& e : entries_)
+      if (e->shape == s) return *e;
+    entries_.push_back(std::make_unique<Entry>(Entry{s, {}, {}, {}}));
+    return *entries_.back();
+  }
+  const Mesh& evaluated(Entry& e) {
+    if (!e.raw) e.raw = at_site(e.shape, [&] { return to_mesh(e.shape, budget_); });
+    return *e.raw;
+  }
+
+  Budget budget_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
+// A file ready to be written: every check passed.
+struct Ready {
+  std::filesystem::path path;
+  std::optional<MeshFormat> format;  // none: a picture
+  std::vector<Part> parts;
+  Image image;
+  Exported done;
+};
+
+std::string picture_summary(const Image& image, const std::vector<const Mesh*>& meshes) {
+  Box box;
+  std::size_t triangles = 0;
+  for (const Mesh* m : meshes) {
+    box.add(bounds(*m));
+    triangles += m->triangles.size();
+  }
+  return std::to_string(image.width) + "x" + std::to_string(image.height) + " picture of " +
+         std::to_string(triangles) + " triangles, bounds " + to_string(box.min) + " to " +
+         to_string(box.max);
+}
+
+Ready picture(const std::filesystem::path& path, const std::vector<NamedShape>& shapes,
+              const ExportOptions& o, Evaluations& evaluations) {
+  Ready r;
+  r.path = path;
+  std::vector<RenderItem> items;
+  std::vector<const Mesh*> meshes;
+  bool flat = true;
+  for (const NamedShape& s : shapes) {
+    const Mesh& m = evaluations.drawn(s.shape);
+    flat = flat && s.shape.dim() == Dim::Two;
+    meshes.push_back(&m);
+    RenderItem item{&m};
+    if (s.shape.color()) item.color = *s.shape.color();
+    items.push_back(item);
+  }
+  RenderOptions ro = o.render;
+  if (flat && !o.camera_set) ro.camera = camera_for(View::Top);
+  // Nothing to draw names the line that made the (first) shape.
+  if (std::all_of(meshes.begin(), meshes.end(),
+                  [](const Mesh* m) { return m->triangles.empty(); })) {
+    throw Error(ErrorCode::InvalidArgument,
+                path.string() + ": nothing to draw (the shapes are empty)",
+                shapes.front().shape.site());
+  }
+  try {
+    r.image = render(items, ro);
+  } catch (const Error& e) {
+    throw Error(e.code(), path.string() + ": " + e.what(), e.site());
+  }
+  r.done.summary = picture_summary(r.image, meshes);
+  return r;
+}
+
+Ready prepared(const std::filesystem::path& path, const std::vector<NamedShape>& shapes,
+               const ExportOptions& o, Evaluations& evaluations, std::size_t& triangles_before) {
+  const std::optional<MeshFormat> format = format_from_extension(path);
+  if (!format && !is_image_file(path)) {
+    fail(ErrorCode::InvalidArgument, "unsupported format '" + path.extension().string() + "' for " +
+                                         path.string() + " (use .stl, .off, .obj, .3mf or .png)");
+  }
+  if (shapes.empty()) fail(ErrorCode::InvalidArgument, "nothing to write to " + path.string());
+  if (!format) return picture(path, shapes, o, evaluations);
+  if (*format == MeshFormat::Stl && shapes.size() != 1) {
+    fail(ErrorCode::InvalidArgument,
+         path.string() + " holds one solid; write several shapes to .3mf, or to separate files");
+  }
+  const Precision precision = stores_floats(*format) ? Precision::Float : Precision::Double;
+  Ready r;
+  r.path = path;
+  r.format = format;
+  for (const NamedShape& s : shapes) {
+    r.parts.push_back(Part{s.name.empty() ? s.shape.name() : s.name, s.shape.color(),
+                           evaluations.printable(s.shape, precision)});
+    r.done.triangles += r.parts.back().mesh.triangles.size();
+  }
+  if (o.triangle_limit &&
+      r.done.triangles > o.triangle_limit - std::min(triangles_before, o.triangle_limit)) {
+    fail(ErrorCode::Limit, "triangle limit of " + std::to_string(o.triangle_limit) +
+                               " reached: " + path.string() + " would bring the output to " +
+                               std::to_string(triangles_before + r.done.triangles) + " triangles" +
+                               (o.limit_hint.empty() ? "" : " (" + o.limit_hint + ")"));
+  }
+  triangles_before += r.done.triangles;
+  if (r.parts.size() == 1) {
+    r.done.summary = summary(r.parts.front().mesh);
+  } else {
+    Mesh all;
+    for (const Part& p : r.parts) append(all, p.mesh);
+    r.done.summary = std::to_string(r.parts.size()) + " parts, " + summary(all);
+  }
+  return r;
 }
 
 }  // namespace
@@ -52,37 +200,23 @@ void export_stl(const std::filesystem::path& path, const Mesh& input) {
 
 Exported export_parts(const std::filesystem::path& path, const std::vector<NamedShape>& shapes,
                       const ExportOptions& o) {
-  const std::optional<MeshFormat> format = format_from_extension(path);
-  if (!format) {
-    fail(ErrorCode::InvalidArgument, "unsupported format '" + path.extension().string() + "' for " +
-                                         path.string() + " (use .stl, .off, .obj or .3mf)");
-  }
-  if (shapes.empty()) fail(ErrorCode::InvalidArgument, "nothing to write to " + path.string());
-  if (*format == MeshFormat::Stl && shapes.size() != 1) {
-    fail(ErrorCode::InvalidArgument,
-         path.string() + " holds one solid; write several shapes to .3mf, or to separate files");
-  }
-  const Precision precision = stores_floats(*format) ? Precision::Float : Precision::Double;
-  std::vector<Part> parts;
-  Exported done;
-  for (const NamedShape& s : shapes) {
-    parts.push_back(prepared(s, precision, o.budget));
-    done.triangles += parts.back().mesh.triangles.size();
-  }
-  if (o.triangle_limit &&
-      done.triangles > o.triangle_limit - std::min(o.triangles_before, o.triangle_limit)) {
-    fail(ErrorCode::Limit, "triangle limit of " + std::to_string(o.triangle_limit) +
-                               " reached: " + path.string() + " would bring the output to " +
-                               std::to_string(o.triangles_before + done.triangles) + " triangles" +
-                               (o.limit_hint.empty() ? "" : " (" + o.limit_hint + ")"));
-  }
-  write_parts(path, *format, parts, o.ascii_stl);
-  if (parts.size() == 1) {
-    done.summary = summary(parts.front().mesh);
-  } else {
-    Mesh all;
-    for (const Part& p : parts) append(all, p.mesh);
-    done.summary = std::to_string(parts.size()) + " parts, " + summary(all);
+  return export_all({ExportTarget{path, shapes}}, o).front();
+}
+
+std::vector<Exported> export_all(const std::vector<ExportTarget>& targets, const ExportOptions& o) {
+  Evaluations evaluations(o.budget);
+  std::size_t triangles = o.triangles_before;
+  std::vector<Ready> ready;
+  for (const ExportTarget& t : targets)
+    ready.push_back(prepared(t.path, t.shapes, o, evaluations, triangles));
+  std::vector<Exported> done;
+  for (const Ready& r : ready) {
+    if (r.format) {
+      write_parts(r.path, *r.format, r.parts, o.ascii_stl);
+    } else {
+      write_file_atomically(r.path, [&](std::ostream& f) { write_png(f, r.image); });
+    }
+    done.push_back(r.done);
   }
   return done;
 }

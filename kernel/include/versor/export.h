@@ -11,6 +11,7 @@
 #include <versor/budget.h>
 #include <versor/mesh.h>
 #include <versor/printable.h>
+#include <versor/render.h>
 #include <versor/shape.h>
 
 namespace versor {
@@ -36,6 +37,11 @@ struct ExportOptions {
   std::size_t triangles_before = 0;
   std::string limit_hint;
   Budget budget;  // the shapes are evaluated under it
+  // Pictures (.png): size, camera, background, outline. Unless camera_set,
+  // a picture of 2D shapes only looks from the top (View::Top) and any
+  // other from render.camera.
+  RenderOptions render;
+  bool camera_set = false;
 };
 
 // What export_parts wrote.
@@ -45,11 +51,13 @@ struct Exported {
 };
 
 // Writes the solids of `shapes` to `path` in the format of its extension
-// (format_from_extension). Each shape is evaluated under options.budget,
-// rounded to the format's precision (stores_floats: STL and 3MF hold
-// floats, OFF and OBJ doubles) and checked (round_for_export,
-// check_printable) before a byte is written; an error names the line that
-// made the shape (Shape::site()). STL holds one solid; OFF and OBJ hold
+// (format_from_extension), or draws them into a PNG (is_image_file: every
+// shape, each in its colour or RenderItem's default, 2D shapes as flat
+// regions in z = 0; no rounding and no contract, as no mesh is written;
+// Error(InvalidArgument) when there is nothing to draw). Each shape is evaluated under
+// options.budget, rounded to the format's precision (stores_floats: STL and 3MF hold floats, OFF
+// and OBJ doubles) and checked (round_for_export, check_printable) before a byte is written; an
+// error names the line that made the shape (Shape::site()). STL holds one solid; OFF and OBJ hold
 // several parts one after another (a coloured part makes the OFF a COFF and
 // puts an MTL file beside the OBJ); 3MF holds one named, coloured object a
 // shape. The file is replaced atomically (write_file_atomically). Throws
@@ -57,5 +65,19 @@ struct Exported {
 // for STL, Error(Limit) past the triangle limit.
 Exported export_parts(const std::filesystem::path& path, const std::vector<NamedShape>& shapes,
                       const ExportOptions& options);
+
+// One file of a run and the shapes it holds.
+struct ExportTarget {
+  std::filesystem::path path;
+  std::vector<NamedShape> shapes;
+};
+// Several files from one evaluation (-o part.stl -o part.png): each shape
+// (by ==) is evaluated once, and rounded and checked once for each
+// precision, however many files hold it. Every file is made ready first
+// (evaluated, checked, drawn); only when all are ready are they written, in
+// order, each as export_parts writes it. So an error in any file leaves all
+// of them untouched. The triangle limit counts the mesh files in order.
+std::vector<Exported> export_all(const std::vector<ExportTarget>& targets,
+                                 const ExportOptions& options);
 
 }  // namespace versor
