@@ -2,8 +2,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -37,6 +44,56 @@ struct Options {
   // Pictures: --size, --view, --camera, --ortho, --background, --no-outline.
   std::string size, view, camera, background;
   bool ortho = false, no_outline = false;
+  // The progress line: on when standard error is a terminal (or the hidden
+  // --assume-terminal says so, for tests), after progress_after seconds;
+  // --quiet turns it off.
+  bool quiet = false, assume_terminal = false;
+  double progress_after = 1;
+};
+
+// One line on a terminal while booleans run: how many are done and which is
+// running, redrawn in place ("\r", erase to the end of the line) once the
+// run has taken progress_after seconds; erased before anything else is
+// printed. Called from the kernel's threads.
+class ProgressLine {
+ public:
+  ProgressLine(std::ostream& err, double after)
+      : err_(err), after_(after), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressLine() { clear(); }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  void operator()(const std::string& what, bool done) {
+    const std::lock_guard lock(mutex_);
+    if (!done) {
+      running_.push_back(what);
+    } else {
+      ++done_;
+      const auto it = std::find(running_.begin(), running_.end(), what);
+      if (it != running_.end()) running_.erase(it);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (seconds < after_) return;
+    err_ << '\r' << done_ << (done_ == 1 ? " boolean" : " booleans") << " done"
+         << (running_.empty() ? "" : ", now: " + running_.back()) << " ("
+         << format_number(std::round(seconds * 10) / 10) << " s)\033[K" << std::flush;
+    shown_ = true;
+  }
+  void clear() {
+    const std::lock_guard lock(mutex_);
+    if (shown_) err_ << "\r\033[K" << std::flush;
+    shown_ = false;
+  }
+
+ private:
+  std::ostream& err_;
+  double after_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+  std::vector<std::string> running_;
+  std::size_t done_ = 0;
+  bool shown_ = false;
 };
 
 bool is_directory_target(const std::string& output) {
@@ -160,6 +217,16 @@ int run(Options& o, std::ostream& out, std::ostream& err, std::vector<fs::path>*
     err << "versor: " << bad << '\n';
     return 1;
   }
+  std::shared_ptr<ProgressLine> progress;
+  const bool terminal = o.assume_terminal || (&err == &std::cerr && isatty(STDERR_FILENO));
+  if (terminal && !o.quiet && !o.list_params) {
+    progress = std::make_shared<ProgressLine>(err, o.progress_after);
+    o.script.progress = [progress](const std::string& what, bool done) { (*progress)(what, done); };
+  }
+  // Erases the progress line before anything else is printed.
+  auto quiet_line = [&] {
+    if (progress) progress->clear();
+  };
   if (!o.outputs.empty()) {
     const std::string& first = o.outputs.front();  // export() writes in its folder
     o.script.output_dir =
@@ -178,6 +245,7 @@ int run(Options& o, std::ostream& out, std::ostream& err, std::vector<fs::path>*
   }
   const ScriptResult r = run_script(o.script);
   if (files) *files = r.imported;
+  quiet_line();
   if (!r.ok) {
     err << r.error << '\n';
     return 1;
@@ -214,9 +282,11 @@ int run(Options& o, std::ostream& out, std::ostream& err, std::vector<fs::path>*
         all.push_back(std::move(t));
     }
     const std::vector<Exported> done = export_all(all, export_options(o.script, r));
+    quiet_line();
     for (std::size_t i = 0; i < all.size(); ++i)
       out << "wrote " << all[i].path.string() << ": " << done[i].summary << '\n';
   } catch (const Error& e) {
+    quiet_line();
     err << located(e, script) << '\n';
     return 1;
   }
@@ -259,6 +329,11 @@ std::optional<int> parse(int argc, const char* const* argv, Options& o, std::ost
   pictures->add_option("--background", o.background,
                        "background colour: a CSS name, #rrggbb, #rrggbbaa or none (default white)");
   pictures->add_flag("--no-outline", o.no_outline, "no dark lines at silhouettes and folds");
+  app.add_flag("-q,--quiet", o.quiet, "no progress line on a terminal during long evaluations");
+  // For tests: behave as if standard error were a terminal, and how soon
+  // the progress line appears.
+  app.add_flag("--assume-terminal", o.assume_terminal)->group("");
+  app.add_option("--progress-after", o.progress_after)->group("");
   app.add_option("--allow-import", o.script.import_roots,
                  "a folder import() may also read from (absolute paths are then allowed inside it)")
       ->check(CLI::ExistingDirectory);

@@ -282,6 +282,7 @@ ScriptResult run_script(const ScriptOptions& o) {
   if (o.limits.triangles) result.budget.max_triangles = o.limits.triangles;
   result.budget.triangles_hint = "raise it with --max-triangles";
   result.budget.engine = o.limits.engine;
+  result.budget.progress = o.progress;
   // Notes (an engine's fallback) go to standard error, each once a run.
   result.budget.notes = [seen = std::make_shared<NoteLog>()](const std::string& line) {
     seen->write(line);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -55,6 +56,8 @@ struct ScriptOptions {
   // export_options() fills in the rest.
   ExportOptions export_options;
   std::ostream* out = nullptr;  // print(); nullptr: discarded
+  // Told as each exact boolean starts and ends (Budget::progress).
+  std::function<void(const std::string& what, bool done)> progress;
 };
 
 // One param() the script called.

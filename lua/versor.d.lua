@@ -181,7 +181,8 @@ function place(s) end
 ---@return T
 function param(name, default, help) end
 
----Writes a shape now, inside the output folder; the format follows the extension.
+---Writes a shape now, inside the output folder; the format follows the extension
+---(.stl, .off, .obj, .3mf, or .png for a picture drawn with the -o picture options).
 ---@param s Shape
 ---@param path string
 function export(s, path) end

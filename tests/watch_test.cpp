@@ -1,9 +1,10 @@
-// `versor watch`: the test runs it on a thread, edits the script and the
-// mesh it imports, reads one line a run, and ends it with SIGINT as Ctrl-C
-// would.
+// The command on a terminal: `versor watch` (the test runs it on a thread,
+// edits the script and the mesh it imports, reads one line a run, and ends
+// it with SIGINT as Ctrl-C would) and the progress line of long runs.
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <streambuf>
@@ -124,6 +125,38 @@ TEST(Watch, RunsAgainOnEachSaveAndKeepsGoingAfterErrors) {
   ASSERT_EQ(lines.size(), 6u);
   EXPECT_TRUE(lines[5].ends_with("] stopped")) << lines[5];
   EXPECT_EQ(errors.lines().size(), 0u);
+}
+
+TEST(Progress, OneLineOnATerminalOnlyAndErasedBeforeTheResult) {
+  test::TempDir dir;
+  const fs::path script = dir / "holes.lua", out = dir / "holes.stl";
+  test::write_file(
+      script,
+      "local plate = cube{20, 20, 2} - cylinder{h = 6, r = 2, fn = 16}:translate(5, 5, "
+      "-2)\nreturn plate + cube(4):translate(30, 0, 0)\n");
+  // As on a terminal, the line shown at once (it waits a second otherwise).
+  const test::Outcome t = test::versor_cmd(
+      {script.string(), "-o", out.string(), "--assume-terminal", "--progress-after", "0"});
+  ASSERT_EQ(t.status, 0) << t.err;
+  // (The engine takes the union and the difference inside it as one
+  // arrangement: one boolean.)
+  EXPECT_TRUE(t.err.starts_with("\r0 booleans done, now: union of 2 (")) << t.err;
+  EXPECT_TRUE(contains(t.err, "\033[K\r1 boolean done (")) << t.err;
+  EXPECT_TRUE(t.err.ends_with("\r\033[K")) << t.err;  // erased before the result
+  EXPECT_EQ(std::count(t.err.begin(), t.err.end(), '\n'), 0);
+  EXPECT_TRUE(t.out.starts_with("wrote " + out.string())) << t.out;
+  // Not a terminal, or --quiet: nothing.
+  EXPECT_EQ(test::versor_cmd({script.string(), "-o", out.string()}).err, "");
+  EXPECT_EQ(test::versor_cmd({script.string(), "-o", out.string(), "--assume-terminal",
+                              "--progress-after", "0", "--quiet"})
+                .err,
+            "");
+  // An error comes after the erased line, on a line of its own.
+  test::write_file(script, "local a = cube(1) + cube(2)\nreturn a - cube(5, true)\n");
+  const test::Outcome e = test::versor_cmd({script.string(), "-o", (dir / "e.png").string(),
+                                            "--assume-terminal", "--progress-after", "0"});
+  EXPECT_EQ(e.status, 1);
+  EXPECT_TRUE(contains(e.err, "\r\033[K" + script.string() + ":2: ")) << e.err;
 }
 
 }  // namespace

@@ -87,9 +87,12 @@ std::vector<Shape> BooleanNode::flattened(bool pinched_open) const {
 
 Solid BooleanNode::solid(const Budget& budget) const {
   std::call_once(once_, [&] {
+    const std::string what = budget.progress ? kind() : std::string();
+    budget.report(what, false);
     result_ =
         budget.engine == Budget::Engine::Plane ? evaluate_plane(budget) : evaluate_cgal(budget);
     evaluated_ = true;
+    budget.report(what, true);
   });
   budget.check_triangles(result_->triangles(), "the " + kind());
   return *result_;

@@ -52,6 +52,14 @@ struct Budget {
     if (notes) notes(line);
   }
 
+  // @name Progress for people: called as an exact boolean starts (done
+  // false) and as it ends (done true), with what it is ("union of 3
+  // shapes"). Called from any thread; empty: nothing is reported.
+  std::function<void(const std::string& what, bool done)> progress;
+  void report(const std::string& what, bool done) const {
+    if (progress) progress(what, done);
+  }
+
   // A budget whose deadline is `seconds` from now.
   static Budget seconds_from_now(double seconds, std::string message = {});
 
