@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,6 +24,7 @@
 #include <versor/export.h>
 #include <versor/io.h>
 #include <versor/render.h>
+#include <versor/timings.h>
 
 #include "bindings.h"
 #include "convert.h"
@@ -49,6 +51,7 @@ struct Options {
   // --quiet turns it off.
   bool quiet = false, assume_terminal = false;
   double progress_after = 1;
+  bool timings = false;  // print where the time went
 };
 
 // One line on a terminal while booleans run: how many are done and which is
@@ -208,10 +211,20 @@ std::string picture_options(const Options& o, ExportOptions& e) {
   return {};
 }
 
+// "812.3 ms in all: booleans 540.1 ms (3), ...".
+std::string timings_line(std::chrono::steady_clock::time_point start) {
+  const double all =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f ms", all);
+  return std::string(buf) + " in all: " + describe(stage_totals());
+}
+
 // One run of the script; `files` (when given) gets the script and the files
 // it imported, for versor watch.
 int run(Options& o, std::ostream& out, std::ostream& err, std::vector<fs::path>* files = nullptr) {
   o.script.out = &out;
+  o.script.err = &err;
   o.script.dry_run = o.list_params;
   if (const std::string bad = picture_options(o, o.script.export_options); !bad.empty()) {
     err << "versor: " << bad << '\n';
@@ -316,6 +329,8 @@ std::optional<int> parse(int argc, const char* const* argv, Options& o, std::ost
                  "set a param(): name=value (numbers, true/false, "
                  "strings, vectors as [1,2,3])");
   app.add_flag("--params", o.list_params, "list the script's parameters and exit");
+  app.add_flag("--timings", o.timings,
+               "print where the time went (booleans, meshes, checks, writing) on standard error");
   app.add_flag("--ascii", o.script.ascii_stl, "write ASCII STL instead of binary");
   auto* pictures = app.add_option_group("pictures", "for -o FILE.png");
   pictures->add_option("--size", o.size, "picture size WIDTHxHEIGHT (default 800x600)");
@@ -418,7 +433,12 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
   if (argc > 1 && std::string_view(argv[1]) == "watch") return watch_main(argc, argv, out, err);
   Options o;
   if (const auto status = parse(argc, argv, o, out, err, false)) return *status;
-  return run(o, out, err);
+  if (!o.timings) return run(o, out, err);
+  reset_stage_totals();  // (a process may run several: the tests do)
+  const auto start = std::chrono::steady_clock::now();
+  const int status = run(o, out, err);
+  err << "timings: " << timings_line(start) << '\n';
+  return status;
 }
 
 }  // namespace versor::lua

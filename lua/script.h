@@ -58,6 +58,7 @@ struct ScriptOptions {
   std::ostream* out = nullptr;  // print(); nullptr: discarded
   // Told as each exact boolean starts and ends (Budget::progress).
   std::function<void(const std::string& what, bool done)> progress;
+  std::ostream* err = nullptr;  // notes (an engine's fallback), each once; nullptr: std::cerr
 };
 
 // One param() the script called.

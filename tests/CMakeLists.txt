@@ -28,6 +28,7 @@ add_executable(versor_tests
   engine_diff_test.cpp
   render_test.cpp
   watch_test.cpp
+  engine_cli_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
                                            CGAL::CGAL gmpxx gmp PNG::PNG)
