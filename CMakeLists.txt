@@ -45,6 +45,7 @@ pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 # surface(): PNG heightmaps through libpng's simplified reader.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+find_package(PNG REQUIRED)  # -o model.png (kernel/render/png.cpp)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)

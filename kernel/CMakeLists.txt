@@ -2,7 +2,7 @@
 # command line. Public headers: include/versor/. CGAL and OpenMesh stay in the
 # .cpp files listed under "heavy" so their headers are compiled as few times
 # as possible and never reach a user of the kernel; lib3mf and libzip stay in
-# io/threemf.cpp. A shared library, so that a program using the installed
+# io/threemf.cpp, libpng in render/png.cpp. A shared library, so that a program using the installed
 # kernel (find_package(versor): versor::kernel) needs none of them to link.
 add_library(versor_kernel SHARED
   core/budget.cpp
@@ -51,6 +51,8 @@ add_library(versor_kernel SHARED
   meshops/smooth.cpp
   meshops/repair.cpp
   regress/compare.cpp
+  render/raster.cpp
+  render/png.cpp
   # heavy: CGAL
   geometry/triangulate_cgal.cpp
   geometry/validate_cgal.cpp

@@ -3,7 +3,6 @@
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/outline.h>
-#include <versor/outline.h>
 #include <versor/paths.h>
 
 #include <cmath>

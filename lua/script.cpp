@@ -401,7 +401,7 @@ class NoteLog {
 }  // namespace
 
 ExportOptions export_options(const ScriptOptions& o, const ScriptResult& r) {
-  ExportOptions e;
+  ExportOptions e = o.export_options;
   e.ascii_stl = o.ascii_stl;
   e.triangle_limit = o.limits.triangles;
   e.triangles_before = r.triangles_written;
@@ -420,6 +420,7 @@ ScriptResult run_script(const ScriptOptions& o) {
   if (o.limits.triangles) result.budget.max_triangles = o.limits.triangles;
   result.budget.triangles_hint = "raise it with --max-triangles";
   result.budget.engine = o.limits.engine;
+  result.budget.progress = o.progress;
   // Notes (an engine's fallback) go to standard error, each once a run.
   result.budget.notes = [seen = std::make_shared<NoteLog>(o.err)](const std::string& line) {
     seen->write(line);

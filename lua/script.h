@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -55,8 +56,13 @@ struct ScriptOptions {
   // Folders require() searches after the script's own (--lib), before VERSOR_PATH's.
   std::vector<std::filesystem::path> module_roots;
   Limits limits;
-  bool ascii_stl = false;       // export() of .stl files
+  bool ascii_stl = false;  // export() of .stl files
+  // How files are written beyond the above (pictures: size, camera, ...);
+  // export_options() fills in the rest.
+  ExportOptions export_options;
   std::ostream* out = nullptr;  // print(); nullptr: discarded
+  // Told as each exact boolean starts and ends (Budget::progress).
+  std::function<void(const std::string& what, bool done)> progress;
   std::ostream* err = nullptr;  // notes (an engine's fallback), each once; nullptr: std::cerr
 };
 
@@ -84,7 +90,10 @@ struct ScriptResult {
   std::vector<NamedShape> shapes;
   std::vector<Param> params;                    // in the order of their first call
   std::vector<std::filesystem::path> exported;  // files export() wrote
-  std::size_t triangles_written = 0;            // by export(), for the triangle limit
+  // Files import() and repair_import() read, even when the run failed
+  // later (versor watch re-runs when one changes).
+  std::vector<std::filesystem::path> imported;
+  std::size_t triangles_written = 0;  // by export(), for the triangle limit
   // What the run was limited by (its deadline, --max-triangles): the returned
   // shapes are evaluated and written under it, so the time limit covers them.
   Budget budget;
