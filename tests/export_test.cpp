@@ -120,9 +120,9 @@ TEST(Export, PartsGoByExtensionAtTheFormatsPrecision) {
 TEST(Export, RefusalsComeBeforeAnyByteIsWritten) {
   test::TempDir dir;
   const Shape c = Shape::cube({1, 1, 1});
-  EXPECT_EQ(export_error(dir / "a.step", {{"", c}}), "unsupported format '.step' for " +
-                                                         (dir / "a.step").string() +
-                                                         " (use .stl, .off, .obj, .3mf or .png)");
+  EXPECT_EQ(export_error(dir / "a.step", {{"", c}}),
+            "unsupported format '.step' for " + (dir / "a.step").string() +
+                " (use .stl, .off, .obj, .3mf or .png, .svg or .dxf for 2D)");
   EXPECT_EQ(export_error(dir / "a.stl", {}), "nothing to write to " + (dir / "a.stl").string());
   EXPECT_EQ(export_error(dir / "a.stl", {{"", c}, {"", c}}),
             (dir / "a.stl").string() +
