@@ -1,5 +1,5 @@
 ---@meta versor
--- LuaLS annotations for the Versor modeling API (../shared/LUA_API.md is the
+-- LuaLS annotations for the Versor modeling API (docs/API.md is the
 -- contract). Point your editor at this file, e.g. in .luarc.json:
 --   { "workspace.library": ["/path/to/versor/lua/versor.d.lua"] }
 -- tests/lua_test.cpp checks that every global, method and library function

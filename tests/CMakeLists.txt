@@ -78,7 +78,7 @@ foreach(script IN LISTS shape_scripts)
   endif()
 endforeach()
 
-# One script per section of LUA_API.md (tests/api/*.lua): each asserts its own
+# One script per section of the API (docs/API.md) (tests/api/*.lua): each asserts its own
 # results and writes what it returns through the export contract.
 set(api_out ${CMAKE_CURRENT_BINARY_DIR}/api)
 foreach(section shapes records matrices booleans)

@@ -1,4 +1,4 @@
--- LUA_API.md, "Booleans and operations" and "Queries".
+-- docs/API.md, "Booleans and operations" and "Queries".
 local function near(got, want, tol, what)
   assert(math.abs(got - want) <= (tol or 1e-9) * math.max(1, math.abs(want)),
          string.format("%s: got %.17g, expected %.17g", what, got, want))

@@ -1,4 +1,4 @@
--- LUA_API.md, "Matrices, the matrix stack, quaternions", and the origin
+-- docs/API.md, "Matrices, the matrix stack, quaternions", and the origin
 -- paper's claim: the three transform styles give bit-identical records for
 -- the same steps (random sequences, generated here).
 local function near(got, want, tol, what)

@@ -1,4 +1,4 @@
--- LUA_API.md, "Parameters, output, tests": param() with -D overrides (CTest
+-- docs/API.md, "Parameters, output, tests": param() with -D overrides (CTest
 -- runs this with -D teeth=40 -D expect_teeth=40 -o DIR/), export() into the
 -- output folder, and a table of named shapes as the result.
 local teeth = param("teeth", 20, "number of teeth")

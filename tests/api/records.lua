@@ -1,4 +1,4 @@
--- LUA_API.md, "Transform records": every method and field, and the
+-- docs/API.md, "Transform records": every method and field, and the
 -- world-frame functions giving the same records as the methods.
 local function near(got, want, tol, what)
   assert(math.abs(got - want) <= (tol or 1e-12) * math.max(1, math.abs(want)),

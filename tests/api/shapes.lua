@@ -1,4 +1,4 @@
--- LUA_API.md, "Shapes": every constructor, its named and positional forms,
+-- docs/API.md, "Shapes": every constructor, its named and positional forms,
 -- checked against closed forms.
 local function near(got, want, tol, what)
   assert(math.abs(got - want) <= (tol or 1e-9) * math.max(1, math.abs(want)),
