@@ -43,9 +43,8 @@ pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 # SVG import: tinyxml2 parses the XML (no DTD, no entity expansion).
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
-# surface(): PNG heightmaps through libpng's simplified reader.
+# libpng: -o model.png (kernel/render/png.cpp) and surface()'s PNG heightmaps.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
-find_package(PNG REQUIRED)  # -o model.png (kernel/render/png.cpp)
 
 add_subdirectory(kernel)
 add_subdirectory(lua)

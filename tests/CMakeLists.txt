@@ -36,7 +36,7 @@ add_executable(versor_tests
   openscad_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
-                                           CGAL::CGAL gmpxx gmp PNG::PNG)
+                                           CGAL::CGAL gmpxx gmp PkgConfig::LIBPNG)
 # The Lua layer's private headers, for its tests; the engine's unit tests
 # reach its private headers too (kernel/csg/plane_*.h).
 target_include_directories(versor_tests PRIVATE ${PROJECT_SOURCE_DIR}/lua ${PROJECT_SOURCE_DIR}/kernel)
