@@ -69,6 +69,30 @@ print(d:is_manifold(), string.format("%.17g", d:volume()), (a - a):triangles())
   EXPECT_EQ(r.out.substr(r.out.rfind('\t') + 1), "0\n") << r.out;  // minus itself: empty
 }
 
+// scripts/examples/wall_hook.lua, cut down: a cone whose bottom ring lies on
+// a cylinder's side, turned a quarter, cut from a block. The cone's side
+// touches the cylinder's flat faces along whole edges; a corner computed a
+// hair off the plane in doubles once dropped such a pair from the candidates,
+// the windings came out wrong and the engine fell back to CGAL. Both engines
+// must agree and the plane engine must not need the fallback.
+TEST(EngineCli, ConeRingOnACylinderSideNeedsNoFallback) {
+  test::TempDir dir;
+  const std::string source = R"(
+local pin = cylinder{h = 7, d = 4, fn = 24} + cylinder{h = 2.01, r1 = 2, r2 = 4, fn = 24}:translate(0, 0, 4)
+local s = difference{cube{5, 70, 16}, pin:rotate_about(90, {0, 1, 0}, {0, 0, 0}):translate(-1, 61, 8)}
+print(s:is_manifold(), s:genus(), string.format("%.9f", s:volume()))
+)";
+  const Outcome plane = run_script(dir, source);
+  ASSERT_EQ(plane.status, 0) << plane.err;
+  EXPECT_TRUE(plane.err.empty()) << plane.err;  // no fallback note
+  const Outcome cgal = run_script(dir, source, {"--engine", "cgal"});
+  ASSERT_EQ(cgal.status, 0) << cgal.err;
+  ASSERT_EQ(plane.out.substr(0, 7), "true\t1\t") << plane.out;  // one hole through
+  ASSERT_EQ(cgal.out.substr(0, 7), "true\t1\t") << cgal.out;
+  // The inputs are off the grid (a 24-gon): equal within the snap bound.
+  EXPECT_NEAR(std::stod(plane.out.substr(7)), std::stod(cgal.out.substr(7)), 1e-6) << plane.out;
+}
+
 TEST(EngineCli, TimingsCountEveryBooleanEvaluation) {
   test::TempDir dir;
   const Outcome r = run_script(dir, R"(

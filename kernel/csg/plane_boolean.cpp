@@ -597,10 +597,16 @@ bool crossing_interval(const Scene& sc, std::uint32_t f, const Plane& q, const d
   double dist[64];
   std::vector<double> more;
   double* dv = n <= 64 ? dist : (more.resize(n), more.data());
+  // A corner whose distance is within the doubles' error of zero counts as on
+  // the plane (a corner exactly on it computes as a tiny distance of either
+  // sign; taken as off, the crossing there was lost and a touching pair was
+  // dropped: a cone's bottom edge lying on a cylinder's side).
   bool pos = false, neg = false;
   for (std::uint32_t k = 0; k < n; ++k) {
     const Point& p = sc.at(f, k);
-    dv[k] = (q.dn[0] * p.ax + q.dn[1] * p.ay + q.dn[2] * p.az + q.dd) / scale;
+    const double d = (q.dn[0] * p.ax + q.dn[1] * p.ay + q.dn[2] * p.az + q.dd) / scale;
+    const double tol = 1e-6 + 1e-12 * (std::fabs(p.ax) + std::fabs(p.ay) + std::fabs(p.az));
+    dv[k] = std::fabs(d) <= tol ? 0 : d;
     pos |= dv[k] >= 0;
     neg |= dv[k] <= 0;
   }
