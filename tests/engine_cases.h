@@ -67,7 +67,7 @@ class CaseMaker {
 
   EngineCase make() {
     EngineCase c;
-    const int family = pick(0, 9);
+    const int family = pick(0, 10);
     switch (family) {
       case 0:
       case 1:
@@ -132,6 +132,11 @@ class CaseMaker {
           spread_ = 3;
         }
         flat(c, pick(0, 3) == 0 ? BoolOp::Difference : BoolOp::Union);
+        break;
+      case 10:
+        c.family = "pins";
+        pin(c);
+        tree(c, pick(1, 2));
         break;
       default:
         c.family = "coplanar stacks";
@@ -242,6 +247,42 @@ class CaseMaker {
     return placed(Shape::cylinder(h, r1, r2, res, true),
                   "cylinder{h = " + lua_number(h) + ", r1 = " + lua_number(r1) + ", r2 = " +
                       lua_number(r2) + ", fn = " + std::to_string(fn) + ", center = true}");
+  }
+
+  // A pin: cylinders and cones of one fn stacked on one axis, each ring on
+  // the one below (rings on sides, edges along edges), all turned by one
+  // rotation (often a quarter turn), and a box cut or joined to it.
+  void pin(EngineCase& c) {
+    const int fn = pick(5, 24);
+    double r = real(1, 3), z = real(-3, 0);
+    const double a = pick(0, 1) ? 90.0 * pick(-2, 2) : real(-180, 180);
+    const int k = pick(0, 3);
+    const Vec3 ax = k == 0   ? Vec3{1, 0, 0}
+                    : k == 1 ? Vec3{0, 1, 0}
+                    : k == 2 ? Vec3{0, 0, 1}
+                             : axis();
+    const Vec3 t{real(-2, 2), real(-2, 2), real(-2, 2)};
+    const int n = pick(2, 3);
+    for (int i = 0; i < n; ++i) {
+      const double h = real(1, 4);
+      const double r2 = pick(0, 2) == 0 ? r : real(0.5, 4);
+      Resolution res;
+      res.fn = fn;
+      c.leaves.push_back(Shape::cylinder(h, r, r2, res, false)
+                             .translated({0, 0, z})
+                             .rotated(Quat::from_axis_angle(ax, a))
+                             .translated(t));
+      c.leaf_lua.push_back("cylinder{h = " + lua_number(h) + ", r1 = " + lua_number(r) +
+                           ", r2 = " + lua_number(r2) + ", fn = " + std::to_string(fn) +
+                           "}:translate(0, 0, " + lua_number(z) + "):rotate(" + lua_number(a) +
+                           ", " + lua_vec(ax) + "):translate(" + lua_number(t.x) + ", " +
+                           lua_number(t.y) + ", " + lua_number(t.z) + ")");
+      // The next starts at this one's top (ring on ring) or part way down
+      // (its bottom ring on this one's side).
+      z += pick(0, 1) ? h : h * real(0.2, 0.8);
+      r = pick(0, 1) ? r2 : r;
+    }
+    leaves(c, 1, [&] { return int_box(); });
   }
 
   BoolOp op() {

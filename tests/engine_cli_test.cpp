@@ -93,6 +93,29 @@ print(s:is_manifold(), s:genus(), string.format("%.9f", s:volume()))
   EXPECT_NEAR(std::stod(plane.out.substr(7)), std::stod(cgal.out.substr(7)), 1e-6) << plane.out;
 }
 
+// A cylinder minus a cone that starts on its side with the same ring and
+// narrows upwards: what is left above the ring is a wedge whose edge lies on
+// the ring, touching the rest along that line. No valid solid; CGAL says so,
+// and the plane engine must too (it had linked every edge, so the result
+// passed as a manifold of genus 8).
+TEST(EngineCli, ASolidTouchingItselfAlongALineIsRefused) {
+  test::TempDir dir;
+  const std::string source = R"(
+local s = difference{
+  cylinder{h = 1.677, r = 2.6, fn = 17}:translate(0, 0, -2.956),
+  cylinder{h = 2.913, r1 = 2.6, r2 = 2.362, fn = 17}:translate(0, 0, -1.994)}
+print(s:volume())
+)";
+  const Outcome plane = run_script(dir, source);
+  EXPECT_EQ(plane.status, 1) << plane.out;
+  EXPECT_NE(plane.err.find("model.lua:5: the difference has no valid result"), std::string::npos)
+      << plane.err;
+  EXPECT_NE(plane.err.find("touch itself along a line"), std::string::npos) << plane.err;
+  const Outcome cgal = run_script(dir, source, {"--engine", "cgal"});
+  EXPECT_EQ(cgal.status, 1) << cgal.out;
+  EXPECT_NE(cgal.err.find("has no valid result"), std::string::npos) << cgal.err;
+}
+
 TEST(EngineCli, TimingsCountEveryBooleanEvaluation) {
   test::TempDir dir;
   const Outcome r = run_script(dir, R"(

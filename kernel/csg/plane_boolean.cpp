@@ -1927,6 +1927,45 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       out->across[*back] = o;
     }
   }
+  // A point of the seam with more than one fan of faces around it pinches
+  // the result. Operands touching at a point are let be, as CGAL does (a
+  // point contact, which the export's check judges); but where pinched
+  // points follow one another along an edge the result touches itself along
+  // a curve that lies inside a face (a cone's ring on a cylinder's side, the
+  // side kept whole above and below it): every edge is linked, yet there is
+  // no valid solid, so it gets the same error as operands touching along an
+  // edge.
+  {
+    std::vector<char> on_seam(rep.size(), 0);
+    for (const Poly& p : polys)
+      for (const std::uint32_t v : p.v) on_seam[v] = 1;
+    std::vector<std::uint32_t> prev(out->corner.size());
+    for (std::uint32_t f = 0; f < out->faces(); ++f)
+      for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s)
+        prev[s] = s == out->begin[f] ? out->begin[f + 1] - 1 : s - 1;
+    std::vector<char> seen(out->corner.size(), 0), fans(rep.size(), 0);
+    bool pinched = false;
+    for (std::uint32_t s = 0; s < out->corner.size(); ++s) {
+      const std::uint32_t v = out->corner[s];
+      if (!on_seam[v] || seen[s]) continue;
+      pinched |= fans[v] != 0;
+      fans[v] = static_cast<char>(std::min(fans[v] + 1, 2));
+      // Around v: from the corner at v of one face to the corner at v of the
+      // face across the edge coming into it.
+      for (std::uint32_t t = s; !seen[t]; t = out->across[prev[t]]) seen[t] = 1;
+    }
+    for (std::uint32_t s = 0; pinched && s < out->corner.size(); ++s) {
+      const std::uint32_t v = out->corner[s], w = out->corner[out_next(s)];
+      if (fans[v] == 2 && fans[w] == 2) {
+        const Expression::Node& root = expression.nodes.front();
+        fail(ErrorCode::Geometry,
+             std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
+                 " has no valid result: it would not be a closed 2-manifold (it would touch "
+                 "itself along a line, near " +
+                 to_string(out->world(made[v])) + ")");
+      }
+    }
+  }
   for (const Point& p : made) out->box.add(out->world(p));
   // The volume, fanned from each face's first corner, in grid units about
   // the origin (scaled exactly after).

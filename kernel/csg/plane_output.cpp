@@ -75,6 +75,22 @@ void triangulate_convex(const std::vector<Point>& points, const std::vector<Plan
   }
 }
 
+// Whether a, b, c (approximations of exact points, each coordinate within a
+// few units in the last place) surely turn counter-clockwise.
+bool surely_ccw(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+  const double det = ux * vy - uy * vx;
+  const double big = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y),
+                               std::fabs(c.x), std::fabs(c.y)});
+  // A coordinate is double(X) / double(W), each within 2^-52 of its value
+  // (exact_int.h), so within 2.5 * 2^-52 of the largest; a difference of two
+  // within twice that (its own rounding is in the last term of the bound).
+  const double e = 5 * big * 0x1p-52;
+  const double bound = e * (std::fabs(ux) + std::fabs(uy) + std::fabs(vx) + std::fabs(vy)) +
+                       2 * e * e + 0x1p-50 * (std::fabs(ux * vy) + std::fabs(uy * vx));
+  return det > bound;
+}
+
 // A plane's coefficients in lowest terms (its orientation kept): equal for
 // every description of one oriented plane.
 struct PlaneKey {
@@ -315,7 +331,13 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
         };
         std::vector<std::array<std::uint32_t, 2>> edges;
         for (const Chain& c : chains) edges.push_back({at(c.from), at(c.to)});
-        if (const auto t = triangulate_edges(flat, edges)) {
+        // (The triangulation sees the points rounded: a triangle whose turn
+        // the doubles cannot vouch for, among points a hair apart, may be
+        // flipped; then the region goes face by face, exactly.)
+        const auto t = triangulate_edges(flat, edges);
+        if (t && std::all_of(t->begin(), t->end(), [&](const Triangle& x) {
+              return surely_ccw(flat[x[0]], flat[x[1]], flat[x[2]]);
+            })) {
           const bool flip = pl.n[k] < 0;
           for (const Triangle& x : *t)
             tris.push_back(flip ? Triangle{index[x[0]], index[x[2]], index[x[1]]}
