@@ -116,6 +116,27 @@ print(s:volume())
   EXPECT_NE(cgal.err.find("has no valid result"), std::string::npos) << cgal.err;
 }
 
+// Two hexagonal prisms of one radius on one axis, turned alike (so their
+// planes are snapped, not their corners), the shorter cut from the longer:
+// two prisms are left. Snapped one by one, their side planes differed in the
+// last bits and a tube 1e-9 thick joined the two (one part of genus 1).
+TEST(EngineCli, FacesOnOnePlaneGetOnePlane) {
+  test::TempDir dir;
+  const Outcome r = run_script(dir, R"(
+local turn = function(s) return s:rotate(-179.46, {0, 0, 1}):translate(0.55, -1.89, 0.24) end
+local long = turn(cylinder{h = 3.2, r = 2.8, fn = 6}:translate(0, 0, -0.1))
+local short = turn(cylinder{h = 1.9, r = 2.8, fn = 6}:translate(0, 0, 0.8))
+local s = long - short
+print(s:genus(), s:triangles(), string.format("%.12f", s:volume()))
+)");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // Two closed prisms of 6 sides: 2 * (12 + 8) triangles, genus 0.
+  ASSERT_EQ(r.out.substr(0, 5), "0\t40\t") << r.out;
+  const double hexagon = 1.5 * std::sqrt(3.0) * 2.8 * 2.8;
+  EXPECT_NEAR(std::stod(r.out.substr(5)), hexagon * (3.2 - 1.9), 1e-6) << r.out;
+}
+
 TEST(EngineCli, TimingsCountEveryBooleanEvaluation) {
   test::TempDir dir;
   const Outcome r = run_script(dir, R"(

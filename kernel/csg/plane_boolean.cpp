@@ -125,6 +125,17 @@ struct Scene {
   std::vector<Box3> box;
   std::vector<std::uint32_t> op_begin{0};  // faces of operand k: [op_begin[k], op_begin[k + 1])
   std::vector<Box3> op_box;
+  // The planes snapped so far (add_planar), to give a face the plane an
+  // earlier one already has when the two are the same plane as far as their
+  // doubles can tell (see same_snapped_plane).
+  struct Snapped {
+    double u[3];  // unit normal
+    double dist;  // u · x on the plane (grid units)
+    double tol_u, tol_d;
+    Plane plane;
+  };
+  std::vector<Snapped> snapped;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> snapped_cells;
 
   std::uint32_t faces() const { return static_cast<std::uint32_t>(op.size()); }
   std::uint32_t count(std::uint32_t f) const { return begin[f + 1] - begin[f]; }
@@ -142,6 +153,8 @@ struct Scene {
     box.clear();
     op_begin.assign(1, 0);
     op_box.clear();
+    snapped.clear();
+    snapped_cells.clear();
   }
   const Point& at(std::uint32_t f, std::uint32_t k) const { return points[corner[begin[f] + k]]; }
   const Plane& plane_of(std::uint32_t f, std::uint32_t k) const {
@@ -268,6 +281,104 @@ bool flat_edge(const Scene& sc, std::uint32_t s) {
 // grid), and each corner is where its three planes meet, so every face stays
 // planar and keeps its neighbours' edges. False, with nothing added, when a
 // corner does not join three faces or the snapped faces would not be convex.
+// Snapping planes one face at a time, two faces on one plane (the sides of
+// two stacked cylinders of one radius, turned alike) would get planes that
+// differ in the last bits of their doubles, and the result would keep a
+// sliver between them 1e-9 thick: a thin tube where the user sees a cut. So a
+// face whose plane is the same as an earlier face's as far as the doubles can
+// tell (normals and offsets apart by less than the error the rounding of its
+// corners allows) takes that face's plane. A turn the doubles can see (a cube
+// turned by 1e-9 degrees: 1.7e-11 against an error of 1e-14) stays a turn.
+constexpr double kSnapCellU = 0x1p-28, kSnapCellD = 1.0;  // hash cells (above any tolerance)
+constexpr double kMaxTolU = 1e-10, kMaxTolD = 1e-2;
+
+std::uint64_t snapped_key(const std::int64_t c[4]) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int k = 0; k < 4; ++k) h = (h ^ static_cast<std::uint64_t>(c[k])) * 0xc2b2ae3d27d4eb4full;
+  return h;
+}
+
+// The plane of face f (normal n by Newell, centroid c, in grid units) as one
+// snapped before, or none; the face is remembered for later faces either way
+// (by remember_plane once its own plane is made).
+struct PendingPlane {
+  Scene::Snapped s;
+  bool ok = false;
+};
+thread_local PendingPlane pending_plane;
+
+std::optional<Plane> snapped_plane(Scene& sc, const Mesh& m, const std::vector<std::uint32_t>& f,
+                                   const std::vector<std::array<double, 3>>& p, const double n[3],
+                                   const double c[3]) {
+  pending_plane.ok = false;
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  Scene::Snapped q;
+  for (int k = 0; k < 3; ++k) q.u[k] = n[k] / len;
+  q.dist = q.u[0] * c[0] + q.u[1] * c[1] + q.u[2] * c[2];
+  // The corners' error (grid units): their world doubles' rounding, and the
+  // transform's, a few units in the last place of the largest.
+  double reach = 0, size = 0;
+  for (const std::uint32_t v : f) {
+    for (int k = 0; k < 3; ++k) {
+      reach = std::max(reach, std::fabs(m.vertices[v][k]) / sc.grid.h);
+      reach = std::max(reach, std::fabs(p[v][k]));
+      size = std::max(size, std::fabs(p[v][k] - c[k]));
+    }
+  }
+  const double err = 16 * 0x1p-52 * reach;
+  if (!(size > 0)) return std::nullopt;
+  q.tol_u = 4 * err / size;
+  q.tol_d = 4 * err + 2 * q.tol_u * reach;
+  if (!(q.tol_u <= kMaxTolU && q.tol_d <= kMaxTolD)) return std::nullopt;  // too small to tell
+  std::optional<Plane> found;
+  for (int flip = 0; flip < 2 && !found; ++flip) {
+    const double sgn = flip ? -1 : 1;
+    const double x[4] = {sgn * q.u[0], sgn * q.u[1], sgn * q.u[2], sgn * q.dist};
+    const double cell[4] = {kSnapCellU, kSnapCellU, kSnapCellU, kSnapCellD};
+    const double tol[4] = {q.tol_u, q.tol_u, q.tol_u, q.tol_d};
+    std::int64_t lo[4], hi[4];
+    for (int k = 0; k < 4; ++k) {
+      lo[k] = static_cast<std::int64_t>(std::floor((x[k] - tol[k]) / cell[k]));
+      hi[k] = static_cast<std::int64_t>(std::floor((x[k] + tol[k]) / cell[k]));
+    }
+    std::int64_t at[4];
+    for (at[0] = lo[0]; at[0] <= hi[0] && !found; ++at[0])
+      for (at[1] = lo[1]; at[1] <= hi[1] && !found; ++at[1])
+        for (at[2] = lo[2]; at[2] <= hi[2] && !found; ++at[2])
+          for (at[3] = lo[3]; at[3] <= hi[3] && !found; ++at[3]) {
+            const auto it = sc.snapped_cells.find(snapped_key(at));
+            if (it == sc.snapped_cells.end()) continue;
+            for (const std::uint32_t i : it->second) {
+              const Scene::Snapped& e = sc.snapped[i];
+              const double tu = std::max(q.tol_u, e.tol_u), td = std::max(q.tol_d, e.tol_d);
+              if (std::fabs(e.u[0] - x[0]) <= tu && std::fabs(e.u[1] - x[1]) <= tu &&
+                  std::fabs(e.u[2] - x[2]) <= tu && std::fabs(e.dist - x[3]) <= td) {
+                found = flip ? e.plane.flipped() : e.plane;
+                break;
+              }
+            }
+          }
+  }
+  if (!found) {
+    pending_plane.s = q;
+    pending_plane.ok = true;
+  }
+  return found;
+}
+
+void remember_plane(Scene& sc, const Plane& made) {
+  if (!pending_plane.ok) return;
+  pending_plane.ok = false;
+  Scene::Snapped q = pending_plane.s;
+  q.plane = made;
+  const std::int64_t at[4] = {static_cast<std::int64_t>(std::floor(q.u[0] / kSnapCellU)),
+                              static_cast<std::int64_t>(std::floor(q.u[1] / kSnapCellU)),
+                              static_cast<std::int64_t>(std::floor(q.u[2] / kSnapCellU)),
+                              static_cast<std::int64_t>(std::floor(q.dist / kSnapCellD))};
+  sc.snapped_cells[snapped_key(at)].push_back(static_cast<std::uint32_t>(sc.snapped.size()));
+  sc.snapped.push_back(q);
+}
+
 bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
   const Grid& g = sc.grid;
   std::vector<std::array<double, 3>> p(m.vertices.size());
@@ -288,6 +399,10 @@ bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
     }
     const double big = std::max({std::fabs(n[0]), std::fabs(n[1]), std::fabs(n[2])});
     if (!(big > 0) || !std::isfinite(big)) return false;
+    if (const std::optional<Plane> known = snapped_plane(sc, m, f, p, n, c)) {
+      pl.push_back(*known);
+      continue;
+    }
     std::int64_t ni[3];
     i128 sum = 0;
     for (int k = 0; k < 3; ++k) {
@@ -297,6 +412,7 @@ bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
     const i128 half = static_cast<i128>(1) << 19;
     const i128 d = -((sum + (sum >= 0 ? half : -half)) / (static_cast<i128>(1) << 20));
     pl.emplace_back(ni[0], ni[1], ni[2], d);
+    remember_plane(sc, pl.back());
   }
   // The faces at each corner, and the face across each edge.
   std::vector<std::array<std::uint32_t, 3>> at(m.vertices.size());
