@@ -2068,7 +2068,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       fans[v] = static_cast<char>(std::min(fans[v] + 1, 2));
       // Around v: from the corner at v of one face to the corner at v of the
       // face across the edge coming into it.
-      for (std::uint32_t t = s; !seen[t]; t = out->across[prev[t]]) seen[t] = 1;
+      for (std::uint32_t t = s; !seen[t]; t = out->across[prev[t]]) {
+        seen[t] = 1;
+        if (out->across[prev[t]] == kNone) throw Unsupported("an edge of the result is unlinked");
+      }
     }
     for (std::uint32_t s = 0; pinched && s < out->corner.size(); ++s) {
       const std::uint32_t v = out->corner[s], w = out->corner[out_next(s)];
