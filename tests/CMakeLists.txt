@@ -116,6 +116,10 @@ add_test(NAME install.find_package
 # every script under scripts/regression/ (the bundled examples included, by
 # the link scripts/regression/examples) against its reference in models/.
 add_test(NAME regression.suite COMMAND versor test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every bundled script is within the plane engine's reach: none may need its
+# fallback to CGAL (which prints one note and runs at CGAL's speed).
+set_tests_properties(regression.suite PROPERTIES FAIL_REGULAR_EXPRESSION
+                     "plane engine cannot take")
 # The same references hold with the oracle engine (CGAL's corefinement).
 add_test(NAME regression.suite_cgal COMMAND versor test --engine cgal
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
