@@ -1529,17 +1529,54 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                budget);
   en.near.resize(ops);
   en.near_faces.resize(ops);
-  std::vector<std::uint32_t> near_list;  // every active face, in order
-  for (std::uint32_t k = 0; k < ops; ++k) {
+  // An operand's box can hold far more of another's faces than its surface
+  // comes near (a long tilted cylinder across a plate): an operand with many
+  // active faces keeps only those whose boxes meet an active face of another
+  // (whose hierarchy is built first).
+  std::vector<std::uint32_t> order(ops);
+  std::iota(order.begin(), order.end(), 0u);
+  std::vector<std::size_t> count(ops, 0);
+  for (std::uint32_t f = 0; f < faces; ++f) count[sc.op[f]] += active[f] != 0;
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return count[a] < count[b]; });
+  std::vector<char> built(ops, 0);
+  for (const std::uint32_t k : order) {
+    const bool refine = count[k] >= 256 && count[k] >= 4 * count[order.front()];
+    if (refine) {
+      const std::uint32_t lo = sc.op_begin[k], n = sc.op_begin[k + 1] - lo;
+      parallel_for((n + 1023) / 1024,
+                   [&](std::size_t chunk) {
+                     const std::uint32_t a = lo + static_cast<std::uint32_t>(chunk * 1024);
+                     const std::uint32_t b = std::min(lo + n, a + 1024);
+                     for (std::uint32_t f = a; f < b; ++f) {
+                       if (!active[f]) continue;
+                       bool near = false;
+                       for (std::uint32_t j = 0; j < ops && !near; ++j) {
+                         if (j == k || !built[j] || !sc.op_box[j].overlaps(sc.box[f])) continue;
+                         en.near[j].query(sc.box[f], [&](std::uint32_t at) {
+                           near = near || sc.box[en.near_faces[j][at]].overlaps(sc.box[f]);
+                         });
+                       }
+                       // (against operands not built yet, the box test stands)
+                       for (std::uint32_t j = 0; j < ops && !near; ++j)
+                         near = j != k && !built[j] && sc.op_box[j].overlaps(sc.box[f]);
+                       if (!near) active[f] = 0;
+                     }
+                   },
+                   budget);
+    }
     std::vector<Box3> boxes;
     for (std::uint32_t f = sc.op_begin[k]; f < sc.op_begin[k + 1]; ++f) {
       if (!active[f]) continue;
       en.near_faces[k].push_back(f);
-      near_list.push_back(f);
       boxes.push_back(sc.box[f]);
     }
     en.near[k].build(boxes);
+    built[k] = 1;
   }
+  std::vector<std::uint32_t> near_list;  // every active face, in operand order
+  for (std::uint32_t k = 0; k < ops; ++k)
+    near_list.insert(near_list.end(), en.near_faces[k].begin(), en.near_faces[k].end());
   // Each such face against the faces of the other operands whose boxes it
   // overlaps.
   std::vector<std::vector<Cand>> cands(near_list.size());
