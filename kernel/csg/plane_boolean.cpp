@@ -92,6 +92,24 @@ Grid choose_grid(const std::vector<Operand>& ops, const std::vector<Mesh>& conve
   g.h = h;
   const double unit = h * static_cast<double>(std::int64_t{1} << (kBits - 2));
   for (int k = 0; k < 3; ++k) g.origin[k] = std::nearbyint(c[k] / unit) * unit;
+  // The grid of the largest earlier result, when it has this one's step and
+  // the whole model fits it: its points are then kept as they are instead of
+  // being met again on a grid moved by a step of the chain (a chain's bounds
+  // wander as each cut sticks out a little differently). (Not a coarser one:
+  // inputs on this grid would no longer be exact.)
+  const PlaneMesh* big = nullptr;
+  for (const Operand& op : ops)
+    if (op.solid && !op.solid->empty() && (!big || op.solid->faces() > big->faces()))
+      big = op.solid;
+  if (big && big->grid.h == g.h) {
+    bool fits = true;
+    for (int k = 0; k < 3 && fits; ++k) {
+      const double reach = std::max(std::fabs(world.max[k] - big->grid.origin[k]),
+                                    std::fabs(world.min[k] - big->grid.origin[k]));
+      fits = reach * (1 + 1e-9) <= room * big->grid.h;
+    }
+    if (fits) return big->grid;
+  }
   return g;
 }
 
