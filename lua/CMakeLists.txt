@@ -13,6 +13,8 @@ add_library(versor_lua
   test_command.cpp
   limit_options.cpp
   watch.cpp
+  watchdog.cpp
+  patterns.cpp
 )
 # Private headers (bindings.h, script.h, ...): not on any user's include path.
 target_include_directories(versor_lua PRIVATE .)

@@ -83,6 +83,13 @@ void open_script(lua_State* L);   // param, export
 void open_testing(lua_State* L);  // expect, tolerance (bind_testing.cpp)
 void open_require(lua_State* L);  // require (bind_require.cpp)
 void open_text(lua_State* L);     // text, font_list, projection (bind_text.cpp)
+// string.find, match, gmatch, gsub by a matcher the time limit reaches
+// (patterns.cpp), in place of Lua's.
+void open_patterns(lua_State* L);
+// For C functions that may loop long without running Lua: raises the time
+// limit as the count hook does (so that pcall cannot catch it) once the
+// run's deadline has passed; nothing in a state run_script did not make.
+void poll_time_limit(lua_State* L);
 // Session::module_roots for `script` (as given) and --lib `libs`, then VERSOR_PATH.
 void set_module_roots(Session& s, const std::filesystem::path& script,
                       const std::vector<std::filesystem::path>& libs);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "runner.h"
+#include "watchdog.h"
 
 namespace {
 
@@ -45,5 +46,6 @@ int main(int argc, char** argv) {
   // (32 MiB is the largest threshold glibc takes.)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  versor::lua::enable_watchdog();  // this is the process (lua/watchdog.h)
   return versor::lua::main(argc, argv, std::cout, std::cerr);
 }

@@ -37,6 +37,7 @@
 #include "script.h"
 #include "test_command.h"
 #include "watch.h"
+#include "watchdog.h"
 
 namespace versor::lua {
 namespace {
@@ -541,7 +542,16 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     }
     return 1;
   };
-  auto run_caught = [&] { return caught([&] { return run(o, out, err); }); };
+  auto run_caught = [&] {
+    // The time limit's last resort in the versor process, for one call no
+    // budget check reaches (lua/watchdog.h).
+    const Watchdog watchdog(Budget::seconds_from_now(o.script.limits.seconds).deadline,
+                            o.script.script.string() + ": time limit of " +
+                                format_number(o.script.limits.seconds) +
+                                " s reached (raise it with --max-seconds); ended at the limit " +
+                                "while inside one call that cannot stop on its own");
+    return caught([&] { return run(o, out, err); });
+  };
   if (o.frames) {
     o.timings = false;  // (totals of frames run at once would mix; time a single run)
     return caught([&] { return run_frames(o, out, err); });

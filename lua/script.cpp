@@ -139,6 +139,17 @@ int print(lua_State* L) {
   return 0;
 }
 
+}  // namespace
+
+void poll_time_limit(lua_State* L) {
+  Guard* g = guard_of(L);
+  if (g && Clock::now() > g->deadline)
+    raise_limit(L, *g,
+                limit_text("time", format_number(g->limits.seconds) + " s", "--max-seconds"));
+}
+
+namespace {
+
 // setmetatable, refusing a __gc field: Lua runs finalizers with hooks off
 // (and at lua_close, after the script), where no limit could stop one that
 // loops.
@@ -368,6 +379,7 @@ void open_versor(lua_State* L, std::ostream& out) {
   // 2. The session: every binding below reads it (the matrix stack,
   //    defaults{}, the budget, where print writes).
   open_session(L, out);
+  open_patterns(L);
   lua_register(L, "print", guarded<print>);
   lua_getglobal(L, "setmetatable");
   lua_pushcclosure(L, safe_setmetatable, 1);
@@ -419,6 +431,8 @@ ScriptResult run_script(const ScriptOptions& o) {
       limit_text("time", format_number(o.limits.seconds) + " s", "--max-seconds"));
   if (o.limits.triangles) result.budget.max_triangles = o.limits.triangles;
   result.budget.triangles_hint = "raise it with --max-triangles";
+  result.budget.max_geometry = o.limits.geometry;  // what a boolean places, too
+  result.budget.geometry_hint = "raise it with --max-geometry";
   result.budget.engine = o.limits.engine;
   result.budget.progress = o.progress;
   // Notes (an engine's fallback) go to standard error, each once a run.

@@ -33,6 +33,7 @@ add_executable(versor_tests
   watch_test.cpp
   engine_cli_test.cpp
   hostile_test.cpp
+  limits_test.cpp
   openscad_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main

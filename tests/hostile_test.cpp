@@ -168,18 +168,23 @@ TEST(Print, OutputIsCappedWithAClearMessage) {
 
 // ---- bounded memory --------------------------------------------------------
 
+// A script placing n fn = 64 spheres in a row, then `last` (the line after
+// the loop, line 5).
+std::string spheres(int n, const std::string& last) {
+  return "local t = {}\nfor i = 1, " + std::to_string(n) +
+         " do\n  t[i] = sphere{r = 1, fn = 64}:translate(i * 3, 0, 0)\nend\n" + last;
+}
+
 TEST(Memory, ShapesCountAgainstTheGeometryLimitAsTheyAreMade) {
   test::TempDir dir;
-  // The 200,000-sphere union, small: each fn = 64 sphere holds about 100 KB
-  // before any boolean starts.
-  const Outcome r = run_source(dir, "spheres.lua",
-                               "local t = {}\nfor i = 1, 200000 do\n"
-                               "  t[i] = sphere{r = 1, fn = 64}:translate(i * 3, 0, 0)\nend\n"
-                               "return union(t)\n",
-                               {"--max-geometry", "2"});
+  // The 200,000-sphere union, small: the spheres share one mesh of about
+  // 100 KB, the boolean holds 200,000 operands.
+  const Outcome r =
+      run_source(dir, "spheres.lua", spheres(200000, "return union(t)\n"), {"--max-geometry", "2"});
   EXPECT_EQ(r.status, 1);
+  // (The spheres share one mesh: the union of 200,000 is what cannot be held.)
   EXPECT_TRUE(
-      contains(r.err, "spheres.lua:3: geometry memory limit of 2 MiB reached: this solid needs"))
+      contains(r.err, "spheres.lua:5: geometry memory limit of 2 MiB reached: this boolean"))
       << r.err;
   EXPECT_TRUE(contains(r.err, "(raise it with --max-geometry)")) << r.err;
   // Shapes the script dropped count no more (the limit collects Lua's
@@ -187,7 +192,7 @@ TEST(Memory, ShapesCountAgainstTheGeometryLimitAsTheyAreMade) {
   // under it.
   const Outcome churn = run_source(dir, "churn.lua",
                                    "local v = 0\nfor i = 1, 100 do\n"
-                                   "  v = sphere{r = 1, fn = 64}:volume()\nend\n"
+                                   "  v = sphere{r = 1 + i / 1000, fn = 64}:volume()\nend\n"
                                    "return cube(v)\n",
                                    {"--max-geometry", "2"});
   EXPECT_EQ(churn.status, 0) << churn.err;
@@ -200,6 +205,29 @@ TEST(Memory, ShapesCountAgainstTheGeometryLimitAsTheyAreMade) {
   EXPECT_TRUE(
       contains(chain.err, "chain.lua:3: geometry memory limit of 8 MiB reached: this boolean"))
       << chain.err;
+}
+
+TEST(Memory, AUnionTooBigToPlaceFailsBeforeItStarts) {
+  // The 200,000 spheres: they share one mesh now, and the union is
+  // refused before it places the copies (18,000 MiB of them).
+  test::TempDir dir;
+  const Outcome r = run_source(dir, "spheres.lua", spheres(200000, "return union(t)\n"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err,
+                       "spheres.lua:5: geometry memory limit of 3072 MiB reached: placing "
+                       "the 200000 solids of the union of 200000 needs"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "(raise it with --max-geometry)")) << r.err;
+  // Under a raised limit the same kind of union runs.
+  const std::string forty = spheres(40, "print(union(t):volume())\nreturn cube(1)\n");
+  const Outcome few = run_source(dir, "few.lua", forty, {"--max-geometry", "5"});
+  EXPECT_EQ(few.status, 0) << few.err;
+  const Outcome small = run_source(dir, "small.lua", forty, {"--max-geometry", "2"});
+  EXPECT_EQ(small.status, 1);
+  EXPECT_TRUE(contains(small.err,
+                       "small.lua:5: geometry memory limit of 2 MiB reached: placing "
+                       "the 40 solids of the union of 40 needs"))
+      << small.err;
 }
 
 TEST(Memory, NestedComponentsOfA3mfAreCountedAgainstALimit) {

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 #include <versor/budget.h>
 #include <versor/mesh.h>
@@ -16,10 +19,14 @@ struct SelfIntersections {
 };
 
 // The mesh must be a closed 2-manifold by index (check_manifold().ok()).
-// Parts whose boxes are apart (each connected part of the mesh, grown by the
-// parts whose boxes touch it) are tested on their own, in parallel, and the
-// budget is checked between them: a thousand disjoint spheres are a thousand
-// small tests, and a deadline stops them.
+// The pairs (f, g), f <= g, of triangles that meet other than along what they
+// share, by CGAL's exact predicates and its rules (a degenerate triangle is
+// the pair (f, f)): a tree of the triangles' boxes finds the candidates,
+// in parallel, and the budget is checked every few hundred of them, so one
+// large mesh stops at a deadline too. Sorted, degenerate triangles first.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(
+    const Mesh& m, const Budget& budget = {});
+// Their count, and the centroid of the first pair's first triangle.
 SelfIntersections find_self_intersections(const Mesh& m, const Budget& budget = {});
 
 // Collapses needles (an edge shorter than `tolerance` and 4 times shorter
@@ -27,6 +34,10 @@ SelfIntersections find_self_intersections(const Mesh& m, const Budget& budget = 
 // height under `tolerance`) with CGAL's experimental
 // remove_almost_degenerate_faces; no point is made or moved. The mesh must
 // be a closed 2-manifold; false when some could not be removed.
+// The same pairs found by CGAL's own self_intersections (for tests: the
+// oracle the above is compared with; one call no budget can stop).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> cgal_self_intersecting_pairs(const Mesh& m);
+
 bool remove_almost_degenerate_faces(Mesh& m, double tolerance);
 
 }  // namespace versor

@@ -8,12 +8,37 @@
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <OpenMesh/Tools/Decimater/Observer.hh>
 
 #include <cmath>
+#include <cstddef>
 
 namespace versor {
 
-Mesh decimate(const Mesh& m, const Decimate& options) {
+namespace {
+
+// Stops the decimater (at a consistent state) once the budget is spent;
+// decimate() then throws the budget's error.
+class BudgetObserver final : public OpenMesh::Decimater::Observer {
+ public:
+  explicit BudgetObserver(const Budget& budget) : Observer(1000), budget_(budget) {}
+  void notify(std::size_t) override {}
+  bool abort() const override {
+    try {
+      budget_.check();
+      return false;
+    } catch (const Error&) {
+      return true;
+    }
+  }
+
+ private:
+  const Budget& budget_;
+};
+
+}  // namespace
+
+Mesh decimate(const Mesh& m, const Decimate& options, const Budget& budget) {
   const bool by_faces = options.faces > 0, by_ratio = options.ratio != 0;
   if (by_faces == by_ratio) {
     fail(ErrorCode::InvalidArgument, "decimate: give exactly one of faces and ratio");
@@ -58,7 +83,11 @@ Mesh decimate(const Mesh& m, const Decimate& options) {
   }
   decimater.module(flipping).set_max_normal_deviation(options.max_normal_deviation);
   if (!decimater.initialize()) fail(ErrorCode::Geometry, "decimate: OpenMesh refused the mesh");
+  BudgetObserver observer(budget);
+  decimater.set_observer(&observer);
   decimater.decimate_to_faces(0, target);
+  decimater.set_observer(nullptr);
+  budget.check();
   t.garbage_collection();
   return meshops_detail::from_openmesh(t);
 }

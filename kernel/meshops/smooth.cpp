@@ -66,7 +66,7 @@ Vec3 centroid(const Mesh& m) {  // of the solid, from signed tetrahedra
 
 }  // namespace
 
-Mesh smooth(const Mesh& m, const Smooth& options) {
+Mesh smooth(const Mesh& m, const Smooth& options, const Budget& budget) {
   if (options.iterations < 0 || options.iterations > 1000) {
     fail(ErrorCode::InvalidArgument,
          "smooth: iterations must be 0..1000, got " + std::to_string(options.iterations));
@@ -83,6 +83,7 @@ Mesh smooth(const Mesh& m, const Smooth& options) {
   const Neighbours n = neighbours(m);
   std::vector<Vec3> scratch;
   for (int i = 0; i < options.iterations; ++i) {
+    budget.check();
     laplacian_step(n, options.lambda, out.vertices, scratch);
     laplacian_step(n, options.mu, out.vertices, scratch);
   }

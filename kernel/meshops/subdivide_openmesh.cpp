@@ -117,7 +117,7 @@ bool to_polymesh(const Mesh& m, const std::vector<std::vector<std::uint32_t>>& f
   return true;
 }
 
-Mesh catmull_clark(const Mesh& m, int iterations) {
+Mesh catmull_clark(const Mesh& m, int iterations, const Budget& budget) {
   PolyMesh p;
   if (!to_polymesh(m, polygon_form(m), p)) {
     std::vector<std::vector<std::uint32_t>> triangles;
@@ -128,13 +128,22 @@ Mesh catmull_clark(const Mesh& m, int iterations) {
   }
   OpenMesh::Subdivider::Uniform::CatmullClarkT<PolyMesh, double> cc;
   cc.attach(p);
-  cc(static_cast<std::size_t>(iterations));
+  try {
+    for (int i = 0; i < iterations; ++i) {  // step by step, the budget checked between
+      budget.check();
+      cc(1);
+    }
+  } catch (...) {
+    cc.detach();  // (the subdivider's destructor would call its pure cleanup())
+    throw;
+  }
   cc.detach();
   return meshops_detail::from_openmesh(p);
 }
 
 template <template <class, class> class Scheme>
-Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what) {
+Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what,
+                         const Budget& budget) {
   TriMesh t = meshops_detail::to_trimesh(m, what);
   Scheme<TriMesh, double> scheme;
   // OpenMesh's weight table covers valences below 50 and is read unchecked;
@@ -145,7 +154,15 @@ Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what)
   for (const auto v : t.vertices()) highest = std::max(highest, std::size_t{t.valence(v)});
   scheme.init_weights(std::max<std::size_t>(50, highest + 1));
   scheme.attach(t);
-  scheme(static_cast<std::size_t>(iterations));
+  try {
+    for (int i = 0; i < iterations; ++i) {  // step by step, the budget checked between
+      budget.check();
+      scheme(1);
+    }
+  } catch (...) {
+    scheme.detach();  // (the subdivider's destructor would call its pure cleanup())
+    throw;
+  }
   scheme.detach();
   return meshops_detail::from_openmesh(t);
 }
@@ -164,7 +181,7 @@ const char* name_of(Subdivision method) {
   return "Catmull–Clark";
 }
 
-Mesh subdivide(const Mesh& m, const Subdivide& options) {
+Mesh subdivide(const Mesh& m, const Subdivide& options, const Budget& budget) {
   if (options.iterations < 0 || options.iterations > 8) {
     fail(ErrorCode::InvalidArgument,
          "subdivide: iterations must be 0..8, got " + std::to_string(options.iterations));
@@ -181,14 +198,14 @@ Mesh subdivide(const Mesh& m, const Subdivide& options) {
   switch (options.method) {
     case Subdivision::Loop:
       return subdivide_triangles<OpenMesh::Subdivider::Uniform::LoopT>(m, options.iterations,
-                                                                       "Loop subdivision");
+                                                                       "Loop subdivision", budget);
     case Subdivision::Sqrt3:
       return subdivide_triangles<OpenMesh::Subdivider::Uniform::Sqrt3T>(m, options.iterations,
-                                                                        "√3 subdivision");
+                                                                        "√3 subdivision", budget);
     case Subdivision::CatmullClark:
       break;
   }
-  return catmull_clark(m, options.iterations);
+  return catmull_clark(m, options.iterations, budget);
 }
 
 }  // namespace versor

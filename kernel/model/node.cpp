@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <optional>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include <versor/eval.h>
@@ -68,13 +71,46 @@ void release(std::vector<Shape>& shapes) noexcept {
 
 thread_local std::shared_ptr<GeometryMemory> installed;
 
+// shared_primitive's nodes on this thread, and when to drop the expired ones.
+struct Primitives {
+  std::unordered_map<std::string, std::weak_ptr<const Node>> nodes;
+  std::size_t prune_at = 1024;
+};
+thread_local Primitives primitives;
+
 }  // namespace
 
 GeometryScope::GeometryScope(std::shared_ptr<GeometryMemory> memory)
-    : saved_(std::exchange(installed, std::move(memory))) {}
+    : saved_(std::exchange(installed, std::move(memory))) {
+  primitives = {};
+}
 
 GeometryScope::~GeometryScope() {
   installed = std::move(saved_);
+  primitives = {};
+}
+
+std::shared_ptr<const Node> shared_primitive(
+    const std::string& key, const std::function<std::shared_ptr<const Node>()>& make) {
+  if (auto it = primitives.nodes.find(key); it != primitives.nodes.end())
+    if (auto node = it->second.lock()) return node;
+  std::shared_ptr<const Node> node = make();
+  primitives.nodes[key] = node;
+  if (primitives.nodes.size() >= primitives.prune_at) {
+    std::erase_if(primitives.nodes, [](const auto& entry) { return entry.second.expired(); });
+    primitives.prune_at = std::max<std::size_t>(1024, 2 * primitives.nodes.size());
+  }
+  return node;
+}
+
+std::string primitive_key(const char* name, std::initializer_list<double> values) {
+  std::string key = name;
+  for (const double v : values) {
+    char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    key.append(bytes, sizeof v);
+  }
+  return key;
 }
 
 Node::~Node() {
@@ -195,17 +231,34 @@ namespace {
 // The operands that are not repeats of an earlier one (the same node with
 // the same record): union and intersection are idempotent. None when a
 // difference subtracts its first operand again (the result is empty).
+// (Looked up by hash: a union of 200,000 placed copies of one shared
+// primitive would be 2·10^10 comparisons pairwise.)
+struct SamePlacement {
+  bool operator()(const Shape* a, const Shape* b) const {
+    return &a->node() == &b->node() && a->transform() == b->transform();
+  }
+};
+struct PlacementHash {
+  std::size_t operator()(const Shape* s) const {
+    std::size_t h = std::hash<const void*>()(&s->node());
+    const Transform& t = s->transform();
+    const Quat& q = t.rotation();
+    for (const double v :
+         {t.translation().x, t.translation().y, t.translation().z, t.scale().x, t.scale().y,
+          t.scale().z, q.w, q.x, q.y, q.z, t.center().x, t.center().y, t.center().z})
+      h = h * 1000003 ^ std::hash<double>()(v + 0.0);  // (+0.0: -0 and 0 are equal)
+    return h;
+  }
+};
+
 std::optional<std::vector<const Shape*>> distinct_operands(BoolOp op,
                                                            const std::vector<Shape>& operands) {
   std::vector<const Shape*> distinct;
+  std::unordered_set<const Shape*, PlacementHash, SamePlacement> seen;
   for (const Shape& s : operands) {
-    const bool repeat = std::any_of(distinct.begin(), distinct.end(), [&](const Shape* d) {
-      return &d->node() == &s.node() && d->transform() == s.transform();
-    });
-    if (!repeat) {
+    if (seen.insert(&s).second) {
       distinct.push_back(&s);
-    } else if (op == BoolOp::Difference && &s.node() == &operands.front().node() &&
-               s.transform() == operands.front().transform()) {
+    } else if (op == BoolOp::Difference && SamePlacement()(&s, &operands.front())) {
       return std::nullopt;
     }
   }
@@ -247,22 +300,17 @@ class PlaneTree {
   explicit PlaneTree(const Budget& budget) : budget_(budget) {}
 
   Solid evaluate(const Node& root, const Mat4& map) {
-    struct Item {
-      const Node* node;
-      Mat4 map;
-      std::uint32_t slot;
-      const Shape* shape;  // the shape the node came from (for messages), or null
-    };
     ex_.nodes.emplace_back();
     std::vector<Item> todo{{&root, map, 0, nullptr}};
-    const Mat4 identity = Mat4::identity();
+    std::vector<Leaf> leaves;  // in the order they are met
+    std::size_t placed = 0;    // bytes of the meshes they will place
     while (!todo.empty()) {
       const Item it = todo.back();
       todo.pop_back();
       budget_.check();
       if (const auto* b = dynamic_cast<const BooleanNode*>(it.node)) {
-        if (b->evaluated_.load() && it.map == identity) {
-          leaf(it.slot, plane::operand_of(*b->result_));
+        if (b->evaluated_.load() && it.map == identity_) {
+          leaves.push_back({it, nullptr});
           continue;
         }
         const std::vector<Shape>& ops = shapes_.emplace_back(b->flattened(false));
@@ -280,38 +328,70 @@ class PlaneTree {
         todo.push_back({&mn->child_.node(), it.map * mn->m_ * mn->child_.transform().matrix(),
                         it.slot, &mn->child_});
       } else {
+        leaves.push_back({it, nullptr});
         const auto* mesh_node = dynamic_cast<const MeshNode*>(it.node);
-        auto get = [&] {
-          return mesh_node ? mesh_node->checked_mesh(budget_) : it.node->mesh(budget_);
+        auto get = [&]() -> const Mesh& {
+          if (mesh_node) return mesh_node->checked_mesh(budget_);
+          return *(leaves.back().mesh = std::make_shared<const Mesh>(it.node->mesh(budget_)));
         };
-        const Mesh m = it.shape ? at_site(*it.shape, get) : get();
-        meshes_.push_back(it.map == identity ? m : transformed(m, it.map));
-        const PlanarFaces* faces = nullptr;
-        // Planes are snapped for a turned primitive (its faces would bend
-        // if its corners were); a moved one keeps its corners' snapping,
-        // which puts corners it shares with other shapes on one grid point.
-        if (mesh_node && !mesh_node->planar_faces().empty() && !it.map.axis_aligned()) {
-          // A mirror reverses every face, as it reverses the triangles.
-          if (it.map.determinant3() < 0) {
-            PlanarFaces& r = faces_.emplace_back(mesh_node->planar_faces());
-            for (auto& f : r) std::reverse(f.begin(), f.end());
-            faces = &r;
-          } else {
-            faces = &mesh_node->planar_faces();
-          }
-        }
-        leaf(it.slot, {&meshes_.back(), nullptr, nullptr, faces});
+        const Mesh& m = it.shape ? at_site(*it.shape, get) : get();
+        if (!mesh_node || !(it.map == identity_))
+          placed += m.vertices.size() * sizeof(Vec3) + m.triangles.size() * sizeof(Triangle);
       }
     }
+    // The placed copies are counted before one is made: a union of a
+    // million placed spheres is refused at once, not after filling memory.
+    budget_.check_geometry(
+        placed, "placing the " + std::to_string(leaves.size()) + " solids of the " + root.kind());
+    for (const Leaf& l : leaves) place(l);
     return plane::solid_of(plane::evaluate(ops_, ex_, budget_));
   }
 
  private:
+  struct Item {
+    const Node* node;
+    Mat4 map;
+    std::uint32_t slot;
+    const Shape* shape;  // the shape the node came from (for messages), or null
+  };
+  struct Leaf {
+    Item item;
+    std::shared_ptr<const Mesh> mesh;  // the mesh of a node that is not a MeshNode
+  };
+
   void leaf(std::uint32_t slot, const plane::Operand& op) {
     ex_.nodes[slot] = {true, static_cast<std::uint32_t>(ops_.size()), BoolOp::Union, {}};
     ops_.push_back(op);
   }
 
+  // Makes the operand of one leaf met by evaluate().
+  void place(const Leaf& l) {
+    const Item& it = l.item;
+    if (const auto* b = dynamic_cast<const BooleanNode*>(it.node)) {
+      leaf(it.slot, plane::operand_of(*b->result_));  // evaluated, unplaced
+      return;
+    }
+    const auto* mesh_node = dynamic_cast<const MeshNode*>(it.node);
+    const Mesh& m = mesh_node ? mesh_node->checked_mesh(budget_) : *l.mesh;
+    meshes_.push_back(it.map == identity_ ? m : transformed(m, it.map));
+    const PlanarFaces* faces = nullptr;
+    // Planes are snapped for a turned primitive (its faces would bend
+    // if its corners were); a moved one keeps its corners' snapping,
+    // which puts corners it shares with other shapes on one grid point.
+    if (mesh_node && !mesh_node->planar_faces().empty() && !it.map.axis_aligned()) {
+      // A mirror reverses every face, as it reverses the triangles.
+      if (it.map.determinant3() < 0) {
+        PlanarFaces& r = faces_.emplace_back(mesh_node->planar_faces());
+        for (auto& f : r) std::reverse(f.begin(), f.end());
+        faces = &r;
+      } else {
+        faces = &mesh_node->planar_faces();
+      }
+    }
+    leaf(it.slot, {&meshes_.back(), nullptr, nullptr, faces});
+  }
+
+  const Mat4 identity_ = Mat4::identity();
   const Budget& budget_;
   plane::Expression ex_;
   std::vector<plane::Operand> ops_;

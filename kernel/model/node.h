@@ -6,6 +6,8 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -155,5 +157,18 @@ class MatrixNode final : public Node {
   mutable std::once_flag once_;
   mutable std::optional<Solid> solid_;
 };
+
+// Identical primitives share one node: the node made on this thread for the
+// same `key` (the primitive's name and the exact bits of its parameters), if
+// a shape still holds it, else the one make() returns, remembered for the
+// next call. A script that places a million copies of one sphere holds one
+// mesh. What is remembered is forgotten when a GeometryScope begins or ends
+// on the thread, so runs never share nodes (each charges its own).
+std::shared_ptr<const Node> shared_primitive(
+    const std::string& key, const std::function<std::shared_ptr<const Node>()>& make);
+
+// The key of a primitive for shared_primitive: `name` and the bytes of
+// `values`.
+std::string primitive_key(const char* name, std::initializer_list<double> values);
 
 }  // namespace versor

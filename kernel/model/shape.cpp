@@ -41,37 +41,55 @@ std::string res_text(int segments) {
 Shape::Shape(std::shared_ptr<const Node> node, const Transform& record)
     : node_(std::move(node)), record_(record) {}
 
+// The primitives are made through shared_primitive (model/node.h): placing
+// a thousand copies of one sphere holds one mesh.
 Shape Shape::cube(Vec3 size, bool center) {
-  return {std::make_shared<MeshNode>("cube " + dims(size) + (center ? " centered" : ""),
-                                     cube_mesh(size, center), true, cube_faces()),
+  return {shared_primitive(primitive_key("cube", {size.x, size.y, size.z, center ? 1.0 : 0.0}),
+                           [&] {
+                             return std::make_shared<MeshNode>(
+                                 "cube " + dims(size) + (center ? " centered" : ""),
+                                 cube_mesh(size, center), true, cube_faces());
+                           }),
           {}};
 }
 
 Shape Shape::sphere(double r, const Resolution& res) {
   const int n = circle_segments(r, res);
-  return {std::make_shared<MeshNode>("sphere r=" + format_number(r) + res_text(n),
-                                     sphere_mesh(r, n), true),
+  return {shared_primitive(primitive_key("sphere", {r, double(n)}),
+                           [&] {
+                             return std::make_shared<MeshNode>(
+                                 "sphere r=" + format_number(r) + res_text(n), sphere_mesh(r, n),
+                                 true);
+                           }),
           {}};
 }
 
 Shape Shape::cylinder(double h, double r1, double r2, const Resolution& res, bool center) {
   const int n = circle_segments(std::max(r1, r2), res);
-  std::string kind = "cylinder h=" + format_number(h) +
-                     (r1 == r2 ? " r=" + format_number(r1)
-                               : " r1=" + format_number(r1) + " r2=" + format_number(r2)) +
-                     res_text(n) + (center ? " centered" : "");
-  return {std::make_shared<MeshNode>(std::move(kind), cylinder_mesh(h, r1, r2, n, center), true,
-                                     r1 > 0 && r2 > 0 ? cylinder_faces(n) : PlanarFaces{}),
+  return {shared_primitive(primitive_key("cylinder", {h, r1, r2, double(n), center ? 1.0 : 0.0}),
+                           [&] {
+                             std::string kind = "cylinder h=" + format_number(h) +
+                                                (r1 == r2 ? " r=" + format_number(r1)
+                                                          : " r1=" + format_number(r1) +
+                                                                " r2=" + format_number(r2)) +
+                                                res_text(n) + (center ? " centered" : "");
+                             return std::make_shared<MeshNode>(
+                                 std::move(kind), cylinder_mesh(h, r1, r2, n, center), true,
+                                 r1 > 0 && r2 > 0 ? cylinder_faces(n) : PlanarFaces{});
+                           }),
           {}};
 }
 
 Shape Shape::torus(double R, double r, const Resolution& res) {
   const int major = circle_segments(R + r, res), minor = circle_segments(r, res);
-  return {
-      std::make_shared<MeshNode>("torus R=" + format_number(R) + " r=" + format_number(r) +
+  return {shared_primitive(primitive_key("torus", {R, r, double(major), double(minor)}),
+                           [&] {
+                             return std::make_shared<MeshNode>(
+                                 "torus R=" + format_number(R) + " r=" + format_number(r) +
                                      " fn=" + std::to_string(major) + "×" + std::to_string(minor),
-                                 torus_mesh(R, r, major, minor), true),
-      {}};
+                                 torus_mesh(R, r, major, minor), true);
+                           }),
+          {}};
 }
 
 Shape Shape::polyhedron(const std::vector<Vec3>& points,
@@ -236,15 +254,15 @@ Shape Shape::mesh_operation(const std::string& what, Mesh m) const {
 
 Shape Shape::subdivided(const Subdivide& o, const Budget& budget) const {
   return mesh_operation(std::string(name_of(o.method)) + " subdivision",
-                        subdivide(to_mesh(*this, budget), o));
+                        subdivide(to_mesh(*this, budget), o, budget));
 }
 
 Shape Shape::decimated(const Decimate& o, const Budget& budget) const {
-  return mesh_operation("decimation", decimate(to_mesh(*this, budget), o));
+  return mesh_operation("decimation", decimate(to_mesh(*this, budget), o, budget));
 }
 
 Shape Shape::smoothed(const Smooth& o, const Budget& budget) const {
-  return mesh_operation("smoothing", smooth(to_mesh(*this, budget), o));
+  return mesh_operation("smoothing", smooth(to_mesh(*this, budget), o, budget));
 }
 
 Shape Shape::repaired(const Repair& o, RepairReport* report, const Budget& budget) const {

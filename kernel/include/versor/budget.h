@@ -38,6 +38,13 @@ struct Budget {
   std::size_t max_triangles = std::numeric_limits<std::size_t>::max();
   std::string triangles_hint;
 
+  // @name Memory: the most bytes of placed meshes one evaluation may make
+  // (the copies of its leaves a boolean places before it combines them);
+  // counted before any is made, so a union too big to hold fails at once.
+  // check_geometry() throws Error(Limit) past it, appending geometry_hint.
+  std::size_t max_geometry = std::numeric_limits<std::size_t>::max();
+  std::string geometry_hint;
+
   // @name Which exact boolean engine evaluates 3D booleans (csg.h): Versor's
   // plane-based engine, or CGAL's corefinement (the oracle it is tested
   // against, and where the plane engine falls back for what it refuses).
@@ -69,6 +76,9 @@ struct Budget {
   // Throws Error(Limit) "triangle limit of M reached: <what> has N
   // triangles" when `triangles` is above max_triangles.
   void check_triangles(std::size_t triangles, const std::string& what) const;
+  // Throws Error(Limit) "geometry memory limit of M MiB reached: <what>
+  // needs N MiB" when `bytes` is above max_geometry.
+  void check_geometry(std::size_t bytes, const std::string& what) const;
 };
 
 }  // namespace versor

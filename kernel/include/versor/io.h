@@ -189,4 +189,10 @@ void write_obj(const std::filesystem::path& path, const std::vector<Part>& parts
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write);
 
+// For a watchdog about to end the process: removes the temporary files being
+// written at this moment and holds back every rename from then on (a write
+// is either renamed whole before this, or never). Does not return the lock:
+// the caller ends the process next.
+void abandon_atomic_writes() noexcept;
+
 }  // namespace versor

@@ -16,6 +16,7 @@
 #include <limits>
 #include <string>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 
 namespace versor {
@@ -34,7 +35,8 @@ struct Subdivide {
   Subdivision method = Subdivision::Loop;
   int iterations = 1;  // 0..8; each Loop step ×4 triangles, √3 ×3
 };
-Mesh subdivide(const Mesh& m, const Subdivide& options);
+// The budget is checked between steps (one step of a large mesh is one call).
+Mesh subdivide(const Mesh& m, const Subdivide& options, const Budget& budget = {});
 
 // @name Decimation
 // Edge collapses in the order of least quadric error (Garland–Heckbert),
@@ -52,7 +54,8 @@ struct Decimate {
 };
 // Exactly one of faces and ratio must be given. The result may keep more
 // triangles than asked when max_error or the manifold rules stop it.
-Mesh decimate(const Mesh& m, const Decimate& options);
+// The budget is checked every thousand collapses.
+Mesh decimate(const Mesh& m, const Decimate& options, const Budget& budget = {});
 
 // @name Smoothing
 // Taubin's λ|μ smoothing with the uniform Laplacian: each iteration a
@@ -65,7 +68,8 @@ struct Smooth {
   double mu = -0.53;  // |mu| slightly above lambda (Taubin 1995)
   bool keep_volume = true;
 };
-Mesh smooth(const Mesh& m, const Smooth& options);
+// The budget is checked every iteration.
+Mesh smooth(const Mesh& m, const Smooth& options, const Budget& budget = {});
 
 // @name Repair
 struct Repair {

@@ -1,0 +1,360 @@
+// Limits that hold inside long kernel loops and single C calls (issue 16):
+// the box-tree self-intersection test against CGAL's, the mesh operations'
+// budget, Lua's string patterns by a matcher the time limit reaches
+// (against Lua's own), identical primitives sharing one mesh, the watchdog.
+// No test here times anything: bench/limits.sh measures how soon limits stop.
+#include <lua.hpp>
+
+#include <versor/error.h>
+#include <versor/eval.h>
+#include <versor/geometry.h>
+#include <versor/io.h>
+#include <versor/meshops.h>
+#include <versor/shape.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "bindings.h"
+#include "cli.h"
+#include "geometry/validate.h"
+#include "support.h"
+#include "watchdog.h"
+
+namespace versor {
+namespace {
+
+using test::Outcome;
+using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+Outcome run_source(const test::TempDir& dir, const std::string& name, const std::string& source,
+                   std::vector<std::string> args = {}) {
+  test::write_file(dir / name, source);
+  args.insert(args.begin(), (dir / name).string());
+  return test::versor_cmd(args);
+}
+
+Pairs sorted(Pairs p) {
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+// ---- self-intersections: the box tree against CGAL -------------------------
+
+Mesh joined(const Mesh& a, const Mesh& b) {
+  Mesh m = a;
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (Triangle t : b.triangles) {
+    for (std::uint32_t& v : t) v += base;
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+Mesh moved(Mesh m, Vec3 by) {
+  for (Vec3& v : m.vertices) v = v + by;
+  return m;
+}
+
+TEST(SelfIntersections, TheBoxTreeFindsTheSamePairsAsCgal) {
+  std::vector<std::pair<std::string, Mesh>> cases;
+  const Mesh s = sphere_mesh(1, 24);
+  cases.emplace_back("a sphere", s);
+  cases.emplace_back("two overlapping spheres", joined(s, moved(s, {0.7, 0.2, 0.1})));
+  cases.emplace_back("two spheres apart", joined(s, moved(s, {3, 0, 0})));
+  cases.emplace_back("a sphere through a torus",
+                     joined(s, moved(torus_mesh(1.2, 0.4, 24, 12), {0.3, 0, 0.2})));
+  // Folds and crossings of every kind (neighbours across an edge, at a
+  // corner, far apart): a sphere whose vertices are shaken.
+  for (int seed = 1; seed <= 3; ++seed) {
+    test::Random random(static_cast<std::uint64_t>(seed));
+    Mesh shaken = sphere_mesh(1, 16);
+    for (Vec3& v : shaken.vertices) v = v + random.point(0.12);
+    cases.emplace_back("a shaken sphere " + std::to_string(seed), shaken);
+  }
+  // A degenerate triangle: one corner of a cube's triangle put exactly
+  // between the other two (integer coordinates, so exactly collinear).
+  Mesh flat = cube_mesh({2, 2, 2}, false);
+  const Triangle t = flat.triangles[3];
+  flat.vertices[t[2]] = (flat.vertices[t[0]] + flat.vertices[t[1]]) / 2.0;
+  cases.emplace_back("a cube with a collinear triangle", flat);
+  bool some = false;
+  for (const auto& [name, m] : cases) {
+    const Pairs ours = sorted(self_intersecting_pairs(m));
+    const Pairs cgal = cgal_self_intersecting_pairs(m);
+    EXPECT_EQ(ours, cgal) << name << ": " << ours.size() << " pairs, CGAL " << cgal.size();
+    EXPECT_EQ(find_self_intersections(m).pairs, cgal.size()) << name;
+    some = some || !cgal.empty();
+  }
+  EXPECT_TRUE(some);  // the cases do cross
+  EXPECT_TRUE(self_intersecting_pairs(cases[0].second).empty());
+  EXPECT_FALSE(self_intersecting_pairs(cases[1].second).empty());
+}
+
+TEST(SelfIntersections, OneLargeMeshStopsOnTheBudget) {
+  // One connected mesh (one CGAL call before): the tree's loops stop too.
+  const Mesh m = sphere_mesh(1, 256);
+  Budget b = Budget::seconds_from_now(-1, "time is up");
+  try {
+    find_self_intersections(m, b);
+    ADD_FAILURE() << "not stopped";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Limit);
+    EXPECT_STREQ(e.what(), "time is up");
+  }
+  std::stop_source stop;
+  b = Budget{};
+  b.stop = stop.get_token();
+  b.stop_message = "stopped here";
+  stop.request_stop();
+  try {
+    find_self_intersections(m, b);
+    ADD_FAILURE() << "not stopped";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "stopped here");
+  }
+}
+
+TEST(MeshOperations, StopOnTheBudget) {
+  const Mesh m = sphere_mesh(1, 16);
+  const Budget late = Budget::seconds_from_now(-1, "late");
+  auto stopped = [](const auto& run) {
+    try {
+      run();
+    } catch (const Error& e) {
+      return e.code() == ErrorCode::Limit && std::string(e.what()) == "late";
+    }
+    return false;
+  };
+  EXPECT_TRUE(stopped([&] { subdivide(m, {Subdivision::Loop, 2}, late); }));
+  EXPECT_TRUE(stopped([&] { subdivide(m, {Subdivision::CatmullClark, 1}, late); }));
+  EXPECT_TRUE(stopped([&] { decimate(m, {0, 0.5}, late); }));
+  EXPECT_TRUE(stopped([&] { smooth(m, {}, late); }));
+  // Under no limit they run as before.
+  EXPECT_EQ(subdivide(m, {Subdivision::Loop, 2}).triangles.size(), 16 * m.triangles.size());
+}
+
+// ---- string patterns: our matcher against Lua's -------------------------
+
+// Runs `code` (which returns a string) in a plain state with Lua's string
+// library, or with ours over it; errors come back as "error: message".
+std::string run_lua(const std::string& code, bool ours) {
+  lua_State* L = luaL_newstate();
+  luaL_openlibs(L);
+  if (ours) lua::open_patterns(L);
+  std::string out;
+  if (luaL_loadstring(L, code.c_str()) != LUA_OK || lua_pcall(L, 0, 1, 0) != LUA_OK) {
+    out = std::string("error: ") + lua_tostring(L, -1);
+  } else {
+    out = lua_tostring(L, -1) ? lua_tostring(L, -1) : "(not a string)";
+  }
+  lua_close(L);
+  return out;
+}
+
+TEST(Patterns, OurMatcherAgreesWithLuas) {
+  // Each call's results, joined with '|'.
+  const std::string show =
+      "local function show(...) local t = table.pack(...) for i = 1, t.n do t[i] = "
+      "tostring(t[i]) end return table.concat(t, '|') end\n";
+  const std::vector<std::string> calls = {
+      "string.find('hello world', 'o w')",
+      "string.find('hello world', 'l+')",
+      "string.find('hello world', 'l+', 5)",
+      "string.find('hello world', 'l+', -3)",
+      "string.find('hello', '', 10)",
+      "string.find('hello', '', 6)",
+      "string.find('a.b', '.', 1, true)",
+      "string.find('abc', '^b')",
+      "string.find('abc', 'c$')",
+      "string.find('a$c', '$c')",
+      "string.match('key = value', '(%w+)%s*=%s*(%w+)')",
+      "string.match('  trim  ', '^%s*(.-)%s*$')",
+      "string.match('2024-12-18', '(%d+)-(%d+)-(%d+)')",
+      "string.match('hello', '()ll()')",
+      "string.match('THE (quick) fox', '%((%a+)%)')",
+      "string.match('f(a(b)c)d', '%b()')",
+      "string.match('THE quick', '%f[%a]%a+', 4)",
+      "string.match('abcabc', '(abc)%1')",
+      "string.match('x = [[a]]', '[%[%]]+')",
+      "string.match('a-b_c', '[a-c_%-]+')",
+      "string.match(']x', '[]]')",
+      "string.match('^x', '[%^x]+')",
+      "string.match('abc', '[^a]+')",
+      "string.match('12ab', '%x+')",
+      "string.match('a\\0b', 'a%zb')",
+      "string.match('aaa', 'a-')",
+      "string.match('aaa', 'a-$')",
+      "string.match('aaab', 'a*b')",
+      "string.match('b', 'a?b')",
+      "string.match(12345, '3(4)')",
+      "string.match('PUNCT!?', '%p+')",
+      "string.match('a b\\tc', '%S+%s+%S+')",
+      "string.match('CamelCase', '%u%l+', 2)",
+      "string.gsub('hello world', 'o', '0')",
+      "string.gsub('hello world', 'o', '0', 1)",
+      "string.gsub('hello', '', '-')",
+      "string.gsub('abc', '%w', '%0%0')",
+      "string.gsub('hello world', '(%w+)', '<%1>')",
+      "string.gsub('hello world', '(%w+) (%w+)', '%2 %1')",
+      "string.gsub('abc', '()', '%1')",
+      "string.gsub('$name is $age', '%$(%w+)', {name = 'Ann', age = 7})",
+      "string.gsub('$x $y', '%$(%w+)', {x = false})",
+      "string.gsub('a b c', '%a', function(c) if c == 'b' then return nil end return c:upper() "
+      "end)",
+      "string.gsub('abc', '^a', 'X')",
+      "string.gsub('aaa', '^a', 'X')",
+      "string.gsub('one two', '%s*', '_')",
+      "string.gsub('x', 'x', 5)",
+      "string.gsub('100%', '%%', ' percent')",
+      "(function() local t = {} for w in string.gmatch('one two  three', '%a+') do t[#t+1] = w end "
+      "return table.concat(t, ',') end)()",
+      "(function() local t = {} for k, v in string.gmatch('a=1, b=2', '(%w+)=(%w+)') do t[#t+1] = "
+      "k .. v end return table.concat(t, ',') end)()",
+      "(function() local t = {} for p in string.gmatch('abc', '()') do t[#t+1] = p end return "
+      "table.concat(t, ',') end)()",
+      "(function() local t = {} for w in string.gmatch('abc abd', 'ab.', 3) do t[#t+1] = w end "
+      "return table.concat(t, ',') end)()",
+      "(function() local t = {} for w in string.gmatch('^a^a', '^a') do t[#t+1] = w end return "
+      "table.concat(t, ',') end)()",
+      "(function() local t = {} for w in ('x,y,,z'):gmatch('([^,]*)') do t[#t+1] = '<'..w..'>' "
+      "end return table.concat(t) end)()",
+      "('abc'):find('b')",
+      "('abc'):gsub('b', '%%')",
+      // errors, with Lua's messages
+      "string.find('a', '%')",
+      "string.find('a', '[a')",
+      "string.find('a', '(a')",
+      "string.find('a', 'a)')",
+      "string.find('a', '%1')",
+      "string.find('a', '%f')",
+      "string.find('a', '%b')",
+      "string.gsub('a', 'a', '%2')",
+      "string.gsub('a', 'a', '%x')",
+      "string.gsub('a', 'a', true)",
+      "string.gsub('a', '(a)', function() return {} end)",
+      "string.find('a', string.rep('(', 40))",
+      "string.match(string.rep('a', 300), string.rep('a?', 300))",
+  };
+  for (const std::string& call : calls) {
+    const std::string code = show + "return show(" + call + ")";
+    EXPECT_EQ(run_lua(code, true), run_lua(code, false)) << call;
+  }
+}
+
+TEST(Patterns, ABacktrackingPatternStopsAtTheTimeLimit) {
+  // 2^30 tries with Lua's matcher: one C call that no hook reaches.
+  test::TempDir dir;
+  const std::string source =
+      "local s = string.rep('a', 30)\n"
+      "local found = s:find(string.rep('a?', 30) .. string.rep('a', 30) .. 'b')\n"
+      "return cube(1)\n";
+  const Outcome r = run_source(dir, "pattern.lua", source, {"--max-seconds", "0.2"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err,
+                       "pattern.lua:2: time limit of 0.2 s reached (raise it with "
+                       "--max-seconds)"))
+      << r.err;
+  // pcall cannot catch it.
+  const Outcome caught =
+      run_source(dir, "caught.lua",
+                 "local ok = pcall(string.gsub, string.rep('a', 30), string.rep('a?', 30) .. "
+                 "string.rep('a', 30) .. 'b', '')\nreturn cube(1)\n",
+                 {"--max-seconds", "0.2"});
+  EXPECT_EQ(caught.status, 1);
+  EXPECT_TRUE(contains(caught.err, "time limit of 0.2 s reached")) << caught.err;
+  // versor test runs scripts in its own process: the script is an ERROR
+  // and the others go on.
+  std::filesystem::create_directories(dir / "suite");
+  test::write_file(dir / "suite" / "good.lua", "return cube(2)\n");
+  test::write_file(dir / "suite" / "slow.lua", source);
+  const Outcome t = test::versor_cmd({"test", "--max-seconds", "0.2", "--update", "--root",
+                                      (dir / "suite").string(), (dir / "suite").string()});
+  EXPECT_EQ(t.status, 1) << t.out << t.err;
+  EXPECT_TRUE(contains(t.out, "time limit of 0.2 s reached")) << t.out;
+  EXPECT_TRUE(contains(t.out, "1 passed, 0 failed, 1 errors")) << t.out;
+}
+
+// ---- memory: shared primitives -------------------------------------------
+
+TEST(Memory, IdenticalPrimitivesShareOneMesh) {
+  const Shape a = Shape::sphere(1, Resolution{64});
+  const Shape b = Shape::sphere(1, Resolution{64}).translated({3, 0, 0});
+  EXPECT_EQ(&a.node(), &b.node());
+  // Any other parameter, however close, is another primitive.
+  const Shape c = Shape::sphere(1 + 1e-15, Resolution{64});
+  EXPECT_NE(&a.node(), &c.node());
+  EXPECT_NE(&Shape::cube({1, 2, 3}).node(), &Shape::cube({1, 2, 3}, true).node());
+  EXPECT_EQ(&Shape::cylinder(2, 1, 0.5, {}).node(), &Shape::cylinder(2, 1, 0.5, {}).node());
+  // A union of the two placed copies is still two spheres.
+  EXPECT_NEAR(volume_of(Shape::boolean(BoolOp::Union, {a, b})), 2 * volume(sphere_mesh(1, 64)),
+              1e-7);
+}
+
+// ---- the watchdog -------------------------------------------------------
+
+TEST(Watchdog, EndsAStuckRunCleanly) {
+  // A run stuck in one call (here: inside a write, to show the temporary
+  // file goes too) is ended at its deadline plus the grace, with its
+  // message and status 1; the earlier output stays as it was. In a child
+  // process (the watchdog ends the process it is in), started afresh
+  // ("threadsafe"), which runs this test again up to the EXPECT_EXIT: it
+  // finds the folder through the environment.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  constexpr const char* kDirVariable = "VERSOR_TEST_WATCHDOG_DIR";
+  std::optional<test::TempDir> own;
+  std::filesystem::path folder;
+  if (const char* given = std::getenv(kDirVariable)) {
+    folder = given;
+  } else {
+    own.emplace();
+    folder = own->path();
+    ::setenv(kDirVariable, folder.c_str(), 1);
+    test::write_file(folder / "out.stl", "earlier");
+  }
+  const std::filesystem::path out = folder / "out.stl";
+  EXPECT_EXIT(
+      {
+        lua::enable_watchdog();
+        const lua::Watchdog watchdog(std::chrono::steady_clock::now(),
+                                     "stuck.lua: time limit of 0 s reached");
+        write_file_atomically(out, [](std::ostream& o) {
+          o << "partial" << std::flush;
+          for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+        });
+      },
+      testing::ExitedWithCode(1), "stuck.lua: time limit of 0 s reached");
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"out.stl"});
+  EXPECT_EQ(test::read_file(out), "earlier");
+  // Disarmed before its time, it does nothing.
+  EXPECT_EXIT(
+      {
+        lua::enable_watchdog();
+        {
+          const lua::Watchdog early(std::chrono::steady_clock::now() + std::chrono::hours(1),
+                                    "never");
+        }
+        std::this_thread::sleep_for(2 * lua::Watchdog::kGrace);
+        std::exit(0);
+      },
+      testing::ExitedWithCode(0), "");
+  ::unsetenv(kDirVariable);
+}
+
+}  // namespace
+}  // namespace versor
