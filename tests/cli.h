@@ -1,6 +1,7 @@
 // Runs the `versor` command in-process, through the entry point main() uses.
 #pragma once
 
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,6 +22,19 @@ inline Outcome versor_cmd(std::vector<std::string> args) {
   std::ostringstream out, err;
   const int status = lua::main(static_cast<int>(argv.size()), argv.data(), out, err);
   return {status, out.str(), err.str()};
+}
+
+// Writes `source` as `name` in `dir` and runs versor on it with `args`.
+template <class Dir>
+Outcome run_source(const Dir& dir, const std::string& name, const std::string& source,
+                   std::vector<std::string> args = {}) {
+  std::ofstream(dir / name, std::ios::binary) << source;
+  args.insert(args.begin(), (dir / name).string());
+  return versor_cmd(args);
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 }  // namespace versor::test

@@ -34,16 +34,8 @@ namespace {
 using test::Outcome;
 using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-Outcome run_source(const test::TempDir& dir, const std::string& name, const std::string& source,
-                   std::vector<std::string> args = {}) {
-  test::write_file(dir / name, source);
-  args.insert(args.begin(), (dir / name).string());
-  return test::versor_cmd(args);
-}
+using test::contains;
+using test::run_source;
 
 Pairs sorted(Pairs p) {
   std::sort(p.begin(), p.end());

@@ -117,6 +117,23 @@ bool to_polymesh(const Mesh& m, const std::vector<std::vector<std::uint32_t>>& f
   return true;
 }
 
+// Runs `iterations` steps of an OpenMesh subdivider on `mesh`, one at a
+// time, the budget checked before each.
+template <class Subdivider, class OpenMeshMesh>
+void run_steps(Subdivider& subdivider, OpenMeshMesh& mesh, int iterations, const Budget& budget) {
+  subdivider.attach(mesh);
+  try {
+    for (int i = 0; i < iterations; ++i) {
+      budget.check();
+      subdivider(1);
+    }
+  } catch (...) {
+    subdivider.detach();  // (its destructor would call its pure cleanup())
+    throw;
+  }
+  subdivider.detach();
+}
+
 Mesh catmull_clark(const Mesh& m, int iterations, const Budget& budget) {
   PolyMesh p;
   if (!to_polymesh(m, polygon_form(m), p)) {
@@ -127,17 +144,7 @@ Mesh catmull_clark(const Mesh& m, int iterations, const Budget& budget) {
     }
   }
   OpenMesh::Subdivider::Uniform::CatmullClarkT<PolyMesh, double> cc;
-  cc.attach(p);
-  try {
-    for (int i = 0; i < iterations; ++i) {  // step by step, the budget checked between
-      budget.check();
-      cc(1);
-    }
-  } catch (...) {
-    cc.detach();  // (the subdivider's destructor would call its pure cleanup())
-    throw;
-  }
-  cc.detach();
+  run_steps(cc, p, iterations, budget);
   return meshops_detail::from_openmesh(p);
 }
 
@@ -153,17 +160,7 @@ Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what,
   std::size_t highest = 0;
   for (const auto v : t.vertices()) highest = std::max(highest, std::size_t{t.valence(v)});
   scheme.init_weights(std::max<std::size_t>(50, highest + 1));
-  scheme.attach(t);
-  try {
-    for (int i = 0; i < iterations; ++i) {  // step by step, the budget checked between
-      budget.check();
-      scheme(1);
-    }
-  } catch (...) {
-    scheme.detach();  // (the subdivider's destructor would call its pure cleanup())
-    throw;
-  }
-  scheme.detach();
+  run_steps(scheme, t, iterations, budget);
   return meshops_detail::from_openmesh(t);
 }
 
