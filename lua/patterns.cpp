@@ -8,6 +8,7 @@
 // messages are Lua's (tests/patterns_test.cpp compares them on a corpus).
 #include <lua.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
 #include <cstring>
@@ -380,6 +381,21 @@ bool has_specials(std::string_view p) {
   return p.find_first_of(std::string_view("^$*+?.([%-", 10)) != std::string_view::npos;
 }
 
+// s.find(p, from), in runs of start positions short enough that each costs
+// about 2^20 comparisons (a plain search is O(|s|·|p|) at worst), polling
+// the time limit between them.
+std::size_t plain_find(lua_State* L, std::string_view s, std::string_view p, std::size_t from) {
+  if (p.empty() || p.size() > s.size()) return s.find(p, from);
+  const std::size_t run = std::max<std::size_t>(1, (std::size_t{1} << 20) / p.size());
+  for (std::size_t at = from; at + p.size() <= s.size(); at += run) {
+    const std::size_t end = std::min(s.size(), at + run - 1 + p.size());
+    const std::size_t r = s.substr(at, end - at).find(p);
+    if (r != std::string_view::npos) return at + r;
+    poll_time_limit(L);
+  }
+  return std::string_view::npos;
+}
+
 int find_or_match(lua_State* L, bool find) {
   const std::string_view s = check_view(L, 1), p = check_view(L, 2);
   const std::size_t init = start_at(luaL_optinteger(L, 3, 1), s.size());
@@ -388,7 +404,7 @@ int find_or_match(lua_State* L, bool find) {
     return 1;
   }
   if (find && (lua_toboolean(L, 4) || !has_specials(p))) {
-    const std::size_t at = s.find(p, init - 1);
+    const std::size_t at = plain_find(L, s, p, init - 1);
     if (at != std::string_view::npos) {
       lua_pushinteger(L, static_cast<lua_Integer>(at) + 1);
       lua_pushinteger(L, static_cast<lua_Integer>(at + p.size()));

@@ -169,6 +169,10 @@ TEST(Patterns, OurMatcherAgreesWithLuas) {
       "string.find('hello', '', 10)",
       "string.find('hello', '', 6)",
       "string.find('a.b', '.', 1, true)",
+      "string.find(string.rep('ab', 3000), 'bab', 2000, true)",
+      "string.find(string.rep('ab', 3000), 'abc', 1, true)",
+      "string.find('abc', 'abcd', 1, true)",
+      "string.find('abc', '', 4, true)",
       "string.find('abc', '^b')",
       "string.find('abc', 'c$')",
       "string.find('a$c', '$c')",
@@ -259,6 +263,14 @@ TEST(Patterns, ABacktrackingPatternStopsAtTheTimeLimit) {
                        "pattern.lua:2: time limit of 0.2 s reached (raise it with "
                        "--max-seconds)"))
       << r.err;
+  // A plain find is |s|·|p| comparisons at worst: 10^12 here.
+  const Outcome plain = run_source(dir, "plain.lua",
+                                   "local s = string.rep('a', 1e7)\n"
+                                   "local at = s:find(string.rep('a', 1e5) .. 'b', 1, true)\n"
+                                   "return cube(1)\n",
+                                   {"--max-seconds", "0.2"});
+  EXPECT_EQ(plain.status, 1);
+  EXPECT_TRUE(contains(plain.err, "plain.lua:2: time limit of 0.2 s reached")) << plain.err;
   // pcall cannot catch it.
   const Outcome caught =
       run_source(dir, "caught.lua",
