@@ -23,7 +23,7 @@ bool watchdog_enabled();
 // ends the process with status 1. Disarmed by its destructor.
 class Watchdog {
  public:
-  static constexpr std::chrono::milliseconds kGrace{300};
+  static constexpr std::chrono::milliseconds kGrace{200};
 
   Watchdog(std::chrono::steady_clock::time_point deadline, std::string message);
   ~Watchdog();
