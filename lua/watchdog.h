@@ -17,7 +17,7 @@ namespace versor::lua {
 void enable_watchdog();
 bool watchdog_enabled();
 
-// While it lives, and armed: at `deadline` + kWatchdogGrace it writes
+// While it lives, and armed: at `deadline` + kGrace (0.2 s) it writes
 // "`message`" as one line on standard error, removes the temporary files
 // being written (no partial output; earlier outputs stay as they were) and
 // ends the process with status 1. Disarmed by its destructor.
