@@ -1498,6 +1498,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<Mesh> resnapped(operands.size());
   const auto ops = static_cast<std::uint32_t>(operands.size());
   for (const std::uint32_t i : by_position) {
+    budget.check();  // (a model of many operands spends seconds here)
     const Operand& op = operands[i];
     if (op.mesh && op.faces && !on_grid(sc.grid, *op.mesh) && add_planar(sc, *op.mesh, *op.faces)) {
       // (on the grid already, its corners snap exactly and cost less)
