@@ -6,6 +6,8 @@
 #include <iostream>
 #include <string>
 
+#include <versor/io.h>
+
 #include "runner.h"
 
 namespace {
@@ -45,5 +47,7 @@ int main(int argc, char** argv) {
   // (32 MiB is the largest threshold glibc takes.)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  // Ctrl-C or a kill during a write leaves no temporary file behind.
+  versor::remove_temporaries_on_signal();
   return versor::lua::main(argc, argv, std::cout, std::cerr);
 }

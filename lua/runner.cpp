@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -108,6 +110,28 @@ class ProgressLine {
 
 bool is_directory_target(const std::string& output) {
   return !output.empty() && (output.back() == '/' || fs::is_directory(output));
+}
+
+// Why -o `output` cannot be written, checked before the script runs: its
+// folder (DIR for DIR/, else the file's) is missing, not a folder or not
+// writable. "" when it can be. Folders are not made: a mistyped path should
+// not cost a whole evaluation, nor leave a stray folder.
+// (`shown`: the -o as given, when `output` is one frame of a pattern.)
+std::string output_problem(const std::string& output, const std::string& shown_output = {}) {
+  const fs::path folder = is_directory_target(output)          ? fs::path(output)
+                          : fs::path(output).has_parent_path() ? fs::path(output).parent_path()
+                                                               : fs::path(".");
+  std::string shown = folder.string();
+  if (shown.empty() || shown.back() != '/') shown += '/';
+  std::error_code ec;
+  const fs::file_status st = fs::status(folder, ec);
+  const std::string head =
+      "cannot write " + (shown_output.empty() ? output : shown_output) + ": the folder " + shown;
+  if (!fs::exists(st)) return head + " does not exist (create it first)";
+  if (!fs::is_directory(st)) return head + " is not a folder";
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    return head + " is not writable (" + std::strerror(errno) + ")";
+  return {};
 }
 
 // Whether one file of this extension holds every returned shape (3MF
@@ -254,13 +278,10 @@ int run(Options& o, std::ostream& out, std::ostream& err, std::vector<fs::path>*
     if (o.script.output_dir.empty()) o.script.output_dir = ".";
   }
   for (const std::string& output : o.outputs) {
-    if (is_directory_target(output) && !o.list_params) {
-      std::error_code ec;  // made before the script runs, so export() can write there
-      fs::create_directories(output, ec);
-      if (ec) {
-        err << "versor: cannot create the output folder " << output << ": " << ec.message() << '\n';
-        return 1;
-      }
+    if (o.list_params) break;
+    if (const std::string problem = output_problem(output); !problem.empty()) {
+      err << "versor: " << problem << '\n';
+      return 1;
     }
   }
   const ScriptResult r = run_script(o.script);
@@ -350,6 +371,11 @@ int run_frames(const Options& o, std::ostream& out, std::ostream& err) {
   const std::string flags = m[1];
   const int width = flags.empty() ? 0 : std::stoi(flags);
   const std::string prefix = m.prefix(), suffix = m.suffix();
+  if (const std::string problem = output_problem(prefix + "0" + suffix, pattern);
+      !problem.empty()) {
+    err << "versor: " << problem << '\n';
+    return 1;
+  }
   std::vector<std::string> outs(static_cast<std::size_t>(n)), errs(outs.size());
   std::vector<int> status(outs.size(), 0);
   parallel_for(
@@ -367,9 +393,6 @@ int run_frames(const Options& o, std::ostream& out, std::ostream& err) {
         text << t;
         std::erase_if(f.script.defines, [](const Define& d) { return d.name == "t"; });
         f.script.defines.push_back({"t", text.str()});
-        std::error_code ec;
-        const fs::path parent = fs::path(f.outputs.front()).parent_path();
-        if (!parent.empty()) fs::create_directories(parent, ec);
         std::ostringstream fo, fe;
         status[i] = run(f, fo, fe);
         outs[i] = fo.str();
@@ -499,6 +522,12 @@ int watch_main(int argc, const char* const* argv, std::ostream& out, std::ostrea
   Options o;
   if (const auto status = parse(argc - 1, argv + 1, o, out, err, true)) return *status;
   const fs::path script = o.script.script;
+  for (const std::string& output : o.outputs) {
+    if (const std::string problem = output_problem(output); !problem.empty()) {
+      err << "versor watch: " << problem << '\n';
+      return 1;
+    }
+  }
   return watch(
       script,
       [&] {

@@ -22,10 +22,16 @@ namespace {
 namespace fs = std::filesystem;
 
 int stop_pipe[2] = {-1, -1};
+struct sigaction old_int {};
+struct sigaction old_term {};
 
 void on_signal(int) {
   const char byte = 1;
   [[maybe_unused]] const ssize_t n = write(stop_pipe[1], &byte, 1);
+  // A second Ctrl-C goes to the handlers from before (the command's removes
+  // the temporary files of a write in progress, then ends the process).
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
 }
 
 // The process's SIGINT/SIGTERM handlers while a watch runs, put back after.
@@ -35,20 +41,15 @@ class Signals {
     struct sigaction sa {};
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
   }
   ~Signals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
   }
   Signals(const Signals&) = delete;
   Signals& operator=(const Signals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
 };
 
 class Fd {

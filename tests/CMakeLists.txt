@@ -33,6 +33,7 @@ add_executable(versor_tests
   watch_test.cpp
   engine_cli_test.cpp
   hostile_test.cpp
+  outputs_test.cpp
   openscad_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
@@ -81,6 +82,9 @@ endforeach()
 # One script per section of the API (docs/API.md) (tests/api/*.lua): each asserts its own
 # results and writes what it returns through the export contract.
 set(api_out ${CMAKE_CURRENT_BINARY_DIR}/api)
+foreach(section shapes records matrices booleans params)
+  file(MAKE_DIRECTORY ${api_out}/${section})  # (-o DIR/ writes into a folder that exists)
+endforeach()
 foreach(section shapes records matrices booleans)
   add_test(NAME api.${section}
            COMMAND versor ${CMAKE_CURRENT_SOURCE_DIR}/api/${section}.lua -o ${api_out}/${section}/

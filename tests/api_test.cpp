@@ -401,6 +401,7 @@ return out)");
   for (const char* f : {"x-p1.stl", "x-p2.stl", "x-p3.stl"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "x.stl"));
 
+  fs::create_directories(dir / "parts");  // (-o DIR/ writes into a folder that exists)
   auto folder = cli({script, "-o", (dir / "parts").string() + "/"});
   ASSERT_EQ(folder.status, 0) << folder.err;
   EXPECT_TRUE(fs::exists(dir / "parts" / "p1.stl"));

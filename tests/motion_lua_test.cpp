@@ -93,6 +93,7 @@ double stl_volume(const fs::path& p) {
 TEST(Frames, EachFrameMatchesASingleRunWithItsT) {
   test::TempDir dir;
   const std::string source = "local t = time()\nreturn cube(1 + t)\n";
+  fs::create_directories(dir / "out");
   const auto r =
       run_script(dir, source, {"--frames", "4", "-o", (dir / "out" / "f_%02d.stl").string()});
   ASSERT_EQ(r.status, 0) << r.err;

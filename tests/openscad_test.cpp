@@ -595,6 +595,7 @@ return back)x");
   test::write_file(dir / "parts.lua",
                    "export(square(3), 'flat/sq.dxf')\nexport(circle{r = 1, fn = 4}, 'c.svg')\n"
                    "return cube(1)");
+  fs::create_directories(dir / "out");
   const auto ex = test::versor_cmd({(dir / "parts.lua").string(), "-o", (dir / "out/").string()});
   ASSERT_EQ(ex.status, 0) << ex.err;
   EXPECT_TRUE(fs::exists(dir / "out/flat/sq.dxf") && fs::exists(dir / "out/c.svg")) << ex.out;

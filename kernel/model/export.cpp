@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,15 +20,29 @@ namespace versor {
 
 namespace {
 
-// Writes parts that passed the contract: the format's own writer, with
-// parts, names and colours where the format has them.
-void write_parts(const std::filesystem::path& path, MeshFormat format,
+// Stages parts that passed the contract: the format's own writer, with
+// parts, names and colours where the format has them (an OBJ's colours in
+// an MTL file beside it).
+void stage_parts(StagedFiles& files, const std::filesystem::path& path, MeshFormat format,
                  const std::vector<Part>& parts, bool ascii_stl) {
-  const StageTimer timer(Stage::Write);
   const bool plain = parts.size() == 1 && !parts.front().color;
-  if (format == MeshFormat::ThreeMf) return write_3mf(path, parts);
-  if (format == MeshFormat::Obj && !plain) return write_obj(path, parts);  // and its .mtl
-  write_file_atomically(path, [&](std::ostream& f) {
+  if (format == MeshFormat::ThreeMf)
+    return files.stage(path, [&](std::ostream& f) { write_3mf(f, parts); });
+  if (format == MeshFormat::Obj && !plain) {
+    std::filesystem::path mtl_path = path;
+    mtl_path.replace_extension(".mtl");
+    std::ostringstream mtl;
+    files.stage(path,
+                [&](std::ostream& f) { write_obj(f, mtl, mtl_path.filename().string(), parts); });
+    const std::string text = mtl.str();
+    if (!text.empty()) {
+      files.stage(mtl_path, [&](std::ostream& f) {
+        f.write(text.data(), static_cast<std::streamsize>(text.size()));
+      });
+    }
+    return;
+  }
+  files.stage(path, [&](std::ostream& f) {
     const Mesh& m = parts.front().mesh;
     if (format == MeshFormat::Stl)
       return ascii_stl ? write_stl_ascii(f, m) : write_stl_binary(f, m);
@@ -218,7 +233,10 @@ void export_stl(const std::filesystem::path& path, const Mesh& input) {
   RoundingRepair repair;
   Mesh m = round_for_export(input, Precision::Float, &repair);
   check_printable(m, Precision::Float, repair);
-  write_parts(path, MeshFormat::Stl, {Part{{}, std::nullopt, std::move(m)}}, false);
+  const StageTimer timer(Stage::Write);
+  StagedFiles files;
+  stage_parts(files, path, MeshFormat::Stl, {Part{{}, std::nullopt, std::move(m)}}, false);
+  files.commit();
 }
 
 Exported export_parts(const std::filesystem::path& path, const std::vector<NamedShape>& shapes,
@@ -232,17 +250,26 @@ std::vector<Exported> export_all(const std::vector<ExportTarget>& targets, const
   std::vector<Ready> ready;
   for (const ExportTarget& t : targets)
     ready.push_back(prepared(t.path, t.shapes, o, evaluations, triangles));
+  // Every file to a temporary first, then all renamed: a file that cannot
+  // be written leaves the others as they were too.
+  const StageTimer timer(Stage::Write);
+  StagedFiles files;
   std::vector<Exported> done;
   for (const Ready& r : ready) {
     if (r.format) {
-      write_parts(r.path, *r.format, r.parts, o.ascii_stl);
+      stage_parts(files, r.path, *r.format, r.parts, o.ascii_stl);
     } else if (r.outline) {
-      write_outline(r.path, r.region, *r.outline);
+      const std::string text =
+          *r.outline == OutlineFormat::Svg ? svg_text(r.region) : dxf_text(r.region);
+      files.stage(r.path, [&](std::ostream& f) {
+        f.write(text.data(), static_cast<std::streamsize>(text.size()));
+      });
     } else {
-      write_file_atomically(r.path, [&](std::ostream& f) { write_png(f, r.image); });
+      files.stage(r.path, [&](std::ostream& f) { write_png(f, r.image); });
     }
     done.push_back(r.done);
   }
+  files.commit();
   return done;
 }
 

@@ -2,7 +2,7 @@
 -- (squad rotations and Hermite motion, continuous velocity through the keys),
 -- and its hand turns with it. Each frame is one run with t = i/N.
 --
---   versor scripts/examples/swinging_arm.lua --frames 60 -o out/arm_%03d.stl
+--   versor scripts/examples/swinging_arm.lua --frames 60 -o out/arm_%03d.stl  (after mkdir out)
 --   versor scripts/examples/swinging_arm.lua -D t=0.25 -o arm.stl
 
 local t = time()

@@ -183,10 +183,45 @@ void write_obj(std::ostream& obj, std::ostream& mtl, const std::string& mtl_name
 // The OBJ at `path` and its MTL beside it (same stem, ".mtl"), both atomic.
 void write_obj(const std::filesystem::path& path, const std::vector<Part>& parts);
 
-// Runs `write` on a temporary file beside `path`, flushes it and renames it
-// over `path`. If anything fails the temporary file is removed and `path` is
-// untouched. Throws Error(Io) naming the file.
+// Files replaced as one set. stage() runs `write` on a temporary file
+// beside `path`, ".NAME.tmp-XXXXXX", and flushes it; commit() renames every
+// staged file over its path, in order. Until then no path is touched: a set
+// destroyed before commit(), or a stage() that throws, removes its
+// temporaries. So several outputs are written all together or not at all
+// (only a rename failing in commit(), which a target turned folder since
+// stage() can cause, leaves the ones renamed before it replaced).
+// stage() first removes the temporaries of `path` that no process is
+// writing (each writer holds an flock on its temporary): the remains of a
+// run that was killed. Throws Error(Io) naming the file.
+class StagedFiles {
+ public:
+  StagedFiles() = default;
+  ~StagedFiles();
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+
+  void stage(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
+  void commit();
+
+ private:
+  struct Staged {
+    std::filesystem::path path;
+    std::string temp;
+    int fd = -1;    // holds the lock; -1 once renamed
+    int slot = -1;  // in the table the signal handler reads
+  };
+  std::vector<Staged> staged_;
+};
+
+// One file through a StagedFiles: staged, then committed.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write);
+
+// For programs: handlers for SIGINT, SIGTERM and SIGHUP that remove the
+// temporaries of every StagedFiles alive in the process (up to 64 at once;
+// async-signal-safe), then raise the signal again under the handler that
+// was there before, so the process ends as that signal says (a signal the
+// process ignored stays ignored). Installed once; later calls do nothing.
+void remove_temporaries_on_signal();
 
 }  // namespace versor
