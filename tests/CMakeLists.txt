@@ -125,12 +125,16 @@ add_test(NAME regression.suite_cgal COMMAND versor test --engine cgal
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # ---- reader fuzz targets --------------------------------------------------------
-# One libFuzzer entry point per reader (fuzz/fuzz_{stl,off,obj}.cpp). By default
-# each is linked with fuzz/standalone_main.cpp and CTest runs it once over the
-# corpus in data/, so every build exercises the entry points. With
-# -DVERSOR_FUZZ=ON and Clang they are real libFuzzer binaries instead, built
-# with the kernel compiled again under -fsanitize=fuzzer-no-link for coverage
-# (how to run them: the comment at the top of fuzz/standalone_main.cpp).
+# One libFuzzer entry point per reader (fuzz/fuzz_*.cpp: stl, off, obj, 3mf,
+# 3mf_xml (the model XML, packed before reading), svg, dxf). By default each
+# is linked with fuzz/standalone_main.cpp and CTest runs it once over its
+# committed corpus, so every build exercises the entry points: a fixed amount
+# of work, the same every run. With -DVERSOR_FUZZ=ON and Clang they are real
+# libFuzzer binaries instead, built with the kernel compiled again under
+# -fsanitize=fuzzer-no-link for coverage; CTest then replays the corpus
+# (fuzz.NAME) and makes 2,000 seeded mutations of it (200 for 3MF;
+# fuzz.NAME.mutations).
+# bench/fuzz.sh fuzzes each for a while (see fuzz/standalone_main.cpp).
 option(VERSOR_FUZZ "Build the reader fuzz targets with libFuzzer, ASan and UBSan (Clang only)" OFF)
 set(VERSOR_LIBFUZZER OFF)
 if(VERSOR_FUZZ)
@@ -141,8 +145,21 @@ if(VERSOR_FUZZ)
   endif()
 endif()
 
-set(VERSOR_FUZZ_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/broken ${CMAKE_CURRENT_SOURCE_DIR}/data/good
-                     ${CMAKE_CURRENT_SOURCE_DIR}/data/parses_but_open)
+# Each target's corpus: what it reads first, then the other readers' files
+# (a reader must refuse them cleanly too), and what fuzzing found
+# (fuzz/corpus/NAME: a minimised corpus, crashes once fixed included).
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set(mesh_data ${data}/good ${data}/broken ${data}/parses_but_open)
+set(fuzz_data_stl ${mesh_data} ${corpus}/stl)
+set(fuzz_data_off ${mesh_data} ${corpus}/off)
+set(fuzz_data_obj ${mesh_data} ${corpus}/obj)
+set(fuzz_data_3mf ${data}/3mf ${mesh_data} ${corpus}/3mf)
+set(fuzz_data_3mf_xml ${corpus}/3mf_xml)
+set(fuzz_data_svg ${data}/outline ${mesh_data} ${corpus}/svg)
+set(fuzz_data_dxf ${data}/outline ${mesh_data} ${corpus}/dxf)
+set(VERSOR_FUZZ_TARGETS stl off obj 3mf 3mf_xml svg dxf)
+
 if(VERSOR_LIBFUZZER)
   set(VERSOR_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
@@ -160,36 +177,48 @@ if(VERSOR_LIBFUZZER)
                                                    PkgConfig::FREETYPE PkgConfig::HARFBUZZ
                                                    PkgConfig::FONTCONFIG PkgConfig::TINYXML2
                                                    PkgConfig::LIBPNG)
-  # libFuzzer runs the files it is given once (a folder would start fuzzing).
-  set(fuzz_inputs)
-  foreach(dir IN LISTS VERSOR_FUZZ_DATA)
-    file(GLOB dir_files CONFIGURE_DEPENDS ${dir}/*)
-    list(APPEND fuzz_inputs ${dir_files})
-  endforeach()
 endif()
 
-# The 3MF reader's own corpus (zip packages; the text corpora are fed to it too).
-set(VERSOR_FUZZ_DATA_3MF ${CMAKE_CURRENT_SOURCE_DIR}/data/3mf ${VERSOR_FUZZ_DATA})
-# The outline readers' corpus (SVG and DXF; the mesh corpora are fed to them too).
-set(VERSOR_FUZZ_DATA_OUTLINE ${CMAKE_CURRENT_SOURCE_DIR}/data/outline ${VERSOR_FUZZ_DATA})
-foreach(reader stl off obj 3mf svg dxf)
-  if(VERSOR_LIBFUZZER)
-    add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp)
-    target_compile_options(fuzz_${reader} PRIVATE ${VERSOR_FUZZ_FLAGS})
-    target_link_options(fuzz_${reader} PRIVATE ${VERSOR_FUZZ_FLAGS})
-    target_link_libraries(fuzz_${reader} PRIVATE versor_kernel_fuzz versor_warnings)
-    add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${fuzz_inputs})
-  else()
-    add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp fuzz/standalone_main.cpp)
-    target_link_libraries(fuzz_${reader} PRIVATE versor_kernel versor_warnings)
-    set(data ${VERSOR_FUZZ_DATA})
-    if(reader STREQUAL "3mf")
-      set(data ${VERSOR_FUZZ_DATA_3MF})
-    elseif(reader STREQUAL "svg" OR reader STREQUAL "dxf")
-      set(data ${VERSOR_FUZZ_DATA_OUTLINE})
+foreach(reader IN LISTS VERSOR_FUZZ_TARGETS)
+  set(target fuzz_${reader})
+  set(dirs)
+  foreach(dir IN LISTS fuzz_data_${reader})
+    if(IS_DIRECTORY ${dir})
+      list(APPEND dirs ${dir})
     endif()
-    add_test(NAME fuzz.${reader} COMMAND fuzz_${reader} ${data})
+  endforeach()
+  if(VERSOR_LIBFUZZER)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_compile_options(${target} PRIVATE ${VERSOR_FUZZ_FLAGS})
+    target_link_options(${target} PRIVATE ${VERSOR_FUZZ_FLAGS})
+    target_link_libraries(${target} PRIVATE versor_kernel_fuzz versor_warnings)
+    # libFuzzer runs the files it is given once (a folder would start fuzzing).
+    set(files)
+    foreach(dir IN LISTS dirs)
+      file(GLOB dir_files CONFIGURE_DEPENDS ${dir}/*)
+      list(APPEND files ${dir_files})
+    endforeach()
+    add_test(NAME fuzz.${reader} COMMAND ${target} ${files})
+    # A fixed number of seeded mutations (fewer through lib3mf, ~40 ms each
+    # under the sanitizers); new inputs go to a scratch folder.
+    set(runs 2000)
+    if(reader MATCHES "^3mf")
+      set(runs 200)
+    endif()
+    set(scratch ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scratch/${reader})
+    file(MAKE_DIRECTORY ${scratch})
+    add_test(NAME fuzz.${reader}.mutations
+             COMMAND ${target} -seed=1 -runs=${runs} -max_len=4096 -timeout=20 ${scratch} ${dirs})
+    # (lib3mf's known leak of libzip memory: tests/lsan.supp)
+    set_tests_properties(fuzz.${reader} fuzz.${reader}.mutations PROPERTIES ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  else()
+    add_executable(${target} fuzz/${target}.cpp fuzz/standalone_main.cpp)
+    target_link_libraries(${target} PRIVATE versor_kernel versor_warnings)
+    add_test(NAME fuzz.${reader} COMMAND ${target} ${dirs})
   endif()
+  # (the XML target packs its input with a private helper, io/io_util.h)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/kernel)
 endforeach()
 
 if(test_env)

@@ -84,6 +84,12 @@ class TextOut {
   std::ostream& out_;
 };
 
+// @name 3MF
+// A 3MF package (zip: content types, relationships) whose model part
+// 3D/3dmodel.model holds `model`, as write_3mf packs its own: for feeding
+// model XML to read_3mf (the XML fuzz target).
+std::string package_3mf(const std::string& model);
+
 // @name Polygons
 // Appends the triangles of one polygonal face, given as indices into
 // `vertices` (already range-checked), to `out`. A triangle is kept as it is;

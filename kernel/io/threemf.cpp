@@ -579,6 +579,12 @@ void write_3mf(const std::filesystem::path& path, const std::vector<Part>& parts
   write_file_atomically(path, [&](std::ostream& out) { write_3mf(out, parts); });
 }
 
+std::string io_detail::package_3mf(const std::string& model) {
+  return package({{"[Content_Types].xml", kContentTypes},
+                  {"_rels/.rels", kRelationships},
+                  {"3D/3dmodel.model", model}});
+}
+
 std::vector<Part> read_3mf(std::istream& in, const std::string& name, const ReadLimits& limits) {
   std::string bytes = io_detail::read_all(in, name, limits);
   if (bytes.empty()) fail(ErrorCode::Format, name + ": the file is empty");

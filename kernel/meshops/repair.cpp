@@ -177,7 +177,10 @@ Cleaned clean(std::vector<Triangle> tris, const std::vector<Vec3>& x) {
     groups[s].push_back(f);
   }
   std::vector<bool> keep(kept.size(), true);
-  for (auto& [sorted, members] : groups) {
+  for (const auto& group : groups) {
+    // (not a structured binding: Clang 14 cannot capture one in the lambda)
+    const Triangle& sorted = group.first;
+    const std::vector<std::size_t>& members = group.second;
     if (members.size() == 1) continue;
     auto even = [&](std::size_t f) {  // is kept[f] an even permutation of `sorted`?
       const Triangle& t = kept[f];

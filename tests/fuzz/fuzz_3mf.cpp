@@ -2,6 +2,7 @@
 // it; its corpus is tests/data/3mf). The parts come back merged into one
 // mesh for the common checks.
 #include <versor/io.h>
+#include <versor/mesh.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -13,13 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       data, size, "fuzz.3mf",
       [](std::istream& in, const char* name, const versor::ReadLimits& limits) {
         versor::Mesh all;
-        for (const versor::Part& p : versor::read_3mf(in, name, limits)) {
-          const auto base = static_cast<std::uint32_t>(all.vertices.size());
-          all.vertices.insert(all.vertices.end(), p.mesh.vertices.begin(), p.mesh.vertices.end());
-          for (const versor::Triangle& t : p.mesh.triangles) {
-            all.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-          }
-        }
+        for (const versor::Part& p : versor::read_3mf(in, name, limits)) append(all, p.mesh);
         return all;
       });
 }

@@ -1,19 +1,27 @@
 // A stand-in for libFuzzer's main(): runs LLVMFuzzerTestOneInput once on every
 // file named on the command line, or on every file in a named folder (sorted,
-// not recursive). CTest runs each fuzz target this way over tests/data, so the
-// entry points are exercised on every build, with any compiler.
+// not recursive). CTest runs each fuzz target this way over its committed
+// corpus (tests/CMakeLists.txt lists which folders), so the entry points are
+// exercised on every build, with any compiler, by a fixed amount of work.
 //
-// The real fuzzer (Clang, libFuzzer with AddressSanitizer and UBSan):
+// The real fuzzer (Clang, libFuzzer with AddressSanitizer and UBSan; Debian:
+// apt-get install clang):
 //
-//   CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVERSOR_FUZZ=ON
-//   cmake --build build-fuzz -j2 --target fuzz_stl fuzz_off fuzz_obj
+//   export CXX=clang++ CC=clang
+//   cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVERSOR_FUZZ=ON
+//   cmake --build build-fuzz -j2 --target fuzz_stl fuzz_off fuzz_obj fuzz_3mf
+//   cmake --build build-fuzz -j2 --target fuzz_3mf_xml fuzz_svg fuzz_dxf
+//   bench/fuzz.sh 600    # each target for ten minutes, from its corpus
+//
+// or one by hand, on a scratch copy of its corpus (libFuzzer writes new
+// inputs into its first folder):
+//
 //   mkdir -p /tmp/corpus-stl && cp tests/data/good/*.stl tests/data/broken/*.stl /tmp/corpus-stl
 //   build-fuzz/bin/fuzz_stl /tmp/corpus-stl -max_total_time=60 -max_len=4096
 //
-// (likewise fuzz_off with *.off and fuzz_obj with *.obj). Give libFuzzer a
-// scratch copy of the corpus: it writes new inputs into its first folder. A
-// crash is saved as crash-<sha1>; replay it with `build-fuzz/bin/fuzz_stl
-// crash-<sha1>` or with this driver, and add it to tests/data/broken once fixed.
+// A crash is saved as crash-<sha1>; replay it with `build-fuzz/bin/fuzz_stl
+// crash-<sha1>` or with this driver, and add it to tests/fuzz/corpus/<target>
+// once fixed.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
