@@ -19,6 +19,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-600}; shift || true
 build=${1:-build-fuzz}; shift || true
+build=$(cd "$build" 2>/dev/null && pwd) || { echo "bench/fuzz.sh: no build folder ${1:-build-fuzz}" >&2; exit 2; }
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(stl off obj 3mf 3mf_xml svg dxf)
 out=${FUZZ_OUT:-$(mktemp -d /tmp/versor-fuzz.XXXXXX)}
@@ -45,9 +46,12 @@ for t in "${targets[@]}"; do
   for d in $(seeds_for "$t"); do
     [ -d "$d" ] && find "$d" -maxdepth 1 -type f -exec cp -n {} "$work/corpus/" \;
   done
+  # lib3mf's leak is in every 3MF read: libFuzzer would run LeakSanitizer
+  # after nearly each input (8 inputs a second instead of hundreds).
+  leaks=1; case $t in 3mf*) leaks=0 ;; esac
   echo "fuzz_$t: $seconds s from $(ls "$work/corpus" | wc -l) seeds, into $work"
   if (cd "$work" && nice -n 10 "$bin" corpus -max_total_time="$seconds" -max_len=4096 \
-        -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 > log 2>&1); then
+        -timeout=20 -rss_limit_mb=4096 -detect_leaks=$leaks -print_final_stats=1 > log 2>&1); then
     grep -E '^(#[0-9]+|stat::number_of_executed_units|stat::peak_rss_mb)' "$work/log" | tail -3
   else
     status=1

@@ -154,6 +154,35 @@ TEST(ThreeMf, BrokenPackagesAreFormatErrors) {
   }
 }
 
+// What fuzz_3mf found (tests/fuzz/corpus/3mf): a part claiming 4 GB made
+// the size check read the archive's entry name after closing the archive
+// (use after free, under ASan); a part claiming 1.5 GB had that much
+// allocated before a byte was unpacked (5 s and 1.4 GB for a 0.9 KB file).
+TEST(ThreeMf, FuzzFindingsAreClearErrors) {
+  namespace fs = std::filesystem;
+  const fs::path corpus = fs::path(VERSOR_TEST_DATA) / ".." / "fuzz" / "corpus" / "3mf";
+  const fs::path over = corpus / "uaf_part_size_over_limit.3mf";
+  try {
+    read_3mf(over);
+    ADD_FAILURE() << "read a part over the limit";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Limit);
+    EXPECT_EQ(std::string(e.what()), over.string() +
+                                         ": its part '3D/3dmodel.model' unpacks to more than "
+                                         "the limit of 2147483648 bytes");
+  }
+  const fs::path claims = corpus / "claims_1_5_gb_part.3mf";
+  try {
+    read_3mf(claims);
+    ADD_FAILURE() << "read an inconsistent package";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Format);
+    EXPECT_EQ(std::string(e.what()), claims.string() +
+                                         ": ZIP file contains inconsistencies. It might load "
+                                         "with errors or incorrectly.");
+  }
+}
+
 TEST(PartsOff, ColouredPartsWriteCoff) {
   const auto parts = two_parts();
   std::ostringstream out;

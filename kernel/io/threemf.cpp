@@ -270,18 +270,24 @@ void check_placements(const std::string& bytes, const std::string& name, const R
     const std::string_view n(entry);
     if (n.size() < 6 || n.substr(n.size() - 6) != ".model") continue;
     if (!(st.valid & ZIP_STAT_SIZE) || st.size > limits.max_bytes) {
+      // (the message first: the entry's name belongs to the archive)
+      const std::string message = name + ": its part " + io_detail::quote(n) +
+                                  " unpacks to more than the limit of " +
+                                  std::to_string(limits.max_bytes) + " bytes";
       zip_close(archive);
-      fail(ErrorCode::Limit, name + ": its part " + std::string(n) +
-                                 " unpacks to more than the limit of " +
-                                 std::to_string(limits.max_bytes) + " bytes");
+      fail(ErrorCode::Limit, message);
     }
-    std::string xml(st.size, '\0');
+    // Read as it unpacks, not by the size the entry claims: a 900-byte file
+    // that claims 1.5 GB would otherwise have that much allocated at once.
+    std::string xml;
     zip_file_t* f = zip_fopen_index(archive, index, 0);
     if (!f) continue;
-    const zip_int64_t got = zip_fread(f, xml.data(), st.size);
+    char chunk[1 << 16];
+    zip_int64_t got = 0;
+    while (xml.size() < st.size && (got = zip_fread(f, chunk, sizeof chunk)) > 0)
+      xml.append(chunk, static_cast<std::size_t>(got));
     zip_fclose(f);
     if (got < 0) continue;
-    xml.resize(static_cast<std::size_t>(got));
     total = std::min(limits.max_objects + 1, total + placements(xml, limits.max_objects));
   }
   zip_close(archive);
