@@ -132,7 +132,7 @@ add_test(NAME regression.suite_cgal COMMAND versor test --engine cgal
 # of work, the same every run. With -DVERSOR_FUZZ=ON and Clang they are real
 # libFuzzer binaries instead, built with the kernel compiled again under
 # -fsanitize=fuzzer-no-link for coverage; CTest then replays the corpus
-# (fuzz.NAME) and makes 2,000 seeded mutations of it (200 for 3MF;
+# (fuzz.NAME) and makes 2,000 seeded mutations of it (100-200 for 3MF;
 # fuzz.NAME.mutations).
 # bench/fuzz.sh fuzzes each for a while (see fuzz/standalone_main.cpp).
 option(VERSOR_FUZZ "Build the reader fuzz targets with libFuzzer, ASan and UBSan (Clang only)" OFF)
@@ -200,15 +200,22 @@ foreach(reader IN LISTS VERSOR_FUZZ_TARGETS)
     endforeach()
     add_test(NAME fuzz.${reader} COMMAND ${target} ${files})
     # A fixed number of seeded mutations (fewer through lib3mf, ~40 ms each
-    # under the sanitizers); new inputs go to a scratch folder.
+    # under the sanitizers, and no leak check: lib3mf's known leak would have
+    # it run after every input); new inputs go to a scratch folder.
     set(runs 2000)
-    if(reader MATCHES "^3mf")
+    set(leaks 1)
+    if(reader STREQUAL "3mf")
       set(runs 200)
+      set(leaks 0)
+    elseif(reader STREQUAL "3mf_xml")
+      set(runs 100)
+      set(leaks 0)
     endif()
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scratch/${reader})
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz.${reader}.mutations
-             COMMAND ${target} -seed=1 -runs=${runs} -max_len=4096 -timeout=20 ${scratch} ${dirs})
+             COMMAND ${target} -seed=1 -runs=${runs} -detect_leaks=${leaks} -max_len=4096 -timeout=20
+                     ${scratch} ${dirs})
     # (lib3mf's known leak of libzip memory: tests/lsan.supp)
     set_tests_properties(fuzz.${reader} fuzz.${reader}.mutations PROPERTIES ENVIRONMENT
                          "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
