@@ -69,6 +69,74 @@ print(d:is_manifold(), string.format("%.17g", d:volume()), (a - a):triangles())
   EXPECT_EQ(r.out.substr(r.out.rfind('\t') + 1), "0\n") << r.out;  // minus itself: empty
 }
 
+// scripts/examples/wall_hook.lua, cut down: a cone whose bottom ring lies on
+// a cylinder's side, turned a quarter, cut from a block. The cone's side
+// touches the cylinder's flat faces along whole edges; a corner computed a
+// hair off the plane in doubles once dropped such a pair from the candidates,
+// the windings came out wrong and the engine fell back to CGAL. Both engines
+// must agree and the plane engine must not need the fallback.
+TEST(EngineCli, ConeRingOnACylinderSideNeedsNoFallback) {
+  test::TempDir dir;
+  const std::string source = R"(
+local pin = cylinder{h = 7, d = 4, fn = 24} + cylinder{h = 2.01, r1 = 2, r2 = 4, fn = 24}:translate(0, 0, 4)
+local s = difference{cube{5, 70, 16}, pin:rotate_about(90, {0, 1, 0}, {0, 0, 0}):translate(-1, 61, 8)}
+print(s:is_manifold(), s:genus(), string.format("%.9f", s:volume()))
+)";
+  const Outcome plane = run_script(dir, source);
+  ASSERT_EQ(plane.status, 0) << plane.err;
+  EXPECT_TRUE(plane.err.empty()) << plane.err;  // no fallback note
+  const Outcome cgal = run_script(dir, source, {"--engine", "cgal"});
+  ASSERT_EQ(cgal.status, 0) << cgal.err;
+  ASSERT_EQ(plane.out.substr(0, 7), "true\t1\t") << plane.out;  // one hole through
+  ASSERT_EQ(cgal.out.substr(0, 7), "true\t1\t") << cgal.out;
+  // The inputs are off the grid (a 24-gon): equal within the snap bound.
+  EXPECT_NEAR(std::stod(plane.out.substr(7)), std::stod(cgal.out.substr(7)), 1e-6) << plane.out;
+}
+
+// A cylinder minus a cone that starts on its side with the same ring and
+// narrows upwards: what is left above the ring is a wedge whose edge lies on
+// the ring, touching the rest along that line. No valid solid; CGAL says so,
+// and the plane engine must too (it had linked every edge, so the result
+// passed as a manifold of genus 8).
+TEST(EngineCli, ASolidTouchingItselfAlongALineIsRefused) {
+  test::TempDir dir;
+  const std::string source = R"(
+local s = difference{
+  cylinder{h = 1.677, r = 2.6, fn = 17}:translate(0, 0, -2.956),
+  cylinder{h = 2.913, r1 = 2.6, r2 = 2.362, fn = 17}:translate(0, 0, -1.994)}
+print(s:volume())
+)";
+  const Outcome plane = run_script(dir, source);
+  EXPECT_EQ(plane.status, 1) << plane.out;
+  EXPECT_NE(plane.err.find("model.lua:5: the difference has no valid result"), std::string::npos)
+      << plane.err;
+  EXPECT_NE(plane.err.find("touch itself along a line"), std::string::npos) << plane.err;
+  const Outcome cgal = run_script(dir, source, {"--engine", "cgal"});
+  EXPECT_EQ(cgal.status, 1) << cgal.out;
+  EXPECT_NE(cgal.err.find("has no valid result"), std::string::npos) << cgal.err;
+}
+
+// Two hexagonal prisms of one radius on one axis, turned alike (so their
+// planes are snapped, not their corners), the shorter cut from the longer:
+// two prisms are left. Snapped one by one, their side planes differed in the
+// last bits and a tube 1e-9 thick joined the two (one part of genus 1).
+TEST(EngineCli, FacesOnOnePlaneGetOnePlane) {
+  test::TempDir dir;
+  const Outcome r = run_script(dir, R"(
+local turn = function(s) return s:rotate(-179.46, {0, 0, 1}):translate(0.55, -1.89, 0.24) end
+local long = turn(cylinder{h = 3.2, r = 2.8, fn = 6}:translate(0, 0, -0.1))
+local short = turn(cylinder{h = 1.9, r = 2.8, fn = 6}:translate(0, 0, 0.8))
+local s = long - short
+print(s:genus(), s:triangles(), string.format("%.12f", s:volume()))
+)");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // Two closed prisms of 6 sides: 2 * (12 + 8) triangles, genus 0.
+  ASSERT_EQ(r.out.substr(0, 5), "0\t40\t") << r.out;
+  const double hexagon = 1.5 * std::sqrt(3.0) * 2.8 * 2.8;
+  EXPECT_NEAR(std::stod(r.out.substr(5)), hexagon * (3.2 - 1.9), 1e-6) << r.out;
+}
+
 TEST(EngineCli, TimingsCountEveryBooleanEvaluation) {
   test::TempDir dir;
   const Outcome r = run_script(dir, R"(
