@@ -47,7 +47,7 @@ for t in "${targets[@]}"; do
     [ -d "$d" ] && find "$d" -maxdepth 1 -type f -exec cp -n {} "$work/corpus/" \;
   done
   # lib3mf's leak is in every 3MF read: libFuzzer would run LeakSanitizer
-  # after nearly each input (8 inputs a second instead of hundreds).
+  # after nearly every input and report nothing new.
   leaks=1; case $t in 3mf*) leaks=0 ;; esac
   echo "fuzz_$t: $seconds s from $(ls "$work/corpus" | wc -l) seeds, into $work"
   if (cd "$work" && nice -n 10 "$bin" corpus -max_total_time="$seconds" -max_len=4096 \
