@@ -123,13 +123,16 @@ std::string output_problem(const std::string& output, const std::string& shown_o
                                                                : fs::path(".");
   std::string shown = folder.string();
   if (shown.empty() || shown.back() != '/') shown += '/';
+  // (without the trailing '/', so a file named as a folder is "not a folder")
+  std::string bare = shown;
+  while (bare.size() > 1 && bare.back() == '/') bare.pop_back();
   std::error_code ec;
-  const fs::file_status st = fs::status(folder, ec);
+  const fs::file_status st = fs::status(bare, ec);
   const std::string head =
       "cannot write " + (shown_output.empty() ? output : shown_output) + ": the folder " + shown;
   if (!fs::exists(st)) return head + " does not exist (create it first)";
   if (!fs::is_directory(st)) return head + " is not a folder";
-  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+  if (::access(bare.c_str(), W_OK | X_OK) != 0)
     return head + " is not writable (" + std::strerror(errno) + ")";
   return {};
 }

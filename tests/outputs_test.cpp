@@ -209,6 +209,10 @@ TEST(OutputCheck, EveryOutputIsCheckedAndAFileIsNotAFolder) {
   EXPECT_EQ(r.err, "versor: cannot write " + (dir / "file" / "b.stl").string() + ": the folder " +
                        (dir / "file").string() + "/ is not a folder\n");
   EXPECT_FALSE(fs::exists(dir / "a.stl"));
+  const Outcome f = s.run({"-o", (dir / "file").string() + "/"});  // a file as DIR/
+  EXPECT_EQ(f.status, 1);
+  EXPECT_EQ(f.err, "versor: cannot write " + (dir / "file").string() + "/: the folder " +
+                       (dir / "file").string() + "/ is not a folder\n");
 }
 
 TEST(OutputCheck, AnUnknownExtensionFailsBeforeTheScriptRuns) {
