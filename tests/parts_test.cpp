@@ -161,25 +161,25 @@ TEST(ThreeMf, BrokenPackagesAreFormatErrors) {
 TEST(ThreeMf, FuzzFindingsAreClearErrors) {
   namespace fs = std::filesystem;
   const fs::path corpus = fs::path(VERSOR_TEST_DATA) / ".." / "fuzz" / "corpus" / "3mf";
-  const fs::path over = corpus / "uaf_part_size_over_limit.3mf";
-  try {
-    read_3mf(over);
-    ADD_FAILURE() << "read a part over the limit";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::Limit);
-    EXPECT_EQ(std::string(e.what()), over.string() +
-                                         ": its part '3D/3dmodel.model' unpacks to more than "
-                                         "the limit of 2147483648 bytes");
-  }
-  const fs::path claims = corpus / "claims_1_5_gb_part.3mf";
-  try {
-    read_3mf(claims);
-    ADD_FAILURE() << "read an inconsistent package";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::Format);
-    EXPECT_EQ(std::string(e.what()), claims.string() +
-                                         ": ZIP file contains inconsistencies. It might load "
-                                         "with errors or incorrectly.");
+  const struct {
+    const char* file;
+    ErrorCode code;
+    const char* message;  // after the path
+  } cases[] = {
+      {"uaf_part_size_over_limit.3mf", ErrorCode::Limit,
+       ": its part '3D/3dmodel.model' unpacks to more than the limit of 2147483648 bytes"},
+      {"claims_1_5_gb_part.3mf", ErrorCode::Format,
+       ": ZIP file contains inconsistencies. It might load with errors or incorrectly."},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.file);
+    try {
+      read_3mf(corpus / c.file);
+      ADD_FAILURE() << "read it";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), c.code);
+      EXPECT_EQ(std::string(e.what()), (corpus / c.file).string() + c.message);
+    }
   }
 }
 
