@@ -9,6 +9,7 @@
 #include <versor/io.h>
 
 #include "runner.h"
+#include "watchdog.h"
 
 namespace {
 
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   // (32 MiB is the largest threshold glibc takes.)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  versor::lua::enable_watchdog();  // this is the process (lua/watchdog.h)
   // Ctrl-C or a kill during a write leaves no temporary file behind.
   versor::remove_temporaries_on_signal();
   return versor::lua::main(argc, argv, std::cout, std::cerr);

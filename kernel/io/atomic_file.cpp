@@ -20,6 +20,7 @@
 #include <climits>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 
 namespace versor {
 namespace {
@@ -42,12 +43,17 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct sigaction previous[NSIG];
 std::atomic<bool> installed{false};
 
-extern "C" void remove_temporaries_and_reraise(int sig) {
-  const int saved = errno;
+// Removes every listed temporary (async-signal-safe).
+void unlink_listed() {
   for (Slot& s : slots) {
     int live = kLive;
     if (s.state.compare_exchange_strong(live, kTaken)) ::unlink(s.path);
   }
+}
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+  const int saved = errno;
+  unlink_listed();
   // What was there before (the default: end the process) handles the
   // signal raised again once this handler returns.
   ::sigaction(sig, &previous[sig], nullptr);
@@ -90,6 +96,10 @@ void unlist(int slot) {
   // (kTaken: the handler is ending the process; the slot stays taken.)
   slots[slot].state.compare_exchange_strong(live, kFree);
 }
+
+// Held by every commit() while it renames, and taken for good by
+// abandon_atomic_writes: a set is renamed whole before, or not at all.
+std::mutex renames;
 
 // ---- stale temporaries -----------------------------------------------------------
 
@@ -202,11 +212,17 @@ void StagedFiles::stage(const std::filesystem::path& path,
   staged_.push_back(s);
 }
 
+void abandon_atomic_writes() noexcept {
+  renames.lock();  // never unlocked: no rename after this
+  unlink_listed();
+}
+
 void StagedFiles::commit() {
   for (Staged& s : staged_) {
     std::error_code ec;
     if (std::filesystem::is_directory(s.path, ec)) cannot_write(s.path.string(), "it is a folder");
   }
+  const std::lock_guard lock(renames);
   for (Staged& s : staged_) {
     if (std::rename(s.temp.c_str(), s.path.c_str()) != 0)
       cannot_write(s.path.string(), std::strerror(errno));

@@ -117,7 +117,24 @@ bool to_polymesh(const Mesh& m, const std::vector<std::vector<std::uint32_t>>& f
   return true;
 }
 
-Mesh catmull_clark(const Mesh& m, int iterations) {
+// Runs `iterations` steps of an OpenMesh subdivider on `mesh`, one at a
+// time, the budget checked before each.
+template <class Subdivider, class OpenMeshMesh>
+void run_steps(Subdivider& subdivider, OpenMeshMesh& mesh, int iterations, const Budget& budget) {
+  subdivider.attach(mesh);
+  try {
+    for (int i = 0; i < iterations; ++i) {
+      budget.check();
+      subdivider(1);
+    }
+  } catch (...) {
+    subdivider.detach();  // (its destructor would call its pure cleanup())
+    throw;
+  }
+  subdivider.detach();
+}
+
+Mesh catmull_clark(const Mesh& m, int iterations, const Budget& budget) {
   PolyMesh p;
   if (!to_polymesh(m, polygon_form(m), p)) {
     std::vector<std::vector<std::uint32_t>> triangles;
@@ -127,14 +144,13 @@ Mesh catmull_clark(const Mesh& m, int iterations) {
     }
   }
   OpenMesh::Subdivider::Uniform::CatmullClarkT<PolyMesh, double> cc;
-  cc.attach(p);
-  cc(static_cast<std::size_t>(iterations));
-  cc.detach();
+  run_steps(cc, p, iterations, budget);
   return meshops_detail::from_openmesh(p);
 }
 
 template <template <class, class> class Scheme>
-Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what) {
+Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what,
+                         const Budget& budget) {
   TriMesh t = meshops_detail::to_trimesh(m, what);
   Scheme<TriMesh, double> scheme;
   // OpenMesh's weight table covers valences below 50 and is read unchecked;
@@ -144,9 +160,7 @@ Mesh subdivide_triangles(const Mesh& m, int iterations, const std::string& what)
   std::size_t highest = 0;
   for (const auto v : t.vertices()) highest = std::max(highest, std::size_t{t.valence(v)});
   scheme.init_weights(std::max<std::size_t>(50, highest + 1));
-  scheme.attach(t);
-  scheme(static_cast<std::size_t>(iterations));
-  scheme.detach();
+  run_steps(scheme, t, iterations, budget);
   return meshops_detail::from_openmesh(t);
 }
 
@@ -164,7 +178,7 @@ const char* name_of(Subdivision method) {
   return "Catmull–Clark";
 }
 
-Mesh subdivide(const Mesh& m, const Subdivide& options) {
+Mesh subdivide(const Mesh& m, const Subdivide& options, const Budget& budget) {
   if (options.iterations < 0 || options.iterations > 8) {
     fail(ErrorCode::InvalidArgument,
          "subdivide: iterations must be 0..8, got " + std::to_string(options.iterations));
@@ -181,14 +195,14 @@ Mesh subdivide(const Mesh& m, const Subdivide& options) {
   switch (options.method) {
     case Subdivision::Loop:
       return subdivide_triangles<OpenMesh::Subdivider::Uniform::LoopT>(m, options.iterations,
-                                                                       "Loop subdivision");
+                                                                       "Loop subdivision", budget);
     case Subdivision::Sqrt3:
       return subdivide_triangles<OpenMesh::Subdivider::Uniform::Sqrt3T>(m, options.iterations,
-                                                                        "√3 subdivision");
+                                                                        "√3 subdivision", budget);
     case Subdivision::CatmullClark:
       break;
   }
-  return catmull_clark(m, options.iterations);
+  return catmull_clark(m, options.iterations, budget);
 }
 
 }  // namespace versor

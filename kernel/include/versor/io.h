@@ -223,5 +223,11 @@ void write_file_atomically(const std::filesystem::path& path,
 // was there before, so the process ends as that signal says (a signal the
 // process ignored stays ignored). Installed once; later calls do nothing.
 void remove_temporaries_on_signal();
+// For a watchdog about to end the process: removes the temporary files being
+// written at this moment (those the signal handlers' table lists) and holds
+// back every rename from then on: a StagedFiles::commit() renames its whole
+// set before this, or none of it. Does not return the lock: the caller ends
+// the process next.
+void abandon_atomic_writes() noexcept;
 
 }  // namespace versor
