@@ -6,6 +6,8 @@
 #include <iostream>
 #include <string>
 
+#include <versor/io.h>
+
 #include "runner.h"
 #include "watchdog.h"
 
@@ -47,5 +49,7 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   versor::lua::enable_watchdog();  // this is the process (lua/watchdog.h)
+  // Ctrl-C or a kill during a write leaves no temporary file behind.
+  versor::remove_temporaries_on_signal();
   return versor::lua::main(argc, argv, std::cout, std::cerr);
 }
