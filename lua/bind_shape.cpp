@@ -6,6 +6,7 @@
 #include <versor/mesh.h>
 #include <versor/outline.h>
 #include <versor/paths.h>
+#include <versor/printable.h>
 
 #include <array>
 #include <cmath>
@@ -714,7 +715,7 @@ int shape_triangles(lua_State* L) {
 }
 
 int shape_is_manifold(lua_State* L) {
-  lua_pushboolean(L, check_manifold(to_mesh(self(L), budget(L))).ok());
+  lua_pushboolean(L, check_manifold_as_written(to_mesh(self(L), budget(L))).two_manifold());
   return 1;
 }
 

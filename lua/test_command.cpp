@@ -93,6 +93,25 @@ Mesh result_mesh(const std::vector<NamedShape>& shapes, const Budget& budget) {
   return all;
 }
 
+// What an STL of each returned shape would be refused for ("" if nothing):
+// the export contract at float precision (round_for_export, check_printable:
+// closed, no sliver whose normal a reader computes wrongly), so the suite
+// keeps every regression result printable as well as equal to its reference.
+std::string float_refusal(const std::vector<NamedShape>& shapes, const Budget& budget) {
+  for (const NamedShape& s : shapes) {
+    try {
+      RoundingRepair repair;
+      const Mesh m = round_for_export(to_mesh(s.shape, budget), Precision::Float, &repair, budget);
+      check_printable(m, Precision::Float, repair, budget);
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::Limit) throw;
+      return std::string("as STL (float) ") + (s.name.empty() ? "" : "'" + s.name + "' ") +
+             "it would be refused: " + e.what();
+    }
+  }
+  return "";
+}
+
 // The reference is written as any export is (export_parts: evaluated under
 // the script's budget, checked, written atomically), its parts one after
 // another in one OFF.
@@ -181,6 +200,10 @@ Outcome check(const Job& job, bool update, const Limits& limits) {
   } else {
     o = verdict(Verdict::Fail,
                 "no reference " + ref + "; create it with: versor test --update " + shown);
+  }
+  if (o.verdict == Verdict::Pass) {
+    if (const std::string refused = float_refusal(r.shapes, r.budget); !refused.empty())
+      o = verdict(Verdict::Fail, refused);
   }
   o.expectations = r.testing.expectations;
   o.printed = printed.str();

@@ -364,6 +364,8 @@ function Shape:triangles() end
 ---@return integer
 function Shape:genus() end
 
+--- Closed, each edge shared by two triangles of opposite orientation, one fan
+--- around every vertex (false where solids touch at a point only).
 ---@return boolean
 function Shape:is_manifold() end
 

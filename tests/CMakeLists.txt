@@ -34,6 +34,7 @@ add_executable(versor_tests
   engine_cli_test.cpp
   hostile_test.cpp
   openscad_test.cpp
+  sliver_test.cpp
 )
 target_link_libraries(versor_tests PRIVATE versor_kernel versor_lua versor_warnings GTest::gtest_main
                                            CGAL::CGAL gmpxx gmp PkgConfig::LIBPNG)
@@ -77,6 +78,47 @@ foreach(script IN LISTS shape_scripts)
     add_test(NAME script.${name} COMMAND versor ${script})
   endif()
 endforeach()
+
+# No sliver is exported (issue 16): admesh makes zero repairs, normals
+# included, on the STL of every bench model, of every regression reference
+# (models/**/*.off, imported and written as STL) and of the sliver scripts in
+# tests/slivers/ (cases that once made admesh fix normals), the last in both
+# engines.
+if(ADMESH)
+  set(admesh_out ${CMAKE_CURRENT_BINARY_DIR}/admesh)
+  file(MAKE_DIRECTORY ${admesh_out})
+  function(admesh_test name script)
+    add_test(NAME admesh.${name}
+             COMMAND ${CMAKE_COMMAND} -DVERSOR=$<TARGET_FILE:versor> -DADMESH=${ADMESH}
+                     -DSCRIPT=${script} -DOUT=${admesh_out}/${name}.stl ${ARGN}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/admesh_check.cmake)
+  endfunction()
+  file(GLOB bench_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/models/*.lua)
+  foreach(script IN LISTS bench_models)
+    get_filename_component(name ${script} NAME_WE)
+    admesh_test(bench.${name} ${script} -DPARTS=ANY)  # rotated_cubes has inner shells
+  endforeach()
+  file(GLOB sliver_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slivers/*.lua)
+  foreach(script IN LISTS sliver_scripts)
+    get_filename_component(name ${script} NAME_WE)
+    admesh_test(sliver.${name} ${script})
+    admesh_test(sliver.${name}.cgal ${script} "-DARGS=--engine cgal")
+  endforeach()
+  file(GLOB_RECURSE references CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.off)
+  # A script returning several shapes that touch has a reference holding
+  # them all, which as one mesh is no solid; versor test checks each of its
+  # shapes at float precision instead.
+  list(FILTER references EXCLUDE REGEX "/models/regression/named_shapes\\.off$")
+  foreach(reference IN LISTS references)
+    file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR}/models ${reference})
+    string(REGEX REPLACE "\\.off$" "" name ${relative})
+    string(REPLACE "/" "." name ${name})
+    set(script ${admesh_out}/reference.${name}.lua)
+    file(WRITE ${script} "return import(\"${reference}\")\n")
+    admesh_test(reference.${name} ${script} -DPARTS=ANY
+                "-DARGS=--allow-import '${PROJECT_SOURCE_DIR}/models'")
+  endforeach()
+endif()
 
 # One script per section of the API (docs/API.md) (tests/api/*.lua): each asserts its own
 # results and writes what it returns through the export contract.

@@ -123,13 +123,15 @@ TEST(Boolean, DegenerateContacts) {
     }
   }
   // At a point the union is two closed cubes meeting at one corner: every
-  // edge has its two faces, and the file shares the corner.
+  // edge has its two faces, but the corner is pinched (two fans), which no
+  // file can hold as a 2-manifold: the export contract refuses it (issue 16).
   const Shape corner = Shape::boolean(BoolOp::Union, {a, a.translated({1, 1, 1})});
   const Mesh c = round_for_export(to_mesh(corner), Precision::Float);
   EXPECT_DOUBLE_EQ(volume(c), 2);
   EXPECT_EQ(c.triangles.size(), 24u);
   EXPECT_EQ(c.vertices.size(), 15u);
-  EXPECT_NO_THROW(check_printable(c, Precision::Float));
+  EXPECT_EQ(check_manifold(c).pinched_vertices, 1u);
+  EXPECT_THROW(check_printable(c, Precision::Float), Error);
 }
 
 // `a + b + c + ...` from a script nests binary unions, which are planned as

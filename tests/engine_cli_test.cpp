@@ -58,13 +58,14 @@ TEST(EngineCli, CubeTurnedByAHairMinusTheCubeIsValid) {
   const Outcome r = run_script(dir, R"(
 local a = cube(10):rotate(1e-9, {0, 0, 1})
 local d = a - cube(10)
-print(d:is_manifold(), string.format("%.17g", d:volume()), (a - a):triangles())
+print(string.format("%.17g", d:volume()), (a - a):triangles())
 )");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // no fallback
   const double theta = 1e-9 * std::acos(-1.0) / 180;
-  ASSERT_EQ(r.out.substr(0, 5), "true\t") << r.out;
-  const double v = std::stod(r.out.substr(5));
+  // Whether its double mesh is manifold once coincident vertices are welded
+  // (is_manifold()) and exportable: Slivers.AWedgeThinnerThanAFloatIsNothingToWrite.
+  const double v = std::stod(r.out);
   EXPECT_NEAR(v, 1000 * theta, 1e-3 * 1000 * theta) << r.out;
   EXPECT_EQ(r.out.substr(r.out.rfind('\t') + 1), "0\n") << r.out;  // minus itself: empty
 }

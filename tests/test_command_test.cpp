@@ -99,6 +99,27 @@ TEST(TestCommand, UpdateCreatesTheReferenceThenTheSuitePasses) {
 // The acceptance story of the issue: a changed parameter fails exactly that
 // script, naming the measure and the amount; --update rewrites only that
 // reference and the suite passes again.
+// A result equal to its reference still fails when an STL of it would be
+// refused (issue 16: the suite keeps every result printable in float): a
+// cube 1e-7 across is a valid solid in double, but admesh's normals of its
+// triangles vanish in float (cross products under 1e-12).
+TEST(TestCommand, AResultNoStlCanHoldFails) {
+  Project p;
+  p.script("speck.lua", "return cube(1e-7)\n");
+  p.script("cube.lua", "return cube(10)\n");
+  p.test({"--update"});
+  ASSERT_TRUE(fs::exists(p.reference("speck.off")));
+  const Outcome r = p.test({});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out).at(0), "PASS  " + p.path("cube.lua"));
+  EXPECT_EQ(lines(r.out).at(1), "FAIL  " + p.path("speck.lua") +
+                                    ": as STL (float) it would be refused: 12 triangles whose "
+                                    "normal a reader cannot compute in float (caps or needles "
+                                    "thinner than its precision, or triangles too small; it "
+                                    "would be 1 off), first near (3.33333e-08, 6.66667e-08, 0)");
+  EXPECT_EQ(lines(r.out).at(2), "1 passed, 1 failed, 0 errors (0 expectations held)");
+}
+
 TEST(TestCommand, ChangedParameterFailsWithTheMeasureAndUpdateFixesIt) {
   Project p;
   p.script("block.lua", "local size = param('size', 10, 'side')\nreturn cube(size)\n");

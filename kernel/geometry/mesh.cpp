@@ -167,11 +167,38 @@ ManifoldReport check_manifold(const Mesh& m) {
       }
     }
   }
+  if (!r.ok()) return r;
+  // Every edge is right, so around each vertex v the triangles (v, b, c)
+  // map b to c one to one: a single cycle (one fan) unless v is pinched.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> wedge(start[n]);
+  std::copy(start.begin(), start.end() - 1, fill.begin());
+  for (const Triangle& t : m.triangles)
+    for (int i = 0; i < 3; ++i) wedge[fill[t[i]]++] = {t[(i + 1) % 3], t[(i + 2) % 3]};
+  std::vector<char> seen(start[n], 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    const auto first = wedge.begin() + start[v], last = wedge.begin() + start[v + 1];
+    std::sort(first, last);
+    int fans = 0;
+    for (auto w = first; w != last; ++w) {
+      if (seen[w - wedge.begin()]) continue;
+      ++fans;
+      for (auto at = w; !seen[at - wedge.begin()];) {
+        seen[at - wedge.begin()] = 1;
+        const std::uint32_t c = at->second;
+        at = std::lower_bound(first, last, std::pair{c, std::uint32_t{0}});
+        if (at == last || at->first != c) break;  // cannot happen: the edge v -> c exists
+      }
+    }
+    if (fans > 1) {
+      ++r.pinched_vertices;
+      note(m.vertices[v]);
+    }
+  }
   return r;
 }
 
 std::string ManifoldReport::describe() const {
-  if (ok()) return "";
+  if (two_manifold()) return "";
   std::string s;
   auto add = [&](std::size_t count, const char* what) {
     if (count == 0) return;
@@ -181,6 +208,7 @@ std::string ManifoldReport::describe() const {
   add(boundary_edges, "boundary edges (the mesh is open)");
   add(overused_edges, "edges shared wrongly (flipped or non-manifold)");
   add(bad_indices, "triangles with bad vertex indices");
+  add(pinched_vertices, "vertices where the surface touches itself at a point only");
   return s + "; first near " + to_string(sample);
 }
 

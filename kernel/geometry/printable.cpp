@@ -5,6 +5,7 @@
 #include <versor/timings.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 #include <vector>
@@ -23,36 +24,128 @@ std::string precision_name(Precision p) {
   return p == Precision::Float ? "float" : "double";
 }
 
+// The unit normal of (a, b, c) as normal_error says readers compute it, in T.
+template <class T>
+std::array<T, 3> reader_normal(Vec3 a, Vec3 b, Vec3 c) {
+  const T u[3] = {T(T(b.x) - T(a.x)), T(T(b.y) - T(a.y)), T(T(b.z) - T(a.z))};
+  const T v[3] = {T(T(c.x) - T(a.x)), T(T(c.y) - T(a.y)), T(T(c.z) - T(a.z))};
+  // admesh rounds the first product to T before subtracting the second.
+  auto minor = [](T p1, T p2, T q1, T q2) {
+    const double p = static_cast<double>(p1) * static_cast<double>(p2);
+    const double q = static_cast<double>(q1) * static_cast<double>(q2);
+    return T(static_cast<double>(T(p)) - q);
+  };
+  std::array<T, 3> n{minor(u[1], v[2], u[2], v[1]), minor(u[2], v[0], u[0], v[2]),
+                     minor(u[0], v[1], u[1], v[0])};
+  double length = 0;
+  for (const T x : n) length += static_cast<double>(x) * static_cast<double>(x);
+  length = std::sqrt(length);
+  const double shortest = sizeof(T) == sizeof(float) ? 1e-12 : 0;  // admesh's cut
+  if (!(length > shortest)) return {T(0), T(0), T(0)};
+  const double factor = 1 / length;
+  for (T& x : n) x = T(static_cast<double>(x) * factor);
+  return n;
+}
+
 bool flat(const Mesh& m, const Triangle& t) {
   const Vec3 a = m.vertices[t[0]];
   return cross(m.vertices[t[1]] - a, m.vertices[t[2]] - a) == Vec3{};
 }
 
-// Rounding can leave triangles flat with three distinct corners (one put on
-// the opposite edge) and fold features smaller than the grid — slivers a few
-// units in the last place wide, where exact faces meet at tiny angles — into
-// the rest of the surface. While either is there (a few rounds at most),
-// needles and caps under 32 units in the last place of the largest
-// coordinate are removed; that only collapses edges onto an endpoint and
-// flips edges, so every point stays a rounded input point.
-void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair,
-                           const Budget& budget) {
-  double magnitude = 1;
+// The largest coordinate's magnitude (at least `floor`) times 32 units in
+// the last place of `precision`: what rounding can damage.
+double damage_scale(const Mesh& m, Precision precision, double floor = 1) {
+  double magnitude = floor;
   for (const Vec3& v : m.vertices)
     magnitude = std::max({magnitude, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-  const double tolerance = 32 * magnitude * (precision == Precision::Float ? 0x1p-23 : 0x1p-52);
+  return 32 * magnitude * (precision == Precision::Float ? 0x1p-23 : 0x1p-52);
+}
+
+// Pieces (sets of triangles joined by edges) that bound no more volume than
+// a skin `tolerance` thick over their area: what rounding leaves of a solid
+// thinner than the grid (a wedge a hair wide folds flat). They are removed.
+std::size_t drop_thin_pieces(Mesh& m, double tolerance) {
+  if (m.triangles.empty()) return 0;
+  const std::vector<std::uint32_t> piece =
+      face_components(m.triangles, [](std::size_t, std::size_t, std::size_t) { return true; });
+  const std::uint32_t pieces = *std::max_element(piece.begin(), piece.end()) + 1;
+  std::vector<double> volume(pieces, 0), surface(pieces, 0);
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const Vec3 a = m.vertices[m.triangles[f][0]], b = m.vertices[m.triangles[f][1]],
+               c = m.vertices[m.triangles[f][2]];
+    volume[piece[f]] += dot(a, cross(b, c)) / 6;
+    surface[piece[f]] += norm(cross(b - a, c - a)) / 2;
+  }
+  std::size_t dropped = 0;
+  std::vector<Triangle> kept;
+  kept.reserve(m.triangles.size());
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    if (std::fabs(volume[piece[f]]) <= tolerance * surface[piece[f]]) {
+      ++dropped;
+    } else {
+      kept.push_back(m.triangles[f]);
+    }
+  }
+  if (dropped) {
+    m.triangles = std::move(kept);
+    drop_unused_vertices(m);
+  }
+  return dropped;
+}
+
+// Each triangle whose normal a reader computes badly from its first corner
+// (a needle seen from its tip) listed from the corner that gives the best
+// one: the same triangle, the same orientation. Returns how many turned.
+std::size_t turn_to_best_corner(Mesh& m, Precision precision) {
+  std::size_t turned = 0;
+  for (Triangle& t : m.triangles) {
+    const Vec3 p[3] = {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
+    double best = normal_error(p[0], p[1], p[2], precision);
+    if (best < kNormalTolerance) continue;
+    int from = 0;
+    for (int k = 1; k < 3; ++k) {
+      const double e = normal_error(p[k], p[(k + 1) % 3], p[(k + 2) % 3], precision);
+      if (e < best) {
+        best = e;
+        from = k;
+      }
+    }
+    if (from == 0) continue;
+    std::rotate(t.begin(), t.begin() + from, t.end());
+    ++turned;
+  }
+  return turned;
+}
+
+// Rounding can leave triangles flat with three distinct corners (one put on
+// the opposite edge), needles and caps whose normal a reader computes
+// wrongly (ill_defined_normals), and fold features smaller than the grid —
+// slivers a few units in the last place wide, where exact faces meet at
+// tiny angles — into the rest of the surface. While any is there (a few
+// rounds at most): a needle is listed from a corner whose normal is right;
+// what is still ill-defined (caps, which have no such corner), or, for
+// crossings, any needle or cap, is removed if under 32 units in the last
+// place of the largest coordinate; that only collapses edges onto an
+// endpoint and flips edges, so every point stays a rounded input point.
+void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair,
+                           const Budget& budget) {
+  const double tolerance = damage_scale(m, precision);
   for (int round = 0; round < 8; ++round) {
     // find_self_intersections needs a 2-manifold; check_printable reports one that is not.
-    if (!check_manifold(m).ok()) return;
-    const bool damaged = std::any_of(m.triangles.begin(), m.triangles.end(),
-                                     [&](const Triangle& t) { return flat(m, t); }) ||
-                         find_self_intersections(m, budget).pairs > 0;
-    if (!damaged) {
+    if (!check_manifold(m).two_manifold()) return;
+    repair.turned += turn_to_best_corner(m, precision);
+    const IllDefinedNormals ill = ill_defined_normals(m, precision);
+    const bool crossing = ill.triangles.empty() && find_self_intersections(m, budget).pairs > 0;
+    if (ill.triangles.empty() && !crossing) {
       repair.clean = true;
       return;
     }
     const Mesh before = m;
-    remove_almost_degenerate_faces(m, tolerance);
+    if (crossing) {
+      remove_almost_degenerate_faces(m, tolerance);
+    } else {
+      remove_almost_degenerate_faces(m, tolerance, ill.triangles);
+    }
     drop_unused_vertices(m);
     if (m.triangles == before.triangles && m.vertices == before.vertices) return;
     ++repair.cleaned;
@@ -62,6 +155,42 @@ void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair,
 
 }  // namespace
 
+double normal_error(Vec3 a, Vec3 b, Vec3 c, Precision precision) {
+  using L = long double;
+  const L u[3] = {L(b.x) - L(a.x), L(b.y) - L(a.y), L(b.z) - L(a.z)};
+  const L v[3] = {L(c.x) - L(a.x), L(c.y) - L(a.y), L(c.z) - L(a.z)};
+  L n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const L length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(length > 0)) return 1;
+  for (L& x : n) x /= length;
+  std::array<double, 3> reader{};
+  if (precision == Precision::Float) {
+    const std::array<float, 3> f = reader_normal<float>(a, b, c);
+    reader = {f[0], f[1], f[2]};
+  } else {
+    reader = reader_normal<double>(a, b, c);
+  }
+  if (reader == std::array<double, 3>{}) return 1;
+  double worst = 0;
+  for (int i = 0; i < 3; ++i)
+    worst = std::max(worst, static_cast<double>(std::fabs(L(reader[i]) - n[i])));
+  return worst;
+}
+
+IllDefinedNormals ill_defined_normals(const Mesh& m, Precision precision) {
+  IllDefinedNormals r;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const Triangle& t = m.triangles[f];
+    const Vec3 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+    const double e = normal_error(a, b, c, precision);
+    if (e < kNormalTolerance) continue;
+    if (r.triangles.empty()) r.sample = (a + b + c) / 3;
+    r.triangles.push_back(static_cast<std::uint32_t>(f));
+    r.worst = std::max(r.worst, e);
+  }
+  return r;
+}
+
 void check_printable(const Mesh& input, Precision precision) {
   check_printable(input, precision, RoundingRepair{});
 }
@@ -69,11 +198,20 @@ void check_printable(const Mesh& input, Precision precision) {
 void check_printable(const Mesh& input, Precision precision, const RoundingRepair& repair,
                      const Budget& budget) {
   const StageTimer timer(Stage::Check);
-  if (input.triangles.empty())
+  if (input.triangles.empty()) {
+    if (repair.thin_pieces > 0) {
+      fail(ErrorCode::Geometry, "nothing to write: rounded to " + precision_name(precision) +
+                                    ", the solid is thinner than its precision and nothing of it "
+                                    "is left");
+    }
     fail(ErrorCode::Geometry, "nothing to write: the mesh has no triangles");
+  }
   Mesh m = input;
   for (Vec3& v : m.vertices) v = rounded(v, precision);
 
+  const ManifoldReport topology = check_manifold(m);
+  if (!topology.two_manifold())
+    fail(ErrorCode::Geometry, "mesh is not a closed solid: " + topology.describe());
   validate_solid(m, "mesh");
 
   // Two vertices that rounding puts on one point are welded by any reader,
@@ -104,6 +242,14 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
                                   " zero-area triangles after rounding to " +
                                   precision_name(precision) + ", first near " + to_string(sample));
   }
+  const IllDefinedNormals ill = ill_defined_normals(m, precision);
+  if (!ill.triangles.empty()) {
+    fail(ErrorCode::Geometry,
+         std::to_string(ill.triangles.size()) +
+             " triangles whose normal a reader cannot compute in " + precision_name(precision) +
+             " (caps or needles thinner than its precision, or triangles too small; it would be " +
+             format_number(ill.worst) + " off), first near " + to_string(ill.sample));
+  }
 
   if (repair.clean) return;  // round_for_export found no crossing in this very mesh
   const SelfIntersections si = find_self_intersections(m, budget);
@@ -114,8 +260,11 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
   }
 }
 
-Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report,
-                      const Budget& budget) {
+namespace {
+
+// round_for_export's first steps: coordinates rounded, vertices at one point
+// welded, collapsed triangles and coincident opposite pairs removed.
+Mesh welded(const Mesh& input, Precision precision, RoundingRepair& repair) {
   Mesh m;
   m.vertices.reserve(input.vertices.size());
   std::vector<std::uint32_t> order(input.vertices.size());
@@ -144,7 +293,6 @@ Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* re
     rep[order[k]] = (k > 0 && r[order[k]] == r[order[k - 1]]) ? rep[order[k - 1]] : order[k];
   }
   std::vector<std::uint32_t> index(r.size(), 0);
-  RoundingRepair repair;
   for (std::uint32_t v = 0; v < r.size(); ++v) {
     if (rep[v] != v) {
       ++repair.welded;
@@ -190,6 +338,22 @@ Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* re
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (!drop[i]) m.triangles.push_back(kept[i]);
   drop_unused_vertices(m);
+  return m;
+}
+
+}  // namespace
+
+ManifoldReport check_manifold_as_written(const Mesh& m) {
+  RoundingRepair repair;
+  return check_manifold(welded(m, Precision::Double, repair));
+}
+
+Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report,
+                      const Budget& budget) {
+  RoundingRepair repair;
+  Mesh m = welded(input, precision, repair);
+  repair.thin_pieces = drop_thin_pieces(m, damage_scale(m, precision, 0.0));
+  repair.dropped += repair.thin_pieces;
   clean_rounding_damage(m, precision, repair, budget);
   if (report) *report = repair;
   return m;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include <versor/budget.h>
 #include <versor/mesh.h>
@@ -28,5 +30,8 @@ SelfIntersections find_self_intersections(const Mesh& m, const Budget& budget = 
 // remove_almost_degenerate_faces; no point is made or moved. The mesh must
 // be a closed 2-manifold; false when some could not be removed.
 bool remove_almost_degenerate_faces(Mesh& m, double tolerance);
+// The same for the listed triangles only.
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance,
+                                    const std::vector<std::uint32_t>& triangles);
 
 }  // namespace versor

@@ -164,4 +164,19 @@ bool remove_almost_degenerate_faces(Mesh& m, double tolerance) {
   return done;
 }
 
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance,
+                                    const std::vector<std::uint32_t>& triangles) {
+  SurfaceMesh sm;
+  if (!cgal::to_surface_mesh(m, sm)) return false;
+  std::vector<SurfaceMesh::Face_index> only;  // faces are numbered as they were added
+  only.reserve(triangles.size());
+  for (const std::uint32_t f : triangles) only.emplace_back(f);
+  const bool done = PMP::experimental::remove_almost_degenerate_faces(
+      only, sm, std::cos(160 * CGAL_PI / 180), 4, tolerance,
+      CGAL::parameters::flip_triangle_height_threshold(tolerance));
+  sm.collect_garbage();
+  m = cgal::from_surface_mesh(sm, [](double x) { return x; });
+  return done;
+}
+
 }  // namespace versor

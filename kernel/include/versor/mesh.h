@@ -61,9 +61,16 @@ struct ManifoldReport {
   std::size_t boundary_edges = 0;  // an edge with no opposite half
   std::size_t overused_edges = 0;  // a directed edge used twice or more (flipped or non-manifold)
   std::size_t bad_indices = 0;     // triangles with out-of-range or repeated indices
-  Vec3 sample{};                   // a location of the first problem found
+  // A vertex whose triangles make two or more fans (parts that touch at a
+  // point only); looked for only when every edge is right.
+  std::size_t pinched_vertices = 0;
+  Vec3 sample{};  // a location of the first problem found
+  // Closed and oriented by edges: what booleans take (a union may pass
+  // through solids pinched at a point).
   bool ok() const { return boundary_edges == 0 && overused_edges == 0 && bad_indices == 0; }
-  std::string describe() const;  // "" when ok
+  // ok() and no pinched vertex: what a file holds.
+  bool two_manifold() const { return ok() && pinched_vertices == 0; }
+  std::string describe() const;  // "" when two_manifold()
 };
 ManifoldReport check_manifold(const Mesh& m);
 
