@@ -345,7 +345,9 @@ Mesh welded(const Mesh& input, Precision precision, RoundingRepair& repair) {
 
 ManifoldReport check_manifold_as_written(const Mesh& m) {
   RoundingRepair repair;
-  return check_manifold(welded(m, Precision::Double, repair));
+  Mesh w = welded(m, Precision::Double, repair);
+  drop_thin_pieces(w, damage_scale(w, Precision::Double, 0.0));
+  return check_manifold(w);
 }
 
 Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report,

@@ -81,8 +81,8 @@ Mesh round_for_export(const Mesh& m, Precision precision, RoundingRepair* report
                       const Budget& budget = {});
 
 // check_manifold of the mesh as a file in double holds it (two_manifold()
-// says whether it is one): vertices at one
-// point welded, the triangles that collapse and coincident opposite pairs
+// says whether it is one): vertices at one point welded, the triangles that
+// collapse, coincident opposite pairs and pieces too thin to bound a volume
 // removed (round_for_export's first steps). Two solids that touch at a
 // corner are pinched whether the corner is one vertex or two at one point
 // (is_manifold() in Lua; export refuses the same meshes).
