@@ -33,6 +33,7 @@ add_executable(versor_tests
   watch_test.cpp
   engine_cli_test.cpp
   hostile_test.cpp
+  limits_test.cpp
   openscad_test.cpp
   sliver_test.cpp
 )
