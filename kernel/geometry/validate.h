@@ -39,5 +39,8 @@ SelfIntersections find_self_intersections(const Mesh& m, const Budget& budget = 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> cgal_self_intersecting_pairs(const Mesh& m);
 
 bool remove_almost_degenerate_faces(Mesh& m, double tolerance);
+// The same for the listed triangles only.
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance,
+                                    const std::vector<std::uint32_t>& triangles);
 
 }  // namespace versor
