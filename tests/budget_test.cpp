@@ -67,6 +67,18 @@ TEST(Budget, StopRequestStopsEvaluation) {
   EXPECT_GT(volume(to_mesh(u)), 4.0);
 }
 
+// Cutting a large result of the plane engine into triangles takes seconds;
+// the deadline holds there too. The union is evaluated first with no limit,
+// so only the cut is left to stop.
+TEST(Budget, CuttingAResultIntoTrianglesStopsAtTheDeadline) {
+  const Shape u =
+      Shape::boolean(BoolOp::Union, {Shape::sphere(1), Shape::sphere(1).translated({1, 0, 0})});
+  ASSERT_NO_THROW(to_solid(u));
+  const Budget past = Budget::seconds_from_now(-1, "time limit of 0 s reached");
+  EXPECT_EQ(limit_message([&] { to_mesh(u, past); }), "time limit of 0 s reached");
+  EXPECT_GT(volume(to_mesh(u)), 4.0);  // the result itself stays
+}
+
 TEST(Budget, TriangleLimitNamesTheSolid) {
   Budget b;
   b.max_triangles = 100;

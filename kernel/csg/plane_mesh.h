@@ -104,7 +104,8 @@ struct PlaneMesh {
 // the PlaneMesh is.
 // `points`, if given, receives the point of each vertex (an index into
 // m.points).
-Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points = nullptr);
+Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points = nullptr,
+             const Budget* budget = nullptr);
 
 // The number of triangles to_mesh gives.
 std::size_t triangle_count(const PlaneMesh& m);

@@ -169,7 +169,7 @@ std::size_t triangle_count(const PlaneMesh& m) {
   return m.corner.size() - 2 * m.faces();
 }
 
-Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
+Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points, const Budget* budget) {
   const std::size_t faces = m.faces();
   const std::vector<Plane> planes = m.made_planes();
   const std::vector<Point> pts = m.made_points(planes);
@@ -260,6 +260,7 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points) {
     again = false;
     tris.clear();
     for (std::size_t g = 0; g < members.size() && !again; ++g) {
+      if (budget && g % 256 == 0) budget->check();
       if (whole[g]) {
         for (const std::uint32_t f : members[g]) {
           const std::uint32_t b = m.begin[f];

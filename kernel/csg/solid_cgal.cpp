@@ -250,6 +250,12 @@ const std::vector<std::uint32_t>& Solid::face_patches() const {
   return impl_->planes();
 }
 
+Mesh Solid::to_mesh(const Budget& budget) const {
+  if (!impl_->plane) return to_mesh();
+  const StageTimer timer(Stage::Mesh);
+  return plane::to_mesh(*impl_->plane, nullptr, &budget);
+}
+
 Mesh Solid::to_mesh() const {
   const StageTimer timer(Stage::Mesh);
   if (impl_->plane) return plane::to_mesh(*impl_->plane);

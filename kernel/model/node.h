@@ -108,7 +108,7 @@ class BooleanNode final : public Node {
   ~BooleanNode() override;
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override;
-  Mesh mesh(const Budget& budget) const override { return solid(budget).to_mesh(); }
+  Mesh mesh(const Budget& budget) const override { return solid(budget).to_mesh(budget); }
   // Computed once, under the budget of the first evaluation that asks (a
   // limit that stops it leaves it to be computed again), by the budget's
   // engine.

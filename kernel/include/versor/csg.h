@@ -47,6 +47,9 @@ class Solid {
   const std::vector<std::uint32_t>& face_patches() const;
   // Coordinates rounded to the nearest double.
   Mesh to_mesh() const;
+  // The same under a budget: a large result of the plane engine takes
+  // seconds to cut into triangles, and the deadline is checked meanwhile.
+  Mesh to_mesh(const Budget& budget) const;
   // Exact image under an affine map (its entries are taken as exact).
   Solid transformed(const Mat4& m) const;
 
