@@ -145,7 +145,7 @@ struct Scene {
   std::vector<Box3> op_box;
   // The planes snapped so far (add_planar), to give a face the plane an
   // earlier one already has when the two are the same plane as far as their
-  // doubles can tell (see same_snapped_plane).
+  // doubles can tell (see snapped_plane).
   struct Snapped {
     double u[3];  // unit normal
     double dist;  // u · x on the plane (grid units)
@@ -317,18 +317,13 @@ std::uint64_t snapped_key(const std::int64_t c[4]) {
 }
 
 // The plane of face f (normal n by Newell, centroid c, in grid units) as one
-// snapped before, or none; the face is remembered for later faces either way
-// (by remember_plane once its own plane is made).
-struct PendingPlane {
-  Scene::Snapped s;
-  bool ok = false;
-};
-thread_local PendingPlane pending_plane;
-
-std::optional<Plane> snapped_plane(Scene& sc, const Mesh& m, const std::vector<std::uint32_t>& f,
+// snapped before, or none; then `fresh` is set when the face is large enough
+// to be told apart, for remember_plane once its own plane is made.
+std::optional<Plane> snapped_plane(const Scene& sc, const Mesh& m,
+                                   const std::vector<std::uint32_t>& f,
                                    const std::vector<std::array<double, 3>>& p, const double n[3],
-                                   const double c[3]) {
-  pending_plane.ok = false;
+                                   const double c[3], std::optional<Scene::Snapped>& fresh) {
+  fresh.reset();
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   Scene::Snapped q;
   for (int k = 0; k < 3; ++k) q.u[k] = n[k] / len;
@@ -377,17 +372,11 @@ std::optional<Plane> snapped_plane(Scene& sc, const Mesh& m, const std::vector<s
             }
           }
   }
-  if (!found) {
-    pending_plane.s = q;
-    pending_plane.ok = true;
-  }
+  if (!found) fresh = q;
   return found;
 }
 
-void remember_plane(Scene& sc, const Plane& made) {
-  if (!pending_plane.ok) return;
-  pending_plane.ok = false;
-  Scene::Snapped q = pending_plane.s;
+void remember_plane(Scene& sc, Scene::Snapped q, const Plane& made) {
   q.plane = made;
   const std::int64_t at[4] = {static_cast<std::int64_t>(std::floor(q.u[0] / kSnapCellU)),
                               static_cast<std::int64_t>(std::floor(q.u[1] / kSnapCellU)),
@@ -417,7 +406,8 @@ bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
     }
     const double big = std::max({std::fabs(n[0]), std::fabs(n[1]), std::fabs(n[2])});
     if (!(big > 0) || !std::isfinite(big)) return false;
-    if (const std::optional<Plane> known = snapped_plane(sc, m, f, p, n, c)) {
+    std::optional<Scene::Snapped> fresh;
+    if (const std::optional<Plane> known = snapped_plane(sc, m, f, p, n, c, fresh)) {
       pl.push_back(*known);
       continue;
     }
@@ -430,7 +420,7 @@ bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
     const i128 half = static_cast<i128>(1) << 19;
     const i128 d = -((sum + (sum >= 0 ? half : -half)) / (static_cast<i128>(1) << 20));
     pl.emplace_back(ni[0], ni[1], ni[2], d);
-    remember_plane(sc, pl.back());
+    if (fresh) remember_plane(sc, *fresh, pl.back());
   }
   // The faces at each corner, and the face across each edge.
   std::vector<std::array<std::uint32_t, 3>> at(m.vertices.size());
