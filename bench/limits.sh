@@ -21,13 +21,29 @@ all_cases=(
   "polyhedron400k|polyhedron400k.lua|2|"
   "gsub|gsub.lua|1|"
   "spheres200k|spheres200k.lua|0|"
+  "spheres200k_cgal|spheres200k.lua|0|--engine cgal"
+  "extrude1m|extrude1m.lua|3|"
+  "import_stl|import_stl.lua|0.5|"
 )
+# A case that reads a file runs on a copy of its script beside the file,
+# which versor writes first (once a run): import_stl reads big.stl.
+script_dir() {
+  if [ "$1" = import_stl ]; then
+    if [ ! -f "$out/big.stl" ]; then
+      "$versor" "$here/limits/big_stl.lua" -o "$out/big.stl" >/dev/null
+    fi
+    cp "$here/limits/import_stl.lua" "$out/"
+    echo "$out"
+  else
+    echo "$here/limits"
+  fi
+}
 want=("$@")
-printf '%-15s %6s %8s %8s %9s  %s\n' case status wall_s after_s peak_MiB message
+printf '%-17s %6s %8s %8s %9s  %s\n' case status wall_s after_s peak_MiB message
 for c in "${all_cases[@]}"; do
   IFS='|' read -r name script limit flags <<<"$c"
   if [ ${#want[@]} -gt 0 ] && [[ ! " ${want[*]} " == *" $name "* ]]; then continue; fi
-  args=("$here/limits/$script" -o "$out/$name.stl" $flags)
+  args=("$(script_dir "$name")/$script" -o "$out/$name.stl" $flags)
   [ "$limit" != 0 ] && args+=(--max-seconds "$limit")
   set +e
   /usr/bin/time -f '%e %M' -o "$out/time" "$versor" "${args[@]}" >"$out/stdout" 2>"$out/stderr"
@@ -37,5 +53,5 @@ for c in "${all_cases[@]}"; do
   after=$(awk -v w="$wall" -v l="$limit" 'BEGIN { if (l == 0) print "-"; else printf "%.2f", w - l }')
   message=$(head -c 150 "$out/stderr" | head -n 1)
   [ -n "$message" ] || message=$(head -n 1 "$out/stdout")
-  printf '%-15s %6s %8s %8s %9d  %s\n' "$name" "$status" "$wall" "$after" $((kib / 1024)) "$message"
+  printf '%-17s %6s %8s %8s %9d  %s\n' "$name" "$status" "$wall" "$after" $((kib / 1024)) "$message"
 done

@@ -124,7 +124,9 @@ int repair_import(lua_State* L) {
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
   if (s.result) s.result->imported.push_back(file);
-  Repaired r = repair(read_mesh_file(file), o);
+  ReadLimits limits;
+  limits.budget = budget(L);
+  Repaired r = repair(read_mesh_file(file, limits), o);
   return push_repaired(L, Shape::from_mesh(std::move(r.mesh), "repaired " + request), r.report);
 }
 

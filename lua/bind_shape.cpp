@@ -260,7 +260,7 @@ int polygon(
         }
       }
       lua_pop(L, 1);
-      return ret(L, Shape::polygon(p));
+      return ret(L, Shape::polygon(p, budget(L)));
     }
     lua_pop(L, 1);
   } else {
@@ -269,7 +269,7 @@ int polygon(
     lua_pop(L, 1);
   }
   p.rings.push_back(std::move(points));
-  return ret(L, Shape::polygon(p));
+  return ret(L, Shape::polygon(p, budget(L)));
 }
 
 int polyhedron(lua_State* L) {  // polyhedron{points = {{x, y, z}, ...}, faces = {{1, 2, 3}, ...}}
@@ -280,7 +280,7 @@ int polyhedron(lua_State* L) {  // polyhedron{points = {{x, y, z}, ...}, faces =
   t.push("faces");
   const auto faces = index_lists(L, 1, "faces");
   lua_pop(L, 1);
-  return ret(L, Shape::polyhedron(points, faces));
+  return ret(L, Shape::polyhedron(points, faces, budget(L)));
 }
 
 int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's folder
@@ -291,10 +291,12 @@ int import_mesh(lua_State* L) {  // import("part.stl"), relative to the script's
   const std::filesystem::path file =
       resolve_confined(request, s.script_dir, s.import_roots, s.allow_absolute_imports);
   if (s.result) s.result->imported.push_back(file);
+  ReadLimits limits;
+  limits.budget = budget(L);  // a large file takes seconds to read
   if (format_from_extension(file) != MeshFormat::ThreeMf)
-    return ret(L, Shape::from_mesh(read_mesh_file(file), request));
+    return ret(L, Shape::from_mesh(read_mesh_file(file, limits), request));
   // A 3MF holds parts: a list of shapes in file order, named and coloured.
-  std::vector<Part> parts = read_3mf(file);
+  std::vector<Part> parts = read_3mf(file, limits);
   lua_createtable(L, static_cast<int>(parts.size()), 0);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     Part& p = parts[i];

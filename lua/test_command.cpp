@@ -171,15 +171,18 @@ Outcome check(const Job& job, bool update, const Limits& limits) {
   std::string unreadable;
   if (fs::exists(job.reference)) {
     try {
-      reference = read_mesh_file(job.reference);
+      ReadLimits reading;
+      reading.budget = r.budget;  // the reference is read and compared within it too
+      reference = read_mesh_file(job.reference, reading);
     } catch (const Error& e) {
+      if (e.code() == ErrorCode::Limit) throw;
       unreadable = e.what();
     }
   }
 
   Outcome o;
   if (reference) {
-    const Comparison c = compare(*reference, actual, tolerance);
+    const Comparison c = compare(*reference, actual, tolerance, r.budget);
     if (c.ok()) {
       o = verdict(Verdict::Pass, update ? "unchanged" : "");
     } else if (update) {

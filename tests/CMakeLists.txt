@@ -34,6 +34,7 @@ add_executable(versor_tests
   engine_cli_test.cpp
   hostile_test.cpp
   limits_test.cpp
+  budget_loops_test.cpp
   outputs_test.cpp
   openscad_test.cpp
   sliver_test.cpp

@@ -78,8 +78,17 @@ struct OriginVisitor : PMP::Corefinement::Default_visitor<ExactMesh> {
   void before_subface_creations(Face f, ExactMesh& tm) {
     // Splitting faces is the long part of one corefinement: a time limit
     // stops it here, not only between operations.
-    if ((++calls & 255) == 0) budget->check();
+    step();
     o->current = o->get(o->of(tm), f);
+  }
+  // The phase before it reports its steps too: finding the pairs of boxes
+  // that meet, intersecting edges with faces and coplanar faces. (CGAL calls
+  // these through a reference to this visitor; they hide the base's.)
+  void progress_filtering_intersections(double) { step(); }
+  void edge_face_intersections_step() { step(); }
+  void intersection_of_coplanar_faces_step() { step(); }
+  void step() {
+    if ((++calls & 255) == 0) budget->check();
   }
   std::uint32_t calls = 0;
   void after_subface_created(Face f, ExactMesh& tm) { o->set(o->of(tm), f, o->current); }

@@ -56,12 +56,14 @@ double max_radius(const std::vector<Vec2>& pts) {
 // triangles that collapse onto a repeated vertex are dropped.
 template <class Vertex>
 Mesh stack_layers(const std::vector<Triangle>& cap, std::uint32_t layers, bool closed,
-                  Vertex vertex, Mesh m) {
+                  Vertex vertex, Mesh m, const Budget& budget) {
   auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     if (a != b && b != c && a != c) m.triangles.push_back({a, b, c});
   };
   if (!closed) {
+    std::size_t done = 0;
     for (const Triangle& t : cap) {
+      if ((++done & 65535) == 0) budget.check();
       add(vertex(t[0], 0), vertex(t[2], 0), vertex(t[1], 0));  // first layer faces back
       const std::uint32_t l = layers - 1;
       add(vertex(t[0], l), vertex(t[1], l), vertex(t[2], l));
@@ -70,6 +72,7 @@ Mesh stack_layers(const std::vector<Triangle>& cap, std::uint32_t layers, bool c
   const auto walls = boundary(cap);
   const std::uint32_t steps = closed ? layers : layers - 1;
   for (std::uint32_t k = 0; k < steps; ++k) {
+    budget.check();  // a layer has at most kMaxPrimitiveTriangles / 2 walls
     const std::uint32_t k1 = (k + 1) % layers;
     for (const auto& [a, b] : walls) {
       add(vertex(a, k), vertex(b, k), vertex(b, k1));
@@ -172,7 +175,7 @@ int extrude_slices(const Polygon2& p, const LinearExtrude& o) {
   return std::max(1, static_cast<int>(n));
 }
 
-Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o) {
+Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o, const Budget& budget) {
   const double h = o.height;
   if (!std::isfinite(h) || !(h > 0)) {
     fail(ErrorCode::InvalidArgument,
@@ -185,7 +188,7 @@ Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o) {
                                          format_number(o.scale.x) + ", " +
                                          format_number(o.scale.y) + ")");
   }
-  const std::vector<Triangle> cap = triangulate(p);  // validates the rings
+  const std::vector<Triangle> cap = triangulate(p, budget);  // validates the rings
   const std::vector<Vec2> pts = flat_points(p);
   const auto n = static_cast<std::uint32_t>(pts.size());
   const auto slices = static_cast<std::uint32_t>(extrude_slices(p, o));
@@ -195,6 +198,7 @@ Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o) {
   Mesh m;
   m.vertices.reserve(static_cast<std::size_t>(n) * (slices + 1));
   for (std::uint32_t k = 0; k <= slices; ++k) {
+    budget.check();
     // As OpenSCAD: rotate by -twist·t (clockwise seen from +z), then scale.
     const double t = static_cast<double>(k) / slices;
     const double a = -o.twist * t * kPi / 180, c = std::cos(a), s = std::sin(a);
@@ -211,16 +215,16 @@ Mesh linear_extrude(const Polygon2& p, const LinearExtrude& o) {
   if (o.scale.x == 0 || o.scale.y == 0) return collapse_top(cap, n, slices, std::move(m), o.scale);
   return stack_layers(
       cap, slices + 1, false, [n](std::uint32_t i, std::uint32_t k) { return k * n + i; },
-      std::move(m));
+      std::move(m), budget);
 }
 
-Mesh rotate_extrude(const Polygon2& p, const RotateExtrude& o) {
+Mesh rotate_extrude(const Polygon2& p, const RotateExtrude& o, const Budget& budget) {
   const double angle = o.angle;
   if (!std::isfinite(angle) || angle == 0 || std::fabs(angle) > 360) {
     fail(ErrorCode::InvalidArgument,
          "rotate_extrude angle must be in [-360, 0) or (0, 360], got " + format_number(angle));
   }
-  const std::vector<Triangle> cap = triangulate(p);
+  const std::vector<Triangle> cap = triangulate(p, budget);
   const std::vector<Vec2> pts = flat_points(p);
   double rmax = 0;
   for (Vec2 v : pts) {
@@ -260,7 +264,7 @@ Mesh rotate_extrude(const Polygon2& p, const RotateExtrude& o) {
   auto vertex = [&](std::uint32_t i, std::uint32_t k) {
     return pts[i].x == 0 ? axis_vertex[i] : ring_base + k * n + i;
   };
-  Mesh out = stack_layers(cap, layers, full, vertex, std::move(m));
+  Mesh out = stack_layers(cap, layers, full, vertex, std::move(m), budget);
   // Drop the per-layer copies of axis points, which no triangle uses.
   drop_unused_vertices(out);
   // (x, y, angle) is a left-handed frame for a positive sweep: turn the

@@ -40,7 +40,7 @@ Box2 bounds(const Polygon2& p) {
 }
 
 std::vector<Triangle> triangulate_face(const std::vector<Vec3>& points,
-                                       std::span<const std::uint32_t> face) {
+                                       std::span<const std::uint32_t> face, const Budget& budget) {
   const std::size_t n = face.size();
   if (n < 3) fail(ErrorCode::Geometry, "a face needs at least 3 points");
   if (n == 3) return {{face[0], face[1], face[2]}};
@@ -77,7 +77,7 @@ std::vector<Triangle> triangulate_face(const std::vector<Vec3>& points,
   std::vector<Triangle> pieces;
   bool simple = true;
   try {
-    pieces = triangulate(polygon);
+    pieces = triangulate(polygon, budget);
   } catch (const Error& e) {
     if (e.code() != ErrorCode::Geometry) throw;
     simple = false;

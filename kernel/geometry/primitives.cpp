@@ -209,8 +209,11 @@ Mesh torus_mesh(double R, double r, int major_segments, int minor_segments) {
 }
 
 Mesh polyhedron_mesh(const std::vector<Vec3>& points,
-                     const std::vector<std::vector<std::uint32_t>>& faces) {
+                     const std::vector<std::vector<std::uint32_t>>& faces, const Budget& budget) {
   if (faces.empty()) fail(ErrorCode::Geometry, "polyhedron has no faces");
+  // The loops below are linear in the points and corners (a face's repeated
+  // points are found by sorting): the budget is checked every 4,096 faces,
+  // and a large face's triangulation checks it inside.
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!is_finite(points[i])) {
       fail(ErrorCode::Geometry,
@@ -227,6 +230,7 @@ Mesh polyhedron_mesh(const std::vector<Vec3>& points,
   auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
   std::vector<std::uint32_t> sorted;
   for (std::size_t k = 0; k < faces.size(); ++k) {
+    if ((k & 4095) == 4095) budget.check();
     const auto& f = faces[k];
     if (f.size() < 3)
       face_error(k, "has " + std::to_string(f.size()) + " points, needs at least 3");
@@ -251,12 +255,14 @@ Mesh polyhedron_mesh(const std::vector<Vec3>& points,
       }
     }
     try {
-      for (const Triangle& t : triangulate_face(points, f)) m.triangles.push_back(t);
+      for (const Triangle& t : triangulate_face(points, f, budget)) m.triangles.push_back(t);
     } catch (const Error& e) {
+      if (e.code() == ErrorCode::Limit) throw;
       face_error(k, e.what());
     }
   }
   for (std::size_t k = 0; k < faces.size(); ++k) {
+    if ((k & 4095) == 4095) budget.check();
     const auto& f = faces[k];
     for (std::size_t i = 0; i < f.size(); ++i) {
       const std::uint32_t a = f[i], b = f[(i + 1) % f.size()];

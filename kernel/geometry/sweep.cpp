@@ -140,7 +140,8 @@ std::vector<Transform> sweep_frames(std::vector<Vec3> path, FrameKind kind, bool
   return frames;
 }
 
-Mesh sweep(const Polygon2& profile, const std::vector<Vec3>& path, const Sweep& o) {
+Mesh sweep(const Polygon2& profile, const std::vector<Vec3>& path, const Sweep& o,
+           const Budget& budget) {
   if (profile.rings.empty() || !(area(profile) > 0))
     fail(ErrorCode::InvalidArgument, "sweep: the profile has no area");
   if (!std::isfinite(o.twist)) fail(ErrorCode::InvalidArgument, "sweep: twist must be finite");
@@ -167,7 +168,8 @@ Mesh sweep(const Polygon2& profile, const std::vector<Vec3>& path, const Sweep& 
     pts.insert(pts.end(), ring.begin(), ring.end());
   }
   const std::size_t per = pts.size();
-  const std::vector<Triangle> cap = o.closed ? std::vector<Triangle>{} : triangulate(profile);
+  const std::vector<Triangle> cap =
+      o.closed ? std::vector<Triangle>{} : triangulate(profile, budget);
   const std::size_t rows = o.closed ? n : n - 1;
   check_triangle_budget(
       2.0 * static_cast<double>(per * rows) + 2.0 * static_cast<double>(cap.size()), "this sweep");
@@ -209,7 +211,7 @@ Mesh sweep(const Polygon2& profile, const std::vector<Vec3>& path, const Sweep& 
     m.triangles.push_back({at(n - 1, t[0]), at(n - 1, t[1]), at(n - 1, t[2])});
   }
   validate_solid(m, "sweep");
-  const SelfIntersections x = find_self_intersections(m);
+  const SelfIntersections x = find_self_intersections(m, budget);
   if (x.pairs > 0) {
     fail(ErrorCode::Geometry, "sweep: the tube intersects itself near " + to_string(x.sample) +
                                   " (the path bends tighter than the profile is wide, or "

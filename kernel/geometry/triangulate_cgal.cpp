@@ -1,5 +1,9 @@
 // Polygon triangulation and validation with CGAL's constrained Delaunay
 // triangulation. The only translation unit of geometry/ that includes CGAL.
+// A large polygon takes seconds, and one insertion can cost as much as the
+// points already in (a point inside a ring of cocircular points conflicts
+// with every triangle): the budget is checked before every insertion and
+// constraint, and every kCheckEvery edges and faces, between CGAL's calls.
 #include <versor/error.h>
 #include <versor/polygon.h>
 
@@ -18,6 +22,7 @@ namespace versor {
 namespace {
 
 constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
+constexpr std::size_t kCheckEvery = 1024;
 
 struct VertexInfo {
   std::uint32_t index = kNoIndex;
@@ -53,9 +58,10 @@ struct Built {
   std::vector<std::vector<Cdt::Vertex_handle>> handles;  // [ring][point]
 };
 
-void build(const Polygon2& p, Built& b) {
+void build(const Polygon2& p, Built& b, const Budget& budget) {
   Cdt& cdt = b.cdt;
   std::uint32_t index = 0;
+  std::size_t edges = 0;
   for (std::size_t r = 0; r < p.rings.size(); ++r) {
     const auto& ring = p.rings[r];
     const std::string which = "polygon ring " + std::to_string(r + 1);
@@ -64,6 +70,7 @@ void build(const Polygon2& p, Built& b) {
     auto& handles = b.handles.emplace_back();
     handles.reserve(ring.size());
     for (Vec2 v : ring) {
+      budget.check();
       if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
         fail(ErrorCode::Geometry, "polygon point " + std::to_string(index + 1) + " is not finite");
       }
@@ -79,6 +86,7 @@ void build(const Polygon2& p, Built& b) {
   }
   for (const auto& handles : b.handles) {
     for (std::size_t i = 0; i < handles.size(); ++i) {
+      budget.check();
       cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
     }
   }
@@ -92,6 +100,7 @@ void build(const Polygon2& p, Built& b) {
   // splits that constraint: the input edge is then no edge of the result.
   for (const auto& handles : b.handles) {
     for (std::size_t i = 0; i < handles.size(); ++i) {
+      if ((++edges % kCheckEvery) == 0) budget.check();
       const auto a = handles[i], c = handles[(i + 1) % handles.size()];
       if (!cdt.is_edge(a, c)) {
         fail(ErrorCode::Geometry, "polygon touches itself: an edge from " +
@@ -101,17 +110,19 @@ void build(const Polygon2& p, Built& b) {
       }
     }
   }
-  cgal::mark_nesting(cdt);
+  cgal::mark_nesting(cdt, budget);
 }
 
 }  // namespace
 
-std::vector<Triangle> triangulate(const Polygon2& p) {
+std::vector<Triangle> triangulate(const Polygon2& p, const Budget& budget) {
   if (p.rings.empty()) return {};  // an empty region (a boolean can leave nothing)
   Built b;
-  build(p, b);
+  build(p, b, budget);
   std::vector<Triangle> out;
+  std::size_t faces = 0;
   for (auto f = b.cdt.finite_faces_begin(); f != b.cdt.finite_faces_end(); ++f) {
+    if ((++faces % kCheckEvery) == 0) budget.check();
     if (f->info().nesting % 2 != 1) continue;
     Triangle t{f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index};
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the winding
@@ -152,10 +163,10 @@ std::optional<std::vector<Triangle>> triangulate_edges(
   }
 }
 
-Polygon2 normalized(const Polygon2& p) {
+Polygon2 normalized(const Polygon2& p, const Budget& budget) {
   if (p.rings.empty()) return p;
   Built b;
-  build(p, b);
+  build(p, b, budget);
   Polygon2 out = p;
   for (std::size_t r = 0; r < p.rings.size(); ++r) {
     // The face left of the ring's first edge a->b must be inside.

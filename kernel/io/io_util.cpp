@@ -65,7 +65,8 @@ std::string read_all(std::istream& in, const std::string& name, const ReadLimits
   }
   in.clear();
   char buffer[1 << 16];
-  for (;;) {
+  for (std::size_t chunks = 1;; ++chunks) {
+    if ((chunks & 15) == 0) limits.budget.check();  // every MiB
     in.read(buffer, sizeof buffer);
     const auto got = static_cast<std::size_t>(in.gcount());
     if (got == 0) break;
@@ -215,7 +216,7 @@ void add_face(const std::vector<Vec3>& vertices, const std::vector<std::uint32_t
     return;
   }
   try {
-    for (const Triangle& t : triangulate_face(vertices, face)) out.push_back(t);
+    for (const Triangle& t : triangulate_face(vertices, face, limits.budget)) out.push_back(t);
   } catch (const Error& e) {
     if (e.code() != ErrorCode::Geometry) throw;
     line_error(name, line, e.what());

@@ -168,7 +168,8 @@ Mesh read_obj(std::istream& in, const std::string& name, const ReadLimits& limit
   std::vector<std::uint32_t> face;
   std::string_view tok;
   bool any = false;
-  while (lines.next()) {
+  for (std::size_t read = 1; lines.next(); ++read) {
+    if ((read & 4095) == 0) limits.budget.check();
     if (!lines.token(tok)) continue;
     any = true;
     const std::size_t line = lines.number();

@@ -169,6 +169,7 @@ Mesh read_off(std::istream& in, const std::string& name, const ReadLimits& limit
   Mesh m;
   m.vertices.reserve(static_cast<std::size_t>(nv));
   for (std::uint64_t i = 0; i < nv; ++i) {
+    if ((i & 4095) == 4095) limits.budget.check();
     if (!lines.next_nonblank()) {
       line_error(
           name, lines.number(),
@@ -189,6 +190,7 @@ Mesh read_off(std::istream& in, const std::string& name, const ReadLimits& limit
   m.triangles.reserve(static_cast<std::size_t>(nf));
   std::vector<std::uint32_t> face;
   for (std::uint64_t f = 0; f < nf; ++f) {
+    if ((f & 4095) == 4095) limits.budget.check();
     if (!lines.next_nonblank()) {
       line_error(
           name, lines.number(),

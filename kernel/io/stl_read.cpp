@@ -103,6 +103,7 @@ Mesh read_binary(std::string_view data, const std::string& name, const ReadLimit
   Welder weld(static_cast<std::size_t>(count / 2 + 16));  // a closed mesh has about F/2 vertices
   weld.mesh().triangles.reserve(static_cast<std::size_t>(count));
   for (std::uint64_t t = 0; t < count; ++t) {
+    if ((t & 4095) == 4095) limits.budget.check();
     const std::uint64_t facet = kHeaderBytes + kFacetBytes * t;
     float corner[3][3];
     for (int c = 0; c < 3; ++c) {
@@ -166,6 +167,7 @@ Mesh read_ascii(std::string_view data, const std::string& name, const ReadLimits
     if (!is("facet")) {
       line_error(name, in.line(), "expected 'facet' or 'endsolid', got " + quote(tok));
     }
+    if ((weld.mesh().triangles.size() & 4095) == 4095) limits.budget.check();
     const std::size_t facet_line = in.line();
     expect("normal");
     for (int i = 0; i < 3; ++i) {

@@ -451,6 +451,7 @@ class Reader {
   void add_object(NMR::PLib3MFModelObjectResource* object, const Affine3& place, Mesh& out,
                   int depth) {
     if (depth > 32) fail(ErrorCode::Format, name_ + ": components nest more than 32 deep");
+    limits_.budget.check();  // a million objects may be placed
     if (++objects_ > limits_.max_objects) {
       fail(ErrorCode::Limit, name_ + ": its components place more than the limit of " +
                                  std::to_string(limits_.max_objects) +
@@ -480,7 +481,9 @@ class Reader {
               object, "triangles");
       }
       const auto base = static_cast<std::uint32_t>(out.vertices.size());
+      std::size_t done = 0;
       for (const auto& v : vertices) {
+        if ((++done & 4095) == 0) limits_.budget.check();
         const double p[3] = {v.m_fPosition[0], v.m_fPosition[1], v.m_fPosition[2]};
         Vec3 q;
         for (int i = 0; i < 3; ++i) {
@@ -494,6 +497,7 @@ class Reader {
         out.vertices.push_back(q);
       }
       for (const auto& t : triangles) {
+        if ((++done & 4095) == 0) limits_.budget.check();
         for (DWORD i : t.m_nIndices) {
           if (i >= nv) fail(ErrorCode::Format, name_ + ": a triangle index is out of range");
         }

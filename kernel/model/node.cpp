@@ -265,12 +265,36 @@ std::optional<std::vector<const Shape*>> distinct_operands(BoolOp op,
   return distinct;
 }
 
+// What a placed copy of `m` holds (its vertices and triangles): the measure
+// both engines count against Budget::max_geometry before they place copies.
+std::size_t placed_bytes(const Mesh& m) {
+  return m.vertices.size() * sizeof(Vec3) + m.triangles.size() * sizeof(Triangle);
+}
+
 }  // namespace
 
 Solid BooleanNode::evaluate_cgal(const Budget& budget) const {
   const std::vector<Shape> operands = flattened(true);
   const auto distinct = distinct_operands(op_, operands);
   if (!distinct) return {};
+  // The copies of primitives this boolean places (a moved primitive, or one
+  // under matrices, becomes a solid of its own) are counted before one is
+  // made, as the plane engine counts its leaves: a union of a million
+  // placed spheres is refused at once. A nested boolean counts its own as
+  // it starts (CGAL evaluates it first, on its own).
+  std::size_t placed = 0;
+  for (const Shape* s : *distinct) {
+    const Shape* at = s;
+    bool moved = !s->transform().is_identity();
+    while (const auto* m = dynamic_cast<const MatrixNode*>(&at->node())) {
+      at = &m->child_;
+      moved = true;
+    }
+    if (const auto* leaf = dynamic_cast<const MeshNode*>(&at->node()); leaf && moved)
+      placed += placed_bytes(leaf->unchecked_mesh());
+  }
+  budget.check_geometry(
+      placed, "placing the " + std::to_string(distinct->size()) + " solids of the " + kind());
   // Operands (exact placements, nested booleans) are independent.
   std::vector<Solid> parts(distinct->size());
   parallel_for(
@@ -335,8 +359,7 @@ class PlaneTree {
           return *(leaves.back().mesh = std::make_shared<const Mesh>(it.node->mesh(budget_)));
         };
         const Mesh& m = it.shape ? at_site(*it.shape, get) : get();
-        if (!mesh_node || !(it.map == identity_))
-          placed += m.vertices.size() * sizeof(Vec3) + m.triangles.size() * sizeof(Triangle);
+        if (!mesh_node || !(it.map == identity_)) placed += placed_bytes(m);
       }
     }
     // The placed copies are counted before one is made: a union of a

@@ -73,6 +73,8 @@ class MeshNode final : public Node {
   // The same check; the mesh itself (for the plane engine, which snaps it
   // where it is placed).
   const Mesh& checked_mesh(const Budget& budget) const;
+  // The mesh as made, not checked (for what placing a copy of it costs).
+  const Mesh& unchecked_mesh() const { return *mesh_; }
   // Its faces as planar polygons, three at each corner (geometry.h), or
   // none.
   const PlanarFaces& planar_faces() const { return faces_; }
@@ -151,6 +153,7 @@ class MatrixNode final : public Node {
 
  private:
   friend class PlaneTree;
+  friend class BooleanNode;  // counts what its operands place
   Shape child_;
   Mat4 m_;
   Dim dim_;

@@ -93,8 +93,9 @@ Shape Shape::torus(double R, double r, const Resolution& res) {
 }
 
 Shape Shape::polyhedron(const std::vector<Vec3>& points,
-                        const std::vector<std::vector<std::uint32_t>>& faces) {
-  Mesh m = polyhedron_mesh(points, faces);
+                        const std::vector<std::vector<std::uint32_t>>& faces,
+                        const Budget& budget) {
+  Mesh m = polyhedron_mesh(points, faces, budget);
   return {std::make_shared<MeshNode>("polyhedron " + std::to_string(points.size()) + " points " +
                                          std::to_string(faces.size()) + " faces",
                                      std::move(m)),
@@ -123,9 +124,9 @@ Shape Shape::square(Vec2 size, bool center) {
           {}};
 }
 
-Shape Shape::polygon(const Polygon2& p) {
+Shape Shape::polygon(const Polygon2& p, const Budget& budget) {
   if (p.rings.empty()) fail(ErrorCode::Geometry, "polygon has no points");
-  Polygon2 n = normalized(p);
+  Polygon2 n = normalized(p, budget);
   std::string kind = "polygon " + std::to_string(point_count(n)) + " points" +
                      (n.rings.size() > 1 ? " " + std::to_string(n.rings.size()) + " rings" : "");
   return {std::make_shared<PolygonNode>(std::move(kind), std::move(n)), {}};
@@ -155,7 +156,7 @@ Shape Shape::linear_extrude(const LinearExtrude& o, const Budget& budget) const 
   }
   kind += " of (" + describe() + ")";
   return {std::make_shared<MeshNode>(std::move(kind),
-                                     versor::linear_extrude(to_polygon(*this, budget), o)),
+                                     versor::linear_extrude(to_polygon(*this, budget), o, budget)),
           {}};
 }
 
@@ -166,7 +167,7 @@ Shape Shape::rotate_extrude(const RotateExtrude& o, const Budget& budget) const 
   if (o.angle != 360) kind += " angle=" + format_number(o.angle);
   kind += " of (" + describe() + ")";
   return {std::make_shared<MeshNode>(std::move(kind),
-                                     versor::rotate_extrude(to_polygon(*this, budget), o)),
+                                     versor::rotate_extrude(to_polygon(*this, budget), o, budget)),
           {}};
 }
 
@@ -179,8 +180,8 @@ Shape Shape::sweep(const std::vector<Vec3>& path, const Sweep& o, const Budget& 
   if (o.twist != 0) kind += " twist=" + format_number(o.twist);
   kind += " of (" + describe() + ")";
   // Checked for self-intersection when made, so it is trusted.
-  return {std::make_shared<MeshNode>(std::move(kind),
-                                     versor::sweep(to_polygon(*this, budget), path, o), true),
+  return {std::make_shared<MeshNode>(
+              std::move(kind), versor::sweep(to_polygon(*this, budget), path, o, budget), true),
           {}};
 }
 

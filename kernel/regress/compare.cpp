@@ -120,7 +120,8 @@ std::string Comparison::describe_failures() const {
   return s;
 }
 
-Comparison compare(const Mesh& reference, const Mesh& actual, const Tolerance& tolerance) {
+Comparison compare(const Mesh& reference, const Mesh& actual, const Tolerance& tolerance,
+                   const Budget& budget) {
   const MeshMeasures r = measure(reference), a = measure(actual);
   Comparison out;
   out.checks.push_back(relative_check("volume", r.volume, a.volume, tolerance.volume));
@@ -147,7 +148,7 @@ Comparison compare(const Mesh& reference, const Mesh& actual, const Tolerance& t
   Check distance_check{"hausdorff"};
   const bool same =
       reference.vertices == actual.vertices && reference.triangles == actual.triangles;
-  const Distance d = same ? Distance{} : hausdorff_distance(reference, actual);
+  const Distance d = same ? Distance{} : hausdorff_distance(reference, actual, budget);
   distance_check.amount = d.value;
   distance_check.limit = tolerance.hausdorff;
   distance_check.pass = d.value <= tolerance.hausdorff;

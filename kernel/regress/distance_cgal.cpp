@@ -64,7 +64,7 @@ std::vector<Vec3> samples(const Mesh& m) {
 }
 
 // The farthest sample of `from` from the surface of `to`.
-Distance one_way(const Mesh& from, const Mesh& to) {
+Distance one_way(const Mesh& from, const Mesh& to, const Budget& budget) {
   Triangles triangles;
   triangles.reserve(to.triangles.size());
   for (const Triangle& t : to.triangles) {
@@ -80,8 +80,11 @@ Distance one_way(const Mesh& from, const Mesh& to) {
   }
   Tree tree(triangles.begin(), triangles.end());
   tree.accelerate_distance_queries();
+  budget.check();  // (building the tree is one call)
   double worst = -1;
+  std::size_t done = 0;
   for (const Vec3& s : samples(from)) {
+    if ((++done & 4095) == 0) budget.check();
     const double squared = tree.squared_distance(Point(s.x, s.y, s.z));
     if (squared > worst) {
       worst = squared;
@@ -94,11 +97,11 @@ Distance one_way(const Mesh& from, const Mesh& to) {
 
 }  // namespace
 
-Distance hausdorff_distance(const Mesh& a, const Mesh& b) {
+Distance hausdorff_distance(const Mesh& a, const Mesh& b, const Budget& budget) {
   if (a.triangles.empty() && b.triangles.empty()) return {};
   if (a.triangles.empty() || b.triangles.empty())
     return {std::numeric_limits<double>::infinity(), {}};
-  const Distance ab = one_way(a, b), ba = one_way(b, a);
+  const Distance ab = one_way(a, b, budget), ba = one_way(b, a, budget);
   return ab.value >= ba.value ? ab : ba;
 }
 

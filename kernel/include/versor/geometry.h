@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 #include <versor/polygon.h>
 #include <versor/vec.h>
@@ -70,11 +71,15 @@ Mesh torus_mesh(double R, double r, int major_segments, int minor_segments);
 // wound counter-clockwise seen from outside). Validated: throws
 // Error(Geometry) naming the first bad face (1-based, as scripts count) for
 // an index out of range, a repeated index, a face with fewer than 3 points,
-// an open or non-manifold edge, inconsistent or inward orientation.
+// an open or non-manifold edge, inconsistent or inward orientation. Checks
+// the budget every few thousand faces and inside a large face's
+// triangulation (Error(Limit)).
 Mesh polyhedron_mesh(const std::vector<Vec3>& points,
-                     const std::vector<std::vector<std::uint32_t>>& faces);
+                     const std::vector<std::vector<std::uint32_t>>& faces,
+                     const Budget& budget = {});
 
-// @name Extrusions
+// @name Extrusions (the budget is checked while the polygon is triangulated
+// and the layers are stacked: Error(Limit))
 struct LinearExtrude {
   double height = 1;
   bool center = false;  // z from -h/2 to h/2 instead of 0 to h
@@ -87,7 +92,7 @@ struct LinearExtrude {
 // Slices actually used for a polygon (OpenSCAD's rule for twists: enough
 // that no slice turns its outermost point further than a segment would).
 int extrude_slices(const Polygon2& p, const LinearExtrude& options);
-Mesh linear_extrude(const Polygon2& p, const LinearExtrude& options);
+Mesh linear_extrude(const Polygon2& p, const LinearExtrude& options, const Budget& budget = {});
 
 struct RotateExtrude {
   double angle = 360;  // degrees, in (0, 360]; negative sweeps the other way
@@ -96,6 +101,6 @@ struct RotateExtrude {
 // The polygon's x is the distance from the z axis and its y becomes z. The
 // polygon must lie in x >= 0; points on the axis are shared, not repeated.
 // A full turn has no caps; a partial one has the polygon at both ends.
-Mesh rotate_extrude(const Polygon2& p, const RotateExtrude& options);
+Mesh rotate_extrude(const Polygon2& p, const RotateExtrude& options, const Budget& budget = {});
 
 }  // namespace versor

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/color.h>
 #include <versor/mesh.h>
 
@@ -62,6 +63,10 @@ struct ReadLimits {
   // small file nesting objects that each place the next twice would expand
   // exponentially.
   std::size_t max_objects = 1'000'000;
+  // The run's time limit: checked every few thousand records (bytes read,
+  // facets, vertices, faces, lines, 3MF objects) and inside a large
+  // polygon's triangulation (Error(Limit) with the budget's message).
+  Budget budget;
 };
 
 // Binary or ASCII STL, told apart by content (a binary file whose header

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 #include <versor/vec.h>
 
@@ -37,13 +38,16 @@ Polygon2 transformed(const Polygon2& p, const Mat4& map);
 // (a point on another edge, or a point repeated) or have fewer than 3 points,
 // with a message giving the place.
 //
+// Both check the budget every few thousand points, constraints and faces
+// (a polygon of a million points takes seconds): Error(Limit) past it.
+//
 // normalized(): the same rings, each wound the way its nesting says (outer
 // counter-clockwise, holes clockwise).
-Polygon2 normalized(const Polygon2& p);
+Polygon2 normalized(const Polygon2& p, const Budget& budget = {});
 // triangulate(): triangles of the region, by index into the rings' points
 // taken in order, counter-clockwise, using only the polygon's own points.
 // Robust with holes (CGAL constrained Delaunay).
-std::vector<Triangle> triangulate(const Polygon2& p);
+std::vector<Triangle> triangulate(const Polygon2& p, const Budget& budget = {});
 
 // Triangles of the region bounded by `edges` (pairs of indices into
 // `points`, closed curves that may meet at points, as the boundary of a
@@ -58,8 +62,9 @@ std::optional<std::vector<Triangle>> triangulate_edges(
 // as indices into `points`, projected on the plane of its Newell normal;
 // returned with the face's own indices and its winding. Throws
 // Error(Geometry) for a face with a zero normal (collinear points) or that
-// crosses itself.
+// crosses itself; checks the budget as triangulate() does.
 std::vector<Triangle> triangulate_face(const std::vector<Vec3>& points,
-                                       std::span<const std::uint32_t> face);
+                                       std::span<const std::uint32_t> face,
+                                       const Budget& budget = {});
 
 }  // namespace versor

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <versor/budget.h>
 #include <versor/mesh.h>
 
 namespace versor {
@@ -69,7 +70,10 @@ struct Comparison {
 // lower bound that is exact wherever the meshes differ at a vertex. Two
 // meshes with identical vertex and triangle lists are at distance 0 without
 // any sampling. An empty mesh is at infinite distance from a non-empty one.
-Comparison compare(const Mesh& reference, const Mesh& actual, const Tolerance& tolerance = {});
+// The distance queries check the budget every few thousand samples (large
+// meshes take seconds): Error(Limit).
+Comparison compare(const Mesh& reference, const Mesh& actual, const Tolerance& tolerance = {},
+                   const Budget& budget = {});
 
 // The sampled symmetric Hausdorff distance described above, and where the
 // largest distance was found (a point of one mesh).
@@ -77,7 +81,7 @@ struct Distance {
   double value = 0;
   Vec3 where{};
 };
-Distance hausdorff_distance(const Mesh& a, const Mesh& b);
+Distance hausdorff_distance(const Mesh& a, const Mesh& b, const Budget& budget = {});
 
 // ---- expectations: checks a script states (expect() in Lua) -------------------
 //

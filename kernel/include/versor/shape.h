@@ -44,9 +44,10 @@ class Shape {
                         bool center = false);
   // Segments: around the axis from R + r, around the tube from r.
   static Shape torus(double R, double r, const Resolution& res = {});
-  // 0-based indices; see polyhedron_mesh for the validation.
+  // 0-based indices; see polyhedron_mesh for the validation (under the budget).
   static Shape polyhedron(const std::vector<Vec3>& points,
-                          const std::vector<std::vector<std::uint32_t>>& faces);
+                          const std::vector<std::vector<std::uint32_t>>& faces,
+                          const Budget& budget = {});
   // An imported mesh; it must be a closed, outward-oriented 2-manifold.
   // `name` (the file) appears in messages and in kind().
   static Shape from_mesh(Mesh mesh, const std::string& name);
@@ -57,8 +58,8 @@ class Shape {
   static Shape circle(double r, const Resolution& res = {}, Vec2 center = {}, Fit fit = Fit::Inner);
   static Shape square(Vec2 size, bool center = false);
   // Rings normalised (outer counter-clockwise, holes clockwise); crossing or
-  // touching rings are an error.
-  static Shape polygon(const Polygon2& p);
+  // touching rings are an error (checked under the budget).
+  static Shape polygon(const Polygon2& p, const Budget& budget = {});
   // text(): the glyphs of text_outlines (versor/text.h), united.
   static Shape text(const TextLayout& layout);
   // A 2D shape of drawn outlines (an SVG's elements, a DXF's rings): the

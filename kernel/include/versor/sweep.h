@@ -50,8 +50,10 @@ struct Sweep {
 // outward 2-manifold with caps at the ends of an open path. Twist and scale
 // grow linearly with arc length. Throws Error(Geometry) when the tube meets
 // itself (the path bends tighter than the profile or crosses itself),
-// naming a place.
-Mesh sweep(const Polygon2& profile, const std::vector<Vec3>& path, const Sweep& options);
+// naming a place. The budget is checked while the profile is triangulated
+// and the tube is checked (Error(Limit)).
+Mesh sweep(const Polygon2& profile, const std::vector<Vec3>& path, const Sweep& options,
+           const Budget& budget = {});
 
 struct Helix {
   double r = 1;
