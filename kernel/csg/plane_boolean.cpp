@@ -1176,7 +1176,50 @@ std::uint32_t locate(const Scene& sc, const Sub& sub, const Perturbed& p) {
 // reaches in front of this face, once. (Where an operand's flat side is cut
 // into several triangles the edge may run through two of them; p lies in
 // one.)
-void edge_delta(const Engine& en, const Sub& sub, std::uint32_t h, Tree::Winding& w) {
+// A face's candidates by their boxes, when it has many: the top of a plate
+// with 100 holes meets thousands of the holes' faces, and each edge of its
+// thousands of cells looked at every one of them (a fifth of the plate's
+// time). Below kIndexed a plain scan is cheaper than the hierarchy.
+constexpr std::size_t kIndexed = 24;
+struct CandIndex {
+  bool use = false;
+  Bvh crossing, coplanar;  // of the crossing (front) and the coplanar candidates
+  std::vector<std::uint32_t> crossing_at, coplanar_at;  // their indices in sub.cands
+  void build(const Scene& sc, const Sub& sub) {
+    use = sub.cands.size() >= kIndexed;
+    if (!use) return;
+    crossing_at.clear();
+    coplanar_at.clear();
+    std::vector<Box3> cb, pb;
+    for (std::uint32_t i = 0; i < sub.cands.size(); ++i) {
+      const Cand& c = sub.cands[i];
+      if (c.coplanar) {
+        coplanar_at.push_back(i);
+        pb.push_back(sc.box[c.g]);
+      } else if (c.front) {
+        crossing_at.push_back(i);
+        cb.push_back(sc.box[c.g]);
+      }
+    }
+    crossing.build(cb);
+    coplanar.build(pb);
+  }
+  // Calls f(cand) for the crossing (coplanar) candidates whose boxes may
+  // overlap q: all of them without the index (f checks the box itself).
+  template <class F>
+  void each(const Sub& sub, bool coplanar_ones, const Box3& q, F&& f) const {
+    if (!use) {
+      for (const Cand& c : sub.cands)
+        if (coplanar_ones ? c.coplanar : !c.coplanar && c.front) f(c);
+      return;
+    }
+    const auto& at = coplanar_ones ? coplanar_at : crossing_at;
+    (coplanar_ones ? coplanar : crossing).query(q, [&](std::uint32_t i) { f(sub.cands[at[i]]); });
+  }
+};
+
+void edge_delta(const Engine& en, const Sub& sub, const CandIndex& index, std::uint32_t h,
+                Tree::Winding& w) {
   const Scene& sc = en.sc;
   const HalfEdge& e = sub.he[h];
   const Point& a = point_of(sc, sub, e.v);
@@ -1184,26 +1227,25 @@ void edge_delta(const Engine& en, const Sub& sub, std::uint32_t h, Tree::Winding
   Box3 eb = Box3::around(&a.ax);
   eb.add(&b.ax);
   const std::uint32_t q = e.twin;
-  for (const Cand& c : sub.cands) {
-    if (c.coplanar || !c.front) continue;
+  index.each(sub, false, eb, [&](const Cand& c) {
     const std::uint32_t g = c.g;
-    if (!sc.box[g].overlaps(eb)) continue;
+    if (!sc.box[g].overlaps(eb)) return;
     const Plane& sg = sc.planes[sc.support[g]];
-    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) continue;
+    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) return;
     bool inside = true;
     for (std::uint32_t k = 0; k < sc.count(g) && inside; ++k) {
       const Plane& l = sc.plane_of(g, k);
       const int sa = side(a, l);
       inside = sa > 0 || (sa == 0 && side(b, l) >= 0);
     }
-    if (!inside) continue;
+    if (!inside) return;
     // Which side of g the cell across lies on.
     int s = 0;
     for (std::uint32_t t = sub.he[q].next; t != q && s == 0; t = sub.he[t].next)
       s = side(point_of(sc, sub, sub.he[t].v), sg);
     if (s == 0) throw Unsupported("a cell lies in a crossing plane");
     add_to(w, sc.op[g], -s);
-  }
+  });
 }
 
 // A point inside a cell: one of its convex corners, moved along its edges.
@@ -1232,6 +1274,8 @@ void classify(const Engine& en, Sub& sub) {
   const Scene& sc = en.sc;
   const std::uint32_t f = sub.face;
   sub.cells[0].known = true;
+  thread_local CandIndex index;
+  index.build(sc, sub);
   thread_local std::vector<std::uint32_t> todo;
   todo.assign(1, 0);
   while (!todo.empty()) {
@@ -1243,7 +1287,7 @@ void classify(const Engine& en, Sub& sub) {
         Cell& q = sub.cells[sub.he[t].cell];
         if (!q.known) {
           q.front = sub.cells[c].front;
-          edge_delta(en, sub, h, q.front);
+          edge_delta(en, sub, index, h, q.front);
           q.known = true;
           todo.push_back(sub.he[t].cell);
         }
@@ -1271,17 +1315,17 @@ void classify(const Engine& en, Sub& sub) {
   const Plane& sf = sc.planes[sc.support[f]];
   for (Cell& cell : sub.cells) {
     std::optional<Perturbed> inner;
-    for (const Cand& c : sub.cands) {
-      if (!c.coplanar || !sc.box[c.g].overlaps(cell.box)) continue;
+    index.each(sub, true, cell.box, [&](const Cand& c) {
+      if (!sc.box[c.g].overlaps(cell.box)) return;
       if (std::any_of(cell.cover.begin(), cell.cover.end(),
                       [&](const Tree::Entry& e) { return e.op == sc.op[c.g]; }))
-        continue;
+        return;
       if (!inner) inner = cell_point(sc, sub, cell, sf);
       bool inside = true;
       for (std::uint32_t k = 0; k < sc.count(c.g) && inside; ++k)
         inside = side(*inner, sc.plane_of(c.g, k)) > 0;
       if (inside) add_to(cell.cover, sc.op[c.g], c.same ? 1 : -1);
-    }
+    });
   }
 }
 
