@@ -57,7 +57,8 @@ inline std::size_t exact_self_intersections(const plane::PlaneMesh& pm) {
   using SM = CGAL::Surface_mesh<K::Point_3>;
   SM sm;
   std::vector<SM::Vertex_index> v;
-  const std::vector<plane::Point> points = pm.made_points(pm.made_planes());
+  const auto held = pm.made_points(pm.made_planes());
+  const std::vector<plane::Point>& points = *held;
   for (const std::uint32_t i : which) {
     const plane::Point& p = points[i];
     mpq_class c[3] = {

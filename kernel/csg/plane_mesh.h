@@ -93,7 +93,7 @@ struct PlaneMesh {
   // The planes with their filters' doubles, and the points with their
   // coordinates (each where its planes meet).
   std::vector<Plane> made_planes() const;
-  std::vector<Point> made_points(const std::vector<Plane>& made) const;
+  std::shared_ptr<const std::vector<Point>> made_points(const std::vector<Plane>& made) const;
   bool empty() const { return support.empty(); }
   Vec3 world(const Point& p) const;
 };

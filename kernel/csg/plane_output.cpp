@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
+#include <span>
 #include <unordered_map>
 
 #include "csg/plane_mesh.h"
@@ -127,15 +128,45 @@ exact::u128 gcd128(exact::u128 a, exact::u128 b) {
   return a << shift;
 }
 
+// Stein's gcd on 64 bits (most planes' normals are coprime: then d is not
+// looked at, and no 128-bit gcd is needed).
+std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = std::countr_zero(a | b);
+  a >>= std::countr_zero(a);
+  while (b) {
+    b >>= std::countr_zero(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  }
+  return a << shift;
+}
+
 PlaneKey canonical(const Plane& p) {
   auto mag = [](i128 v) { return static_cast<exact::u128>(v < 0 ? -v : v); };
-  exact::u128 g = gcd128(gcd128(mag(p.n[0]), mag(p.n[1])), gcd128(mag(p.n[2]), mag(p.d)));
+  auto mag64 = [](std::int64_t v) {
+    return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+  };
+  const std::uint64_t gn = gcd64(gcd64(mag64(p.n[0]), mag64(p.n[1])), mag64(p.n[2]));
+  if (gn == 1) return {{p.n[0], p.n[1], p.n[2]}, p.d};
+  exact::u128 g = gcd128(gn, mag(p.d));
   if (g == 0) g = 1;
   const auto gi = static_cast<i128>(g);
   return {{static_cast<std::int64_t>(p.n[0] / gi), static_cast<std::int64_t>(p.n[1] / gi),
            static_cast<std::int64_t>(p.n[2] / gi)},
           p.d / gi};
 }
+
+// The faces of each region, in face order (one array: most regions have a
+// single face).
+struct Groups {
+  std::vector<std::uint32_t> begin, items;
+  std::size_t size() const { return begin.size() - 1; }
+  std::span<const std::uint32_t> operator[](std::size_t g) const {
+    return {items.data() + begin[g], items.data() + begin[g + 1]};
+  }
+};
 
 }  // namespace
 
@@ -146,9 +177,12 @@ std::vector<Plane> PlaneMesh::made_planes() const {
   return out;
 }
 
-std::vector<Point> PlaneMesh::made_points(const std::vector<Plane>& made) const {
-  if (const auto kept = cache.peek()) return *kept;
-  std::vector<Point> out;
+std::shared_ptr<const std::vector<Point>> PlaneMesh::made_points(
+    const std::vector<Plane>& made) const {
+  if (auto kept = cache.peek())
+    return kept;  // (a copy of 200 bytes a point cost more than to_mesh)
+  auto held = std::make_shared<std::vector<Point>>();
+  std::vector<Point>& out = *held;
   out.reserve(points.size());
   for (const Corner& c : points) {
     if (c.grid) {
@@ -162,7 +196,7 @@ std::vector<Point> PlaneMesh::made_points(const std::vector<Plane>& made) const 
       out.back().def = c.at;
     }
   }
-  return out;
+  return held;
 }
 
 std::size_t triangle_count(const PlaneMesh& m) {
@@ -172,25 +206,31 @@ std::size_t triangle_count(const PlaneMesh& m) {
 Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points, const Budget* budget) {
   const std::size_t faces = m.faces();
   const std::vector<Plane> planes = m.made_planes();
-  const std::vector<Point> pts = m.made_points(planes);
+  const std::shared_ptr<const std::vector<Point>> held = m.made_points(planes);
+  const std::vector<Point>& pts = *held;
   // Regions: faces on one oriented plane (their support planes in lowest
   // terms, worked out once a plane).
   std::vector<std::uint32_t> group(faces);
-  std::vector<std::vector<std::uint32_t>> members;
+  Groups members;
   {
     std::vector<std::uint32_t> of_plane(planes.size(), UINT32_MAX);
     std::unordered_map<PlaneKey, std::uint32_t, PlaneKeyHash> ids;
+    ids.reserve(planes.size());
+    std::uint32_t groups = 0;
     for (std::size_t f = 0; f < faces; ++f) {
       std::uint32_t& g = of_plane[m.support[f]];
-      if (g == UINT32_MAX) {
-        const auto [it, fresh] = ids.try_emplace(canonical(planes[m.support[f]]),
-                                                 static_cast<std::uint32_t>(members.size()));
-        if (fresh) members.emplace_back();
-        g = it->second;
-      }
+      if (g == UINT32_MAX)
+        g = ids.try_emplace(canonical(planes[m.support[f]]), groups).first->second;
+      if (g == groups) ++groups;
       group[f] = g;
-      members[g].push_back(static_cast<std::uint32_t>(f));
     }
+    members.begin.assign(groups + 1, 0);
+    for (std::size_t f = 0; f < faces; ++f) ++members.begin[group[f] + 1];
+    for (std::uint32_t g = 0; g < groups; ++g) members.begin[g + 1] += members.begin[g];
+    members.items.resize(faces);
+    std::vector<std::uint32_t> fill(members.begin.begin(), members.begin.end() - 1);
+    for (std::size_t f = 0; f < faces; ++f)
+      members.items[fill[group[f]]++] = static_cast<std::uint32_t>(f);
   }
   std::vector<std::uint32_t> slot_face(m.corner.size());
   for (std::size_t f = 0; f < faces; ++f)
@@ -256,6 +296,15 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points, const Budge
 
   Mesh mesh;
   std::vector<Triangle>& tris = mesh.triangles;
+  // The boundary between kept corners: (from, to, plane of the edge).
+  struct Chain {
+    std::uint32_t from, to, plane;
+  };
+  // (Kept across regions: most regions are one triangle, and allocating
+  // these for each was a third of the time.)
+  std::vector<Chain> chains;
+  std::vector<std::uint32_t> starts, rv, re;
+  std::vector<std::uint32_t> chain_from(pts.size(), UINT32_MAX);  // the chain leaving a corner
   for (bool again = true; again;) {
     again = false;
     tris.clear();
@@ -268,12 +317,8 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points, const Budge
         }
         continue;
       }
-      // The boundary between kept corners: (from, to, plane of the edge).
-      struct Chain {
-        std::uint32_t from, to, plane;
-      };
-      std::vector<Chain> chains;
-      std::vector<std::uint32_t> starts;
+      chains.clear();
+      starts.clear();
       for (const std::uint32_t f : members[g])
         for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s)
           if (on_boundary(s) && keep[m.corner[s]]) starts.push_back(s);
@@ -283,25 +328,28 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points, const Budge
         chains.push_back({m.corner[s], end_of(t), m.edge[s]});
       }
       // One convex loop: an exact fan.
-      std::unordered_map<std::uint32_t, std::uint32_t> next_chain;
       bool simple = true;
-      for (std::uint32_t i = 0; i < chains.size() && simple; ++i)
-        simple = next_chain.emplace(chains[i].from, i).second;
-      std::vector<std::uint32_t> rv, re;
+      std::uint32_t set = 0;
+      for (; set < chains.size() && simple; ++set) {
+        simple = chain_from[chains[set].from] == UINT32_MAX;
+        if (simple) chain_from[chains[set].from] = set;
+      }
+      rv.clear();
+      re.clear();
       if (simple && !chains.empty()) {
         for (std::uint32_t i = 0;;) {
           rv.push_back(chains[i].from);
           re.push_back(chains[i].plane);
-          const auto it = next_chain.find(chains[i].to);
-          if (it == next_chain.end()) {
+          i = chain_from[chains[i].to];
+          if (i == UINT32_MAX) {
             simple = false;
             break;
           }
-          i = it->second;
           if (i == 0 || rv.size() > chains.size()) break;
         }
         simple = simple && rv.size() == chains.size();
       }
+      for (std::uint32_t i = 0; i < set; ++i) chain_from[chains[i].from] = UINT32_MAX;
       bool convex = simple;
       for (std::size_t i = 0; convex && i < rv.size(); ++i) {
         const std::size_t n = rv.size();
