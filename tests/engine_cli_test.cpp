@@ -138,6 +138,30 @@ print(s:genus(), s:triangles(), string.format("%.12f", s:volume()))
   EXPECT_NEAR(std::stod(r.out.substr(5)), hexagon * (3.2 - 1.9), 1e-6) << r.out;
 }
 
+// A frustum's top ring lies on a turned prism's side edges (the same turn,
+// the same radius) and a second frustum takes the rest: snapping left the
+// ring's corners a hair outside the prism and the difference kept a needle
+// 1e-14 wide along the ring, as a part of its own 0.6 above the result
+// (CGAL has none). Specks thinner than 2^-36 of the model are dropped.
+TEST(EngineCli, ASpeckLeftBySnappingIsDropped) {
+  test::TempDir dir;
+  const std::string script = R"(
+local turn = function(s) return s:rotate(56.755747692088192, {0, 0, 1}):translate(1.2323395524963461, 0.28646816869417124, 1.778846552702789) end
+local a = turn(cylinder{h = 3.9515013938237753, r1 = 2.8972886419355994, r2 = 3.8845665560843066, fn = 5}:translate(0, 0, -0.13387198948522006))
+local b = turn(cylinder{h = 1.6782514647690987, r = 3.8845665560843066, fn = 5}:translate(0, 0, 2.786567707447392)) - cube{3, 3, 1}:translate(3, 2, 4)
+local c = turn(cylinder{h = 2.2288843975126582, r1 = 3.8845665560843066, r2 = 2.7862478921007643, fn = 5}:translate(0, 0, 3.7726252964550984))
+local s = difference{a, b, c}
+print(s:genus(), string.format("%.9f %.9f", s:bounds().max[3], s:volume()))
+)";
+  const Outcome plane = run_script(dir, script);
+  ASSERT_EQ(plane.status, 0) << plane.err;
+  const Outcome cgal = run_script(dir, script, {"--engine", "cgal"});
+  ASSERT_EQ(cgal.status, 0) << cgal.err;
+  // One part: the cube's corner of the frustum is the top, at z = 5.
+  EXPECT_EQ(plane.out.substr(0, 14), "0\t5.000000000 ") << plane.out;
+  EXPECT_EQ(plane.out, cgal.out);
+}
+
 TEST(EngineCli, TimingsCountEveryBooleanEvaluation) {
   test::TempDir dir;
   const Outcome r = run_script(dir, R"(

@@ -1481,6 +1481,80 @@ const Stats& last_stats() {
   return stats;
 }
 
+// Specks: parts of a result that lie within a grid step of one plane,
+// beside a part that does not. Snapping leaves them where the inputs meet in
+// a way the grid cannot hold exactly: a cone's ring lying along a turned
+// prism's edges is a hair outside it, and the difference keeps a needle
+// 1e-14 wide along the ring, as a part of its own, which CGAL, given the
+// same doubles, does not. Nothing that thin can be told from snapping, and
+// no float file could hold it (2^-36 of the model's extent). A result that is all specks (a cube
+// turned by 1e-9 degrees minus itself: wedges) is left as it is, for the export to judge.
+void drop_specks(PlaneMesh& out, const std::vector<Point>& made) {
+  const auto faces = static_cast<std::uint32_t>(out.faces());
+  if (faces < 2) return;
+  std::vector<std::uint32_t> slot_face(out.corner.size()), part(faces);
+  for (std::uint32_t f = 0; f < faces; ++f)
+    for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1]; ++s) slot_face[s] = f;
+  std::iota(part.begin(), part.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (part[x] != x) x = part[x] = part[part[x]];
+    return x;
+  };
+  for (std::uint32_t s = 0; s < out.corner.size(); ++s)
+    if (out.across[s] != kNone) part[find(slot_face[s])] = find(slot_face[out.across[s]]);
+  // Thin: every corner within a grid step, and 2^-36 of the model's extent,
+  // of the plane of the part's first face (in doubles: their error is far
+  // below it). (A grid step alone is not enough: an integer model may be on
+  // a grid of step 1, with no snapping at all.)
+  double extent = 0;
+  for (const std::uint32_t v : out.corner)
+    extent =
+        std::max({extent, std::fabs(made[v].ax), std::fabs(made[v].ay), std::fabs(made[v].az)});
+  const double reach = std::min(1.0, extent * 0x1p-36);
+  std::vector<char> thin(faces, 1);
+  std::vector<std::uint32_t> first(faces, kNone);
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    const std::uint32_t r = find(f);
+    if (first[r] == kNone) first[r] = f;
+    if (!thin[r]) continue;
+    const Plane p = out.planes[out.support[first[r]]].plane();
+    const double len = std::sqrt(p.dn[0] * p.dn[0] + p.dn[1] * p.dn[1] + p.dn[2] * p.dn[2]);
+    for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1] && thin[r]; ++s) {
+      const Point& q = made[out.corner[s]];
+      const double d = p.dn[0] * q.ax + p.dn[1] * q.ay + p.dn[2] * q.az + p.dd;
+      thin[r] = std::fabs(d) <= reach * len;
+    }
+  }
+  bool solid = false, speck = false;
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (find(f) != f) continue;
+    (thin[f] ? speck : solid) = true;
+  }
+  if (!solid || !speck) return;
+  // Keep the rest, renumbering faces and slots.
+  std::vector<std::uint32_t> new_slot(out.corner.size(), kNone);
+  PlaneMesh kept;
+  kept.begin.assign(1, 0);
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (thin[find(f)]) continue;
+    kept.support.push_back(out.support[f]);
+    for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1]; ++s) {
+      new_slot[s] = static_cast<std::uint32_t>(kept.corner.size());
+      kept.corner.push_back(out.corner[s]);
+      kept.edge.push_back(out.edge[s]);
+    }
+    kept.begin.push_back(static_cast<std::uint32_t>(kept.corner.size()));
+  }
+  kept.across.assign(kept.corner.size(), kNone);
+  for (std::uint32_t s = 0; s < out.corner.size(); ++s)
+    if (new_slot[s] != kNone) kept.across[new_slot[s]] = new_slot[out.across[s]];
+  out.support = std::move(kept.support);
+  out.begin = std::move(kept.begin);
+  out.corner = std::move(kept.corner);
+  out.edge = std::move(kept.edge);
+  out.across = std::move(kept.across);
+}
+
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                                           const Expression& expression, const Budget& budget) {
   const StageTimer timer(Stage::Boolean);
@@ -2175,7 +2249,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       }
     }
   }
-  for (const Point& p : made) out->box.add(out->world(p));
+  drop_specks(*out, made);
+  for (std::uint32_t v : out->corner) out->box.add(out->world(made[v]));
   // The volume, fanned from each face's first corner, in grid units about
   // the origin (scaled exactly after).
   {
