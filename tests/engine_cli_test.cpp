@@ -121,6 +121,24 @@ print(s:volume())
 // planes are snapped, not their corners), the shorter cut from the longer:
 // two prisms are left. Snapped one by one, their side planes differed in the
 // last bits and a tube 1e-9 thick joined the two (one part of genus 1).
+// A box touching two others at the two ends of one of its edges touches
+// them at points only (as CGAL says): two pinched points joined by an edge
+// are not a line of contact unless the edge runs inside a face of the other
+// sheet. (A union of 22 boxes of the soak was refused that way.)
+TEST(EngineCli, PointContactsAtBothEndsOfAnEdgeAreNoLineOfContact) {
+  test::TempDir dir;
+  const std::string source = R"(
+local s = union{cube{2, 1, 1}, cube(1):translate(-1, -1, -1), cube(1):translate(2, -1, -1)}
+print(s:is_manifold(), s:volume())
+)";
+  const Outcome plane = run_script(dir, source);
+  ASSERT_EQ(plane.status, 0) << plane.err;
+  EXPECT_EQ(plane.out, "false\t4.0\n");
+  const Outcome cgal = run_script(dir, source, {"--engine", "cgal"});
+  ASSERT_EQ(cgal.status, 0) << cgal.err;
+  EXPECT_EQ(cgal.out, plane.out);
+}
+
 TEST(EngineCli, FacesOnOnePlaneGetOnePlane) {
   test::TempDir dir;
   const Outcome r = run_script(dir, R"(

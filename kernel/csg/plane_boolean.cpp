@@ -2237,9 +2237,28 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         if (out->across[prev[t]] == kNone) throw Unsupported("an edge of the result is unlinked");
       }
     }
+    // (Two pinched points at the ends of one edge may be two point contacts:
+    // a box touching two others at the ends of one of its edges. Along a
+    // line of contact the edge runs, from its end, into the inside of a face
+    // of the other sheet: a cylinder's side, uncut where a cone's ring lies
+    // on it.)
+    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> slots_at;
+    for (std::uint32_t s = 0; pinched && s < out->corner.size(); ++s)
+      if (fans[out->corner[s]] == 2) slots_at[out->corner[s]].push_back(s);
+    auto into_a_face = [&](std::uint32_t v, std::uint32_t w) {
+      const Point& pw = made[w];
+      for (const std::uint32_t s : slots_at[v]) {
+        const std::uint32_t f = out_face[s];
+        if (side(pw, out->planes[out->support[f]].plane()) != 0) continue;
+        if (side(pw, out->planes[out->edge[s]].plane()) > 0 &&
+            side(pw, out->planes[out->edge[prev[s]]].plane()) > 0)
+          return true;
+      }
+      return false;
+    };
     for (std::uint32_t s = 0; pinched && s < out->corner.size(); ++s) {
       const std::uint32_t v = out->corner[s], w = out->corner[out_next(s)];
-      if (fans[v] == 2 && fans[w] == 2) {
+      if (fans[v] == 2 && fans[w] == 2 && (into_a_face(v, w) || into_a_face(w, v))) {
         const Expression::Node& root = expression.nodes.front();
         fail(ErrorCode::Geometry,
              std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
