@@ -1176,7 +1176,50 @@ std::uint32_t locate(const Scene& sc, const Sub& sub, const Perturbed& p) {
 // reaches in front of this face, once. (Where an operand's flat side is cut
 // into several triangles the edge may run through two of them; p lies in
 // one.)
-void edge_delta(const Engine& en, const Sub& sub, std::uint32_t h, Tree::Winding& w) {
+// A face's candidates by their boxes, when it has many: the top of a plate
+// with 100 holes meets thousands of the holes' faces, and each edge of its
+// thousands of cells looked at every one of them (a fifth of the plate's
+// time). Below kIndexed a plain scan is cheaper than the hierarchy.
+constexpr std::size_t kIndexed = 24;
+struct CandIndex {
+  bool use = false;
+  Bvh crossing, coplanar;  // of the crossing (front) and the coplanar candidates
+  std::vector<std::uint32_t> crossing_at, coplanar_at;  // their indices in sub.cands
+  void build(const Scene& sc, const Sub& sub) {
+    use = sub.cands.size() >= kIndexed;
+    if (!use) return;
+    crossing_at.clear();
+    coplanar_at.clear();
+    std::vector<Box3> cb, pb;
+    for (std::uint32_t i = 0; i < sub.cands.size(); ++i) {
+      const Cand& c = sub.cands[i];
+      if (c.coplanar) {
+        coplanar_at.push_back(i);
+        pb.push_back(sc.box[c.g]);
+      } else if (c.front) {
+        crossing_at.push_back(i);
+        cb.push_back(sc.box[c.g]);
+      }
+    }
+    crossing.build(cb);
+    coplanar.build(pb);
+  }
+  // Calls f(cand) for the crossing (coplanar) candidates whose boxes may
+  // overlap q: all of them without the index (f checks the box itself).
+  template <class F>
+  void each(const Sub& sub, bool coplanar_ones, const Box3& q, F&& f) const {
+    if (!use) {
+      for (const Cand& c : sub.cands)
+        if (coplanar_ones ? c.coplanar : !c.coplanar && c.front) f(c);
+      return;
+    }
+    const auto& at = coplanar_ones ? coplanar_at : crossing_at;
+    (coplanar_ones ? coplanar : crossing).query(q, [&](std::uint32_t i) { f(sub.cands[at[i]]); });
+  }
+};
+
+void edge_delta(const Engine& en, const Sub& sub, const CandIndex& index, std::uint32_t h,
+                Tree::Winding& w) {
   const Scene& sc = en.sc;
   const HalfEdge& e = sub.he[h];
   const Point& a = point_of(sc, sub, e.v);
@@ -1184,26 +1227,25 @@ void edge_delta(const Engine& en, const Sub& sub, std::uint32_t h, Tree::Winding
   Box3 eb = Box3::around(&a.ax);
   eb.add(&b.ax);
   const std::uint32_t q = e.twin;
-  for (const Cand& c : sub.cands) {
-    if (c.coplanar || !c.front) continue;
+  index.each(sub, false, eb, [&](const Cand& c) {
     const std::uint32_t g = c.g;
-    if (!sc.box[g].overlaps(eb)) continue;
+    if (!sc.box[g].overlaps(eb)) return;
     const Plane& sg = sc.planes[sc.support[g]];
-    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) continue;
+    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) return;
     bool inside = true;
     for (std::uint32_t k = 0; k < sc.count(g) && inside; ++k) {
       const Plane& l = sc.plane_of(g, k);
       const int sa = side(a, l);
       inside = sa > 0 || (sa == 0 && side(b, l) >= 0);
     }
-    if (!inside) continue;
+    if (!inside) return;
     // Which side of g the cell across lies on.
     int s = 0;
     for (std::uint32_t t = sub.he[q].next; t != q && s == 0; t = sub.he[t].next)
       s = side(point_of(sc, sub, sub.he[t].v), sg);
     if (s == 0) throw Unsupported("a cell lies in a crossing plane");
     add_to(w, sc.op[g], -s);
-  }
+  });
 }
 
 // A point inside a cell: one of its convex corners, moved along its edges.
@@ -1232,6 +1274,8 @@ void classify(const Engine& en, Sub& sub) {
   const Scene& sc = en.sc;
   const std::uint32_t f = sub.face;
   sub.cells[0].known = true;
+  thread_local CandIndex index;
+  index.build(sc, sub);
   thread_local std::vector<std::uint32_t> todo;
   todo.assign(1, 0);
   while (!todo.empty()) {
@@ -1243,7 +1287,7 @@ void classify(const Engine& en, Sub& sub) {
         Cell& q = sub.cells[sub.he[t].cell];
         if (!q.known) {
           q.front = sub.cells[c].front;
-          edge_delta(en, sub, h, q.front);
+          edge_delta(en, sub, index, h, q.front);
           q.known = true;
           todo.push_back(sub.he[t].cell);
         }
@@ -1271,17 +1315,17 @@ void classify(const Engine& en, Sub& sub) {
   const Plane& sf = sc.planes[sc.support[f]];
   for (Cell& cell : sub.cells) {
     std::optional<Perturbed> inner;
-    for (const Cand& c : sub.cands) {
-      if (!c.coplanar || !sc.box[c.g].overlaps(cell.box)) continue;
+    index.each(sub, true, cell.box, [&](const Cand& c) {
+      if (!sc.box[c.g].overlaps(cell.box)) return;
       if (std::any_of(cell.cover.begin(), cell.cover.end(),
                       [&](const Tree::Entry& e) { return e.op == sc.op[c.g]; }))
-        continue;
+        return;
       if (!inner) inner = cell_point(sc, sub, cell, sf);
       bool inside = true;
       for (std::uint32_t k = 0; k < sc.count(c.g) && inside; ++k)
         inside = side(*inner, sc.plane_of(c.g, k)) > 0;
       if (inside) add_to(cell.cover, sc.op[c.g], c.same ? 1 : -1);
-    }
+    });
   }
 }
 
@@ -1435,6 +1479,80 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
 
 const Stats& last_stats() {
   return stats;
+}
+
+// Specks: parts of a result that lie within a grid step of one plane,
+// beside a part that does not. Snapping leaves them where the inputs meet in
+// a way the grid cannot hold exactly: a cone's ring lying along a turned
+// prism's edges is a hair outside it, and the difference keeps a needle
+// 1e-14 wide along the ring, as a part of its own, which CGAL, given the
+// same doubles, does not. Nothing that thin can be told from snapping, and
+// no float file could hold it (2^-36 of the model's extent). A result that is all specks (a cube
+// turned by 1e-9 degrees minus itself: wedges) is left as it is, for the export to judge.
+void drop_specks(PlaneMesh& out, const std::vector<Point>& made) {
+  const auto faces = static_cast<std::uint32_t>(out.faces());
+  if (faces < 2) return;
+  std::vector<std::uint32_t> slot_face(out.corner.size()), part(faces);
+  for (std::uint32_t f = 0; f < faces; ++f)
+    for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1]; ++s) slot_face[s] = f;
+  std::iota(part.begin(), part.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (part[x] != x) x = part[x] = part[part[x]];
+    return x;
+  };
+  for (std::uint32_t s = 0; s < out.corner.size(); ++s)
+    if (out.across[s] != kNone) part[find(slot_face[s])] = find(slot_face[out.across[s]]);
+  // Thin: every corner within a grid step, and 2^-36 of the model's extent,
+  // of the plane of the part's first face (in doubles: their error is far
+  // below it). (A grid step alone is not enough: an integer model may be on
+  // a grid of step 1, with no snapping at all.)
+  double extent = 0;
+  for (const std::uint32_t v : out.corner)
+    extent =
+        std::max({extent, std::fabs(made[v].ax), std::fabs(made[v].ay), std::fabs(made[v].az)});
+  const double reach = std::min(1.0, extent * 0x1p-36);
+  std::vector<char> thin(faces, 1);
+  std::vector<std::uint32_t> first(faces, kNone);
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    const std::uint32_t r = find(f);
+    if (first[r] == kNone) first[r] = f;
+    if (!thin[r]) continue;
+    const Plane p = out.planes[out.support[first[r]]].plane();
+    const double len = std::sqrt(p.dn[0] * p.dn[0] + p.dn[1] * p.dn[1] + p.dn[2] * p.dn[2]);
+    for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1] && thin[r]; ++s) {
+      const Point& q = made[out.corner[s]];
+      const double d = p.dn[0] * q.ax + p.dn[1] * q.ay + p.dn[2] * q.az + p.dd;
+      thin[r] = std::fabs(d) <= reach * len;
+    }
+  }
+  bool solid = false, speck = false;
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (find(f) != f) continue;
+    (thin[f] ? speck : solid) = true;
+  }
+  if (!solid || !speck) return;
+  // Keep the rest, renumbering faces and slots.
+  std::vector<std::uint32_t> new_slot(out.corner.size(), kNone);
+  PlaneMesh kept;
+  kept.begin.assign(1, 0);
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (thin[find(f)]) continue;
+    kept.support.push_back(out.support[f]);
+    for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1]; ++s) {
+      new_slot[s] = static_cast<std::uint32_t>(kept.corner.size());
+      kept.corner.push_back(out.corner[s]);
+      kept.edge.push_back(out.edge[s]);
+    }
+    kept.begin.push_back(static_cast<std::uint32_t>(kept.corner.size()));
+  }
+  kept.across.assign(kept.corner.size(), kNone);
+  for (std::uint32_t s = 0; s < out.corner.size(); ++s)
+    if (new_slot[s] != kNone) kept.across[new_slot[s]] = new_slot[out.across[s]];
+  out.support = std::move(kept.support);
+  out.begin = std::move(kept.begin);
+  out.corner = std::move(kept.corner);
+  out.edge = std::move(kept.edge);
+  out.across = std::move(kept.across);
 }
 
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
@@ -2119,9 +2237,28 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         if (out->across[prev[t]] == kNone) throw Unsupported("an edge of the result is unlinked");
       }
     }
+    // (Two pinched points at the ends of one edge may be two point contacts:
+    // a box touching two others at the ends of one of its edges. Along a
+    // line of contact the edge runs, from its end, into the inside of a face
+    // of the other sheet: a cylinder's side, uncut where a cone's ring lies
+    // on it.)
+    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> slots_at;
+    for (std::uint32_t s = 0; pinched && s < out->corner.size(); ++s)
+      if (fans[out->corner[s]] == 2) slots_at[out->corner[s]].push_back(s);
+    auto into_a_face = [&](std::uint32_t v, std::uint32_t w) {
+      const Point& pw = made[w];
+      for (const std::uint32_t s : slots_at[v]) {
+        const std::uint32_t f = out_face[s];
+        if (side(pw, out->planes[out->support[f]].plane()) != 0) continue;
+        if (side(pw, out->planes[out->edge[s]].plane()) > 0 &&
+            side(pw, out->planes[out->edge[prev[s]]].plane()) > 0)
+          return true;
+      }
+      return false;
+    };
     for (std::uint32_t s = 0; pinched && s < out->corner.size(); ++s) {
       const std::uint32_t v = out->corner[s], w = out->corner[out_next(s)];
-      if (fans[v] == 2 && fans[w] == 2) {
+      if (fans[v] == 2 && fans[w] == 2 && (into_a_face(v, w) || into_a_face(w, v))) {
         const Expression::Node& root = expression.nodes.front();
         fail(ErrorCode::Geometry,
              std::string("the ") + (root.leaf ? "boolean" : name_of(root.op)) +
@@ -2131,7 +2268,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       }
     }
   }
-  for (const Point& p : made) out->box.add(out->world(p));
+  drop_specks(*out, made);
+  for (std::uint32_t v : out->corner) out->box.add(out->world(made[v]));
   // The volume, fanned from each face's first corner, in grid units about
   // the origin (scaled exactly after).
   {
