@@ -28,6 +28,7 @@ namespace {
 using test::contains;
 using test::Outcome;
 using test::run_source;
+using test::spheres;
 
 const Budget& late() {
   static const Budget b = Budget::seconds_from_now(-1, "late");
@@ -242,11 +243,6 @@ TEST(BudgetLoops, TheComparisonWithAReferenceStopsOnAPassedDeadline) {
 }
 
 // ---- the CGAL engine counts what a boolean places --------------------------------
-
-std::string spheres(int n, const std::string& last) {
-  return "local t = {}\nfor i = 1, " + std::to_string(n) +
-         " do\n  t[i] = sphere{r = 1, fn = 64}:translate(i * 3, 0, 0)\nend\n" + last;
-}
 
 TEST(BudgetLoops, TheCgalEngineRefusesAUnionTooBigToPlaceBeforeItStarts) {
   // The 200,000 spheres, by CGAL's corefinement: refused with the

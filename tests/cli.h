@@ -33,6 +33,13 @@ Outcome run_source(const Dir& dir, const std::string& name, const std::string& s
   return versor_cmd(args);
 }
 
+// A script placing n fn = 64 spheres in a row (the table t), then `last`
+// (the line after the loop, line 5).
+inline std::string spheres(int n, const std::string& last) {
+  return "local t = {}\nfor i = 1, " + std::to_string(n) +
+         " do\n  t[i] = sphere{r = 1, fn = 64}:translate(i * 3, 0, 0)\nend\n" + last;
+}
+
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }

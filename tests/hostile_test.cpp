@@ -28,6 +28,7 @@ using test::Outcome;
 
 using test::contains;
 using test::run_source;
+using test::spheres;
 
 // ---- no recursion proportional to the script's size ----------------------
 
@@ -159,13 +160,6 @@ TEST(Print, OutputIsCappedWithAClearMessage) {
 }
 
 // ---- bounded memory --------------------------------------------------------
-
-// A script placing n fn = 64 spheres in a row, then `last` (the line after
-// the loop, line 5).
-std::string spheres(int n, const std::string& last) {
-  return "local t = {}\nfor i = 1, " + std::to_string(n) +
-         " do\n  t[i] = sphere{r = 1, fn = 64}:translate(i * 3, 0, 0)\nend\n" + last;
-}
 
 TEST(Memory, ShapesCountAgainstTheGeometryLimitAsTheyAreMade) {
   test::TempDir dir;
