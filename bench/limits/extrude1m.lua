@@ -1,5 +1,7 @@
 -- linear_extrude of one polygon of 1,000,000 points: a 500,000-gon with 100
--- holes of 5,000 points each (its triangulation is one CGAL triangulation).
+-- holes of 5,000 points each. polygon{} checks it with one CGAL
+-- triangulation (minutes: each hole point conflicts with the whole ring),
+-- linear_extrude triangulates it again.
 local points, paths = {}, {}
 local function ring(cx, cy, r, n, sense)
   local path = {}
