@@ -1489,31 +1489,44 @@ const Stats& last_stats() {
 // same doubles, does not. Nothing that thin can be told from snapping, and
 // no float file could hold it (2^-36 of the model's extent). A result that is all specks (a cube
 // turned by 1e-9 degrees minus itself: wedges) is left as it is, for the export to judge.
-void drop_specks(PlaneMesh& out, const std::vector<Point>& made) {
+// Only parts made of seam faces (the first `seam` faces of out) can be
+// specks: a part with a face of an operand left whole is taken as solid
+// (so the cost follows the seam, not the result: a chain's later steps).
+bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t seam) {
   const auto faces = static_cast<std::uint32_t>(out.faces());
-  if (faces < 2) return;
-  std::vector<std::uint32_t> slot_face(out.corner.size()), part(faces);
-  for (std::uint32_t f = 0; f < faces; ++f)
+  if (seam == 0 || faces < 2) return false;
+  const std::uint32_t seam_slots = out.begin[seam];
+  std::vector<std::uint32_t> slot_face(seam_slots), part(seam);
+  for (std::uint32_t f = 0; f < seam; ++f)
     for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1]; ++s) slot_face[s] = f;
   std::iota(part.begin(), part.end(), 0u);
   auto find = [&](std::uint32_t x) {
     while (part[x] != x) x = part[x] = part[part[x]];
     return x;
   };
-  for (std::uint32_t s = 0; s < out.corner.size(); ++s)
-    if (out.across[s] != kNone) part[find(slot_face[s])] = find(slot_face[out.across[s]]);
-  // Thin: every corner within a grid step, and 2^-36 of the model's extent,
+  std::vector<char> thin(seam, 1);
+  std::vector<std::uint32_t> whole;  // seam faces next to a face off the seam
+  for (std::uint32_t s = 0; s < seam_slots; ++s) {
+    const std::uint32_t t = out.across[s];
+    if (t == kNone) continue;
+    if (t >= seam_slots)
+      whole.push_back(slot_face[s]);
+    else
+      part[find(slot_face[s])] = find(slot_face[t]);
+  }
+  for (const std::uint32_t f : whole) thin[find(f)] = 0;
+  // Thin: every corner within a grid step, and 2^-36 of the seam's extent,
   // of the plane of the part's first face (in doubles: their error is far
   // below it). (A grid step alone is not enough: an integer model may be on
   // a grid of step 1, with no snapping at all.)
   double extent = 0;
-  for (const std::uint32_t v : out.corner)
-    extent =
-        std::max({extent, std::fabs(made[v].ax), std::fabs(made[v].ay), std::fabs(made[v].az)});
+  for (std::uint32_t s = 0; s < seam_slots; ++s) {
+    const Point& q = made[out.corner[s]];
+    extent = std::max({extent, std::fabs(q.ax), std::fabs(q.ay), std::fabs(q.az)});
+  }
   const double reach = std::min(1.0, extent * 0x1p-36);
-  std::vector<char> thin(faces, 1);
-  std::vector<std::uint32_t> first(faces, kNone);
-  for (std::uint32_t f = 0; f < faces; ++f) {
+  std::vector<std::uint32_t> first(seam, kNone);
+  for (std::uint32_t f = 0; f < seam; ++f) {
     const std::uint32_t r = find(f);
     if (first[r] == kNone) first[r] = f;
     if (!thin[r]) continue;
@@ -1525,18 +1538,18 @@ void drop_specks(PlaneMesh& out, const std::vector<Point>& made) {
       thin[r] = std::fabs(d) <= reach * len;
     }
   }
-  bool solid = false, speck = false;
-  for (std::uint32_t f = 0; f < faces; ++f) {
+  bool solid = faces > seam, speck = false;
+  for (std::uint32_t f = 0; f < seam; ++f) {
     if (find(f) != f) continue;
     (thin[f] ? speck : solid) = true;
   }
-  if (!solid || !speck) return;
+  if (!solid || !speck) return false;
   // Keep the rest, renumbering faces and slots.
   std::vector<std::uint32_t> new_slot(out.corner.size(), kNone);
   PlaneMesh kept;
   kept.begin.assign(1, 0);
   for (std::uint32_t f = 0; f < faces; ++f) {
-    if (thin[find(f)]) continue;
+    if (f < seam && thin[find(f)]) continue;
     kept.support.push_back(out.support[f]);
     for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1]; ++s) {
       new_slot[s] = static_cast<std::uint32_t>(kept.corner.size());
@@ -1553,6 +1566,7 @@ void drop_specks(PlaneMesh& out, const std::vector<Point>& made) {
   out.corner = std::move(kept.corner);
   out.edge = std::move(kept.edge);
   out.across = std::move(kept.across);
+  return true;
 }
 
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
@@ -2268,8 +2282,11 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       }
     }
   }
-  drop_specks(*out, made);
-  for (std::uint32_t v : out->corner) out->box.add(out->world(made[v]));
+  if (drop_specks(*out, made, static_cast<std::uint32_t>(polys.size()))) {
+    for (const std::uint32_t v : out->corner) out->box.add(out->world(made[v]));
+  } else {
+    for (const Point& p : made) out->box.add(out->world(p));
+  }
   // The volume, fanned from each face's first corner, in grid units about
   // the origin (scaled exactly after).
   {
