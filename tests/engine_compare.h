@@ -24,7 +24,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <numeric>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "csg/plane_mesh.h"
@@ -33,6 +36,44 @@
 
 // (A namespace of its own: other tests have an Outcome and a run() too.)
 namespace versor::test::diff {
+
+// The parts of m, with parts whose vertices come within eps of each other
+// counted as one: two cones stacked ring to ring by a translate in doubles
+// are 1e-16 apart for CGAL and one part for the plane engine, whose snapped
+// planes join them (as the script means). Within the snap bound, either.
+inline std::size_t parts_within(const Mesh& m, double eps) {
+  std::vector<std::uint32_t> up(m.vertices.size());
+  std::iota(up.begin(), up.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (up[x] != x) x = up[x] = up[up[x]];
+    return x;
+  };
+  for (const Triangle& t : m.triangles) {
+    up[find(t[1])] = find(t[0]);
+    up[find(t[2])] = find(t[0]);
+  }
+  std::map<std::array<long long, 3>, std::vector<std::uint32_t>> cells;
+  auto cell = [&](const Vec3& p) {
+    return std::array<long long, 3>{std::llround(std::floor(p.x / eps)),
+                                    std::llround(std::floor(p.y / eps)),
+                                    std::llround(std::floor(p.z / eps))};
+  };
+  for (std::uint32_t v = 0; v < m.vertices.size(); ++v) cells[cell(m.vertices[v])].push_back(v);
+  for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
+    const std::array<long long, 3> c = cell(m.vertices[v]);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (const std::uint32_t w : it->second)
+            if (norm(m.vertices[w] - m.vertices[v]) <= eps) up[find(w)] = find(v);
+        }
+  }
+  std::set<std::uint32_t> roots;
+  for (const Triangle& t : m.triangles) roots.insert(find(t[0]));
+  return roots.size();
+}
 
 struct Outcome {
   std::optional<Mesh> mesh;
@@ -198,7 +239,7 @@ inline std::string disagreement(const EngineCase& c, bool* skipped) {
   if (!r.triangles.empty() && !m.triangles.empty()) {
     if (genus(r) != genus(m))
       out += "genus " + std::to_string(genus(m)) + " vs CGAL " + std::to_string(genus(r)) + "; ";
-    if (components(r) != components(m))
+    if (components(r) != components(m) && (c.integer || components(m) != parts_within(r, snap)))
       out += "components " + std::to_string(components(m)) + " vs CGAL " +
              std::to_string(components(r)) + "; ";
   }
