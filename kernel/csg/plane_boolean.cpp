@@ -553,15 +553,26 @@ void add_solid(Scene& sc, const PlaneMesh& pm) {
   const auto slot_base = static_cast<std::uint32_t>(sc.corner.size());
   const auto op = static_cast<std::uint32_t>(sc.op_begin.size() - 1);
   sc.op.insert(sc.op.end(), pm.faces(), op);
-  sc.support.reserve(sc.support.size() + pm.faces());
-  for (const std::uint32_t q : pm.support) sc.support.push_back(plane_base + q);
-  for (std::size_t f = 0; f < pm.faces(); ++f) sc.begin.push_back(slot_base + pm.begin[f + 1]);
-  sc.corner.reserve(sc.corner.size() + pm.corner.size());
-  for (const std::uint32_t v : pm.corner) sc.corner.push_back(point_base + v);
-  sc.edge.reserve(sc.edge.size() + pm.edge.size());
-  for (const std::uint32_t q : pm.edge) sc.edge.push_back(plane_base + q);
-  sc.across.reserve(sc.across.size() + pm.across.size());
-  for (const std::uint32_t t : pm.across) sc.across.push_back(t == kNone ? kNone : slot_base + t);
+  // (Offset copies, not push_back one by one: a chain copies its whole
+  // earlier result here at every step, and the calls were 6% of it.)
+  auto offset_copy = [](std::vector<std::uint32_t>& to, const std::uint32_t* from, std::size_t n,
+                        std::uint32_t base) {
+    const std::size_t at = to.size();
+    to.resize(at + n);
+    std::uint32_t* out = to.data() + at;
+    for (std::size_t i = 0; i < n; ++i) out[i] = from[i] + base;
+  };
+  offset_copy(sc.support, pm.support.data(), pm.support.size(), plane_base);
+  offset_copy(sc.begin, pm.begin.data() + 1, pm.faces(), slot_base);
+  offset_copy(sc.corner, pm.corner.data(), pm.corner.size(), point_base);
+  offset_copy(sc.edge, pm.edge.data(), pm.edge.size(), plane_base);
+  {
+    const std::size_t at = sc.across.size();
+    sc.across.resize(at + pm.across.size());
+    std::uint32_t* out = sc.across.data() + at;
+    for (std::size_t i = 0; i < pm.across.size(); ++i)
+      out[i] = pm.across[i] == kNone ? kNone : slot_base + pm.across[i];
+  }
   for (std::size_t f = 0; f < pm.faces(); ++f) {
     const std::uint32_t g = static_cast<std::uint32_t>(sc.box.size());
     Box3 b = Box3::around(&sc.at(g, 0).ax);
