@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "geometry/validate.h"
 #include "support.h"
 
 namespace versor {
@@ -122,6 +123,73 @@ TEST(Slivers, RoundingRepairsCapsAndKeepsTheSolidClosed) {
   EXPECT_GE(ill, 10);  // the repair had work to do
 }
 
+// A unit cube with a flat fin on its top edge y = 0, z = 1: the square
+// (0, 0, 1) (1, 0, 1) (1, -1, 1) (0, -1, 1) twice, in opposite orientations
+// and split along different diagonals. That is what rounding makes of a
+// seam between two faces a hair apart: the fin's two sheets share the
+// cube's edge, which four triangles then use, and bound nothing. Lifted by
+// `lift` at (1, -1), the fin bounds a volume.
+Mesh cube_with_fin(double lift) {
+  Mesh m = cube_mesh({1, 1, 1}, false);
+  auto vertex = [&](Vec3 p) {
+    for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
+      if (m.vertices[v] == p) return v;
+    m.vertices.push_back(p);
+    return static_cast<std::uint32_t>(m.vertices.size() - 1);
+  };
+  const std::uint32_t a = vertex({0, 0, 1}), b = vertex({1, 0, 1}), e = vertex({1, -1, 1 + lift}),
+                      f = vertex({0, -1, 1});
+  m.triangles.push_back({a, e, b});  // one sheet, facing +z
+  m.triangles.push_back({a, f, e});
+  m.triangles.push_back({b, e, f});  // the other, facing -z, split the other way
+  m.triangles.push_back({b, f, a});
+  return m;
+}
+
+TEST(Slivers, ASeamRoundingWeldedShutIsRemoved) {
+  const Mesh m = cube_with_fin(0);
+  const ManifoldReport before = check_manifold(m);
+  EXPECT_GT(before.overused_edges, 0u);
+  EXPECT_EQ(before.boundary_edges, 0u);
+  for (const Precision precision : {Precision::Float, Precision::Double}) {
+    RoundingRepair repair;
+    const Mesh out = round_for_export(m, precision, &repair);
+    EXPECT_EQ(repair.seams, 4u);
+    EXPECT_EQ(repair.dropped, 4u);
+    EXPECT_EQ(out.triangles.size(), 12u);
+    EXPECT_TRUE(check_manifold(out).two_manifold());
+    EXPECT_NEAR(volume(out), 1, 1e-12);
+    EXPECT_EQ(genus(out), 0);
+    EXPECT_NO_THROW(check_printable(out, precision, repair));
+  }
+  // is_manifold() says what export does: the file holds the cube.
+  EXPECT_TRUE(check_manifold_as_written(m).two_manifold());
+
+  // A fin that bounds a volume is no seam: kept, and refused.
+  const Mesh thick = cube_with_fin(0.01);
+  RoundingRepair repair;
+  const Mesh out = round_for_export(thick, Precision::Float, &repair);
+  EXPECT_EQ(repair.seams, 0u);
+  EXPECT_EQ(out.triangles.size(), 16u);
+  EXPECT_FALSE(check_manifold_as_written(thick).two_manifold());
+  try {
+    check_printable(out, Precision::Float, repair);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("mesh is not a closed solid: ", 0), 0u) << e.what();
+  }
+  // One sheet alone is open: kept, and refused too.
+  Mesh open = cube_with_fin(0);
+  open.triangles.resize(14);
+  EXPECT_EQ(round_for_export(open, Precision::Float).triangles.size(), 14u);
+  EXPECT_FALSE(check_manifold_as_written(open).two_manifold());
+  // A valid mesh is left as it is.
+  const Mesh cube = cube_mesh({1, 1, 1}, false);
+  RoundingRepair none;
+  EXPECT_EQ(round_for_export(cube, Precision::Float, &none).triangles, cube.triangles);
+  EXPECT_EQ(none.dropped, 0u);
+}
+
 TEST(Slivers, ThePinchedVertexIsNotManifold) {
   // Two unit cubes sharing one corner vertex (index 6 of the first, (1, 1, 1)).
   Mesh m = cube_mesh({1, 1, 1}, false);
@@ -155,6 +223,42 @@ TEST(Slivers, ThePinchedVertexIsNotManifold) {
   }
   // The two cubes apart are fine, and so is a sphere (one fan per vertex).
   EXPECT_TRUE(check_manifold(cube_mesh({1, 1, 1}, false)).two_manifold());
+}
+
+// Removing caps stops on the budget: with its deadline passed, CGAL's
+// collapse and flip step throws the limit before it changes anything, and
+// so does the export rounding that calls it.
+TEST(Slivers, TheCapRepairStopsOnTheBudget) {
+  const Budget late = Budget::seconds_from_now(-1, "time limit of 1 s reached");
+  for (const double height : {1e-9, 1e-8}) {
+    const Mesh m = capped_cube(height, 17);
+    Mesh rounded = m;
+    for (Vec3& v : rounded.vertices) v = round_to_float(v);
+    const IllDefinedNormals ill = ill_defined_normals(rounded, Precision::Float);
+    ASSERT_FALSE(ill.triangles.empty()) << height;
+    const Mesh kept = rounded;
+    try {
+      remove_almost_degenerate_faces(rounded, 1e-4, ill.triangles, late);
+      ADD_FAILURE() << "not stopped";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Limit);
+      EXPECT_STREQ(e.what(), "time limit of 1 s reached");
+    }
+    EXPECT_EQ(rounded.triangles, kept.triangles);
+    try {
+      round_for_export(m, Precision::Float, nullptr, late);
+      ADD_FAILURE() << "not stopped";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Limit);
+    }
+    // With time, the same step removes the cap.
+    Mesh repaired = kept;
+    EXPECT_TRUE(remove_almost_degenerate_faces(repaired, 1e-4, ill.triangles, Budget{}));
+    EXPECT_NE(repaired.triangles, kept.triangles);
+    EXPECT_LT(ill_defined_normals(repaired, Precision::Float).triangles.size(),
+              ill.triangles.size());
+    EXPECT_TRUE(check_manifold(repaired).two_manifold());
+  }
 }
 
 using test::Outcome;
@@ -231,6 +335,55 @@ return u
     EXPECT_NE(edge.err.find("has no valid result: it would not be a closed 2-manifold"),
               std::string::npos)
         << engine << edge.err;
+  }
+}
+
+// The prism and the cone of tests/slivers/hexagon_cone_parts.lua, turned
+// apart and the cone moved onto the prism's turned top in doubles: the exact
+// union keeps a seam of slivers between the two hexagons, which rounding to
+// float welds shut. The STL export removes it (both engines): the file holds
+// the closed solid of genus 0 and the expected volume. In double the plane
+// engine's seam is kept (a valid solid of genus 1, and is_manifold() says
+// so); CGAL's mesh in double has its seam half welded (its own rounding of
+// exact points), which no repair here undoes: is_manifold() says false and
+// the OFF is refused, consistently.
+TEST(Slivers, TheWeldedSeamOfTurnedPartsIsRemovedOnExport) {
+  test::TempDir dir;
+  std::string script =
+      test::read_file(std::string(VERSOR_SOURCE_DIR) + "/tests/slivers/hexagon_cone_parts.lua");
+  const std::size_t end = script.rfind("return s");
+  ASSERT_NE(end, std::string::npos);
+  script.replace(end, 8, "print(s:is_manifold())\nreturn s");
+  const double hexagon = 3 * std::sqrt(3.0) / 2 * 25, expected = hexagon * 10 * 4 / 3;
+  for (const char* engine : {"plane", "cgal"}) {
+    const Outcome stl = run(dir, script, {"-o", (dir / "h.stl").string(), "--engine", engine});
+    ASSERT_EQ(stl.status, 0) << engine << stl.err;
+    const Mesh back = read_mesh_file(dir / "h.stl");
+    EXPECT_TRUE(check_manifold(back).two_manifold()) << engine;
+    EXPECT_EQ(genus(back), 0) << engine;
+    EXPECT_NEAR(volume(back), expected, 1e-6 * expected) << engine;
+    EXPECT_TRUE(ill_defined_normals(back, Precision::Float).triangles.empty()) << engine;
+    // 22, and in the plane engine's two caps where the cone's base edges
+    // pass a prism top corner the seam had cut (each with one more side
+    // triangle; their normals are well-defined).
+    EXPECT_LE(back.triangles.size(), 26u) << engine;
+
+    const Outcome off = run(dir, script, {"-o", (dir / "h.off").string(), "--engine", engine});
+    if (std::string(engine) == "plane") {
+      EXPECT_EQ(stl.out.substr(0, 5), "true\n");
+      ASSERT_EQ(off.status, 0) << off.err;
+      const Mesh exact = read_mesh_file(dir / "h.off");
+      EXPECT_TRUE(check_manifold(exact).two_manifold());
+      EXPECT_EQ(genus(exact), 1);  // the seam, held in double
+      EXPECT_NEAR(volume(exact), expected, 1e-6 * expected);
+      std::filesystem::remove(dir / "h.off");
+    } else {
+      EXPECT_EQ(stl.out.substr(0, 6), "false\n");
+      EXPECT_EQ(off.status, 1);
+      EXPECT_NE(off.err.find("model.lua:8: mesh is not a closed solid: "), std::string::npos)
+          << off.err;
+      EXPECT_FALSE(std::filesystem::exists(dir / "h.off"));
+    }
   }
 }
 

@@ -61,36 +61,132 @@ double damage_scale(const Mesh& m, Precision precision, double floor = 1) {
   return 32 * magnitude * (precision == Precision::Float ? 0x1p-23 : 0x1p-52);
 }
 
-// Pieces (sets of triangles joined by edges) that bound no more volume than
-// a skin `tolerance` thick over their area: what rounding leaves of a solid
-// thinner than the grid (a wedge a hair wide folds flat). They are removed.
-std::size_t drop_thin_pieces(Mesh& m, double tolerance) {
-  if (m.triangles.empty()) return 0;
-  const std::vector<std::uint32_t> piece =
-      face_components(m.triangles, [](std::size_t, std::size_t, std::size_t) { return true; });
-  const std::uint32_t pieces = *std::max_element(piece.begin(), piece.end()) + 1;
-  std::vector<double> volume(pieces, 0), surface(pieces, 0);
+// The sides of the triangles sorted by edge: the key is the edge's lower
+// vertex index times 2^32 plus the higher, the value the triangle times 2,
+// plus 1 when the side runs from the higher to the lower.
+using Sides = std::vector<std::pair<std::uint64_t, std::uint64_t>>;
+Sides sorted_sides(const Mesh& m) {
+  Sides sides;
+  sides.reserve(3 * m.triangles.size());
   for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const Vec3 a = m.vertices[m.triangles[f][0]], b = m.vertices[m.triangles[f][1]],
-               c = m.vertices[m.triangles[f][2]];
-    volume[piece[f]] += dot(a, cross(b, c)) / 6;
-    surface[piece[f]] += norm(cross(b - a, c - a)) / 2;
-  }
-  std::size_t dropped = 0;
-  std::vector<Triangle> kept;
-  kept.reserve(m.triangles.size());
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    if (std::fabs(volume[piece[f]]) <= tolerance * surface[piece[f]]) {
-      ++dropped;
-    } else {
-      kept.push_back(m.triangles[f]);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t a = m.triangles[f][k], b = m.triangles[f][(k + 1) % 3];
+      sides.emplace_back(std::min(a, b) << 32 | std::max(a, b), 2 * f + (a > b ? 1 : 0));
     }
   }
+  std::sort(sides.begin(), sides.end());
+  return sides;
+}
+
+// Sets of triangles, joined one pair at a time (union-find).
+class TriangleSets {
+ public:
+  explicit TriangleSets(std::size_t n) : parent_(n) {
+    for (std::size_t f = 0; f < n; ++f) parent_[f] = static_cast<std::uint32_t>(f);
+  }
+  std::uint32_t root(std::uint32_t f) {
+    while (parent_[f] != f) f = parent_[f] = parent_[parent_[f]];
+    return f;
+  }
+  void join(std::uint32_t f, std::uint32_t g) { parent_[root(f)] = root(g); }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+// Keeps the triangles whose set is not `drop`ped (by root); returns how
+// many went.
+template <class Drop>
+std::size_t keep_sets(Mesh& m, TriangleSets& sets, const Drop& drop) {
+  std::vector<Triangle> kept;
+  kept.reserve(m.triangles.size());
+  for (std::uint32_t f = 0; f < m.triangles.size(); ++f)
+    if (!drop(sets.root(f))) kept.push_back(m.triangles[f]);
+  const std::size_t dropped = m.triangles.size() - kept.size();
   if (dropped) {
     m.triangles = std::move(kept);
     drop_unused_vertices(m);
   }
   return dropped;
+}
+
+// The volume and the area of each set (by root).
+void measure_sets(const Mesh& m, TriangleSets& sets, std::vector<double>& volume,
+                  std::vector<double>& surface) {
+  volume.assign(m.triangles.size(), 0);
+  surface.assign(m.triangles.size(), 0);
+  for (std::uint32_t f = 0; f < m.triangles.size(); ++f) {
+    const Vec3 a = m.vertices[m.triangles[f][0]], b = m.vertices[m.triangles[f][1]],
+               c = m.vertices[m.triangles[f][2]];
+    volume[sets.root(f)] += dot(a, cross(b, c)) / 6;
+    surface[sets.root(f)] += norm(cross(b - a, c - a)) / 2;
+  }
+}
+
+// Pieces (sets of triangles joined by edges) that bound no more volume than
+// a skin `tolerance` thick over their area: what rounding leaves of a solid
+// thinner than the grid (a wedge a hair wide folds flat). They are removed.
+std::size_t drop_thin_pieces(Mesh& m, const Sides& sides, double tolerance) {
+  if (m.triangles.empty()) return 0;
+  TriangleSets pieces(m.triangles.size());
+  for (std::size_t i = 1; i < sides.size(); ++i) {
+    if (sides[i].first == sides[i - 1].first)
+      pieces.join(static_cast<std::uint32_t>(sides[i].second / 2),
+                  static_cast<std::uint32_t>(sides[i - 1].second / 2));
+  }
+  std::vector<double> volume, surface;
+  measure_sets(m, pieces, volume, surface);
+  return keep_sets(m, pieces,
+                   [&](std::uint32_t r) { return std::fabs(volume[r]) <= tolerance * surface[r]; });
+}
+
+// Rounding can weld the two sheets of a seam (two almost-equal faces of the
+// exact solid, a hair apart) into one: their triangles then lie on the same
+// rounded points, and edges of the seam are shared by four triangles. Such
+// a seam is a closed surface of its own that bounds nothing. The triangles
+// are joined across the edges that are right (one triangle on each side, of
+// opposite orientation); a set so joined that is closed by itself (on each
+// wrong edge it has as many sides one way as the other) and bounds no more
+// volume than a skin `tolerance` thick over its area is removed. Nothing is
+// done when every edge is right. Returns the triangles removed.
+std::size_t drop_welded_seams(Mesh& m, const Sides& sides, double tolerance) {
+  TriangleSets sets(m.triangles.size());
+  std::vector<std::pair<std::size_t, std::size_t>> wrong;  // runs [begin, end) of sides
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i + 1;
+    while (j < sides.size() && sides[j].first == sides[i].first) ++j;
+    if (j - i == 2 && (sides[i].second & 1) != (sides[i + 1].second & 1)) {
+      sets.join(static_cast<std::uint32_t>(sides[i].second / 2),
+                static_cast<std::uint32_t>(sides[i + 1].second / 2));
+    } else {
+      wrong.emplace_back(i, j);
+    }
+    i = j;
+  }
+  if (wrong.empty()) return 0;
+  std::vector<bool> on_seam(m.triangles.size(), false), open(m.triangles.size(), false);
+  std::vector<std::pair<std::uint32_t, int>> balance;  // (set, +1 or -1) on one edge
+  for (const auto& [begin, end] : wrong) {
+    balance.clear();
+    for (std::size_t i = begin; i < end; ++i)
+      balance.emplace_back(sets.root(static_cast<std::uint32_t>(sides[i].second / 2)),
+                           (sides[i].second & 1) ? -1 : 1);
+    std::sort(balance.begin(), balance.end());
+    for (std::size_t i = 0; i < balance.size();) {
+      int sum = 0;
+      std::size_t j = i;
+      for (; j < balance.size() && balance[j].first == balance[i].first; ++j)
+        sum += balance[j].second;
+      on_seam[balance[i].first] = true;
+      if (sum != 0) open[balance[i].first] = true;
+      i = j;
+    }
+  }
+  std::vector<double> volume, surface;
+  measure_sets(m, sets, volume, surface);
+  return keep_sets(m, sets, [&](std::uint32_t r) {
+    return on_seam[r] && !open[r] && std::fabs(volume[r]) <= tolerance * surface[r];
+  });
 }
 
 // Each triangle whose normal a reader computes badly from its first corner
@@ -132,9 +228,12 @@ void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair,
   const double tolerance = damage_scale(m, precision);
   for (int round = 0; round < 8; ++round) {
     // find_self_intersections needs a 2-manifold; check_printable reports one that is not.
+    budget.check();
     if (!check_manifold(m).two_manifold()) return;
+    budget.check();
     repair.turned += turn_to_best_corner(m, precision);
     const IllDefinedNormals ill = ill_defined_normals(m, precision);
+    budget.check();
     const bool crossing = ill.triangles.empty() && find_self_intersections(m, budget).pairs > 0;
     if (ill.triangles.empty() && !crossing) {
       repair.clean = true;
@@ -142,10 +241,11 @@ void clean_rounding_damage(Mesh& m, Precision precision, RoundingRepair& repair,
     }
     const Mesh before = m;
     if (crossing) {
-      remove_almost_degenerate_faces(m, tolerance);
+      remove_almost_degenerate_faces(m, tolerance, budget);
     } else {
-      remove_almost_degenerate_faces(m, tolerance, ill.triangles);
+      remove_almost_degenerate_faces(m, tolerance, ill.triangles, budget);
     }
+    budget.check();
     drop_unused_vertices(m);
     if (m.triangles == before.triangles && m.vertices == before.vertices) return;
     ++repair.cleaned;
@@ -341,12 +441,32 @@ Mesh welded(const Mesh& input, Precision precision, RoundingRepair& repair) {
   return m;
 }
 
+// What rounding made of parts thinner than the grid, removed: pieces too
+// thin to bound a volume, then seams welded shut (a few rounds: removing
+// one can free another). The budget is checked between the steps.
+void drop_thin_parts(Mesh& m, Precision precision, RoundingRepair& repair, const Budget& budget) {
+  const double tolerance = damage_scale(m, precision, 0.0);
+  budget.check();
+  Sides sides = sorted_sides(m);
+  budget.check();
+  repair.thin_pieces = drop_thin_pieces(m, sides, tolerance);
+  repair.dropped += repair.thin_pieces;
+  for (int round = 0; round < 4; ++round) {
+    budget.check();
+    if (round > 0 || repair.thin_pieces > 0) sides = sorted_sides(m);
+    const std::size_t seams = drop_welded_seams(m, sides, tolerance);
+    if (seams == 0) break;
+    repair.seams += seams;
+    repair.dropped += seams;
+  }
+}
+
 }  // namespace
 
 ManifoldReport check_manifold_as_written(const Mesh& m) {
   RoundingRepair repair;
   Mesh w = welded(m, Precision::Double, repair);
-  drop_thin_pieces(w, damage_scale(w, Precision::Double, 0.0));
+  drop_thin_parts(w, Precision::Double, repair, Budget{});
   return check_manifold(w);
 }
 
@@ -354,8 +474,7 @@ Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* re
                       const Budget& budget) {
   RoundingRepair repair;
   Mesh m = welded(input, precision, repair);
-  repair.thin_pieces = drop_thin_pieces(m, damage_scale(m, precision, 0.0));
-  repair.dropped += repair.thin_pieces;
+  drop_thin_parts(m, precision, repair, budget);
   clean_rounding_damage(m, precision, repair, budget);
   if (report) *report = repair;
   return m;

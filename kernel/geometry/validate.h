@@ -29,18 +29,22 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(
 // Their count, and the centroid of the first pair's first triangle.
 SelfIntersections find_self_intersections(const Mesh& m, const Budget& budget = {});
 
-// Collapses needles (an edge shorter than `tolerance` and 4 times shorter
-// than the longest) onto an endpoint and flips caps (an angle over 160°,
-// height under `tolerance`) with CGAL's experimental
-// remove_almost_degenerate_faces; no point is made or moved. The mesh must
-// be a closed 2-manifold; false when some could not be removed.
 // The same pairs found by CGAL's own self_intersections (for tests: the
 // oracle the above is compared with; one call no budget can stop).
 std::vector<std::pair<std::uint32_t, std::uint32_t>> cgal_self_intersecting_pairs(const Mesh& m);
 
-bool remove_almost_degenerate_faces(Mesh& m, double tolerance);
+// Collapses needles (an edge shorter than `tolerance` and 4 times shorter
+// than the longest) onto an endpoint and flips caps (an angle over 160°,
+// height under `tolerance`) with CGAL's experimental
+// remove_almost_degenerate_faces; no point is made or moved. The mesh must
+// be a closed 2-manifold; false when some could not be removed. The budget
+// is checked before every change, and the changes are bounded (64 triangles
+// made per triangle given, and 1,024 more), so it ends even where changes
+// undo each other.
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance, const Budget& budget = {});
 // The same for the listed triangles only.
 bool remove_almost_degenerate_faces(Mesh& m, double tolerance,
-                                    const std::vector<std::uint32_t>& triangles);
+                                    const std::vector<std::uint32_t>& triangles,
+                                    const Budget& budget = {});
 
 }  // namespace versor

@@ -233,30 +233,59 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> cgal_self_intersecting_pair
   return out;
 }
 
-bool remove_almost_degenerate_faces(Mesh& m, double tolerance) {
-  SurfaceMesh sm;
-  if (!cgal::to_surface_mesh(m, sm)) return false;
+namespace {
+
+// CGAL's remove_almost_degenerate_faces asks this before each edge collapse
+// or flip it makes, once for every triangle the change would make: the
+// budget is checked at each, and after `most` of them every change is
+// refused, which ends CGAL's rounds (it stops when a round changes
+// nothing), so a mesh where flips undo each other cannot keep it busy.
+class BoundedChanges {
+ public:
+  BoundedChanges(const Budget& budget, std::size_t most, std::size_t& asked)
+      : budget_(&budget), most_(most), asked_(&asked) {}
+  bool operator()(const K::Point_3&, const K::Point_3&, const K::Point_3&) const {
+    budget_->check();
+    return ++*asked_ <= most_;
+  }
+
+ private:
+  const Budget* budget_;
+  std::size_t most_;
+  std::size_t* asked_;
+};
+
+template <class FaceRange>
+bool remove_degenerate(Mesh& m, SurfaceMesh& sm, const FaceRange& faces, std::size_t count,
+                       double tolerance, const Budget& budget) {
+  budget.check();
+  std::size_t asked = 0;
+  const BoundedChanges bounded(budget, 64 * count + 1024, asked);
   const bool done = PMP::experimental::remove_almost_degenerate_faces(
-      faces(sm), sm, std::cos(160 * CGAL_PI / 180), 4, tolerance,
-      CGAL::parameters::flip_triangle_height_threshold(tolerance));
+      faces, sm, std::cos(160 * CGAL_PI / 180), 4, tolerance,
+      CGAL::parameters::flip_triangle_height_threshold(tolerance).filter(bounded));
   sm.collect_garbage();
   m = cgal::from_surface_mesh(sm, [](double x) { return x; });
   return done;
 }
 
+}  // namespace
+
+bool remove_almost_degenerate_faces(Mesh& m, double tolerance, const Budget& budget) {
+  SurfaceMesh sm;
+  if (!cgal::to_surface_mesh(m, sm)) return false;
+  return remove_degenerate(m, sm, faces(sm), sm.number_of_faces(), tolerance, budget);
+}
+
 bool remove_almost_degenerate_faces(Mesh& m, double tolerance,
-                                    const std::vector<std::uint32_t>& triangles) {
+                                    const std::vector<std::uint32_t>& triangles,
+                                    const Budget& budget) {
   SurfaceMesh sm;
   if (!cgal::to_surface_mesh(m, sm)) return false;
   std::vector<SurfaceMesh::Face_index> only;  // faces are numbered as they were added
   only.reserve(triangles.size());
   for (const std::uint32_t f : triangles) only.emplace_back(f);
-  const bool done = PMP::experimental::remove_almost_degenerate_faces(
-      only, sm, std::cos(160 * CGAL_PI / 180), 4, tolerance,
-      CGAL::parameters::flip_triangle_height_threshold(tolerance));
-  sm.collect_garbage();
-  m = cgal::from_surface_mesh(sm, [](double x) { return x; });
-  return done;
+  return remove_degenerate(m, sm, only, only.size(), tolerance, budget);
 }
 
 }  // namespace versor

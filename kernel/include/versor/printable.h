@@ -56,6 +56,7 @@ struct RoundingRepair {
   std::size_t dropped = 0;  // triangles removed (collapsed, a coincident opposite pair, a needle)
   std::size_t cleaned = 0;  // rounds of needle and cap removal (for flat or crossing triangles)
   std::size_t thin_pieces = 0;  // triangles of pieces too thin to bound a volume (in dropped too)
+  std::size_t seams = 0;        // triangles of seams rounding welded shut (in dropped too)
   std::size_t turned = 0;       // triangles listed from another corner, for a good normal
   // The mesh returned was found free of flat and crossing triangles as it
   // is (so check_printable need not look for crossings again).
@@ -68,7 +69,11 @@ struct RoundingRepair {
 // collapses rounding already made, finished topologically — and pieces that
 // bound no more volume than a skin 32 units in the last place of the largest
 // coordinate thick over their area are dropped (what rounding leaves of a
-// solid thinner than the grid; an empty result is "nothing to write"). Then,
+// solid thinner than the grid; an empty result is "nothing to write"), and
+// so are seams rounding welded shut: where edges are shared wrongly (by four
+// triangles), a part joined to the rest only across such edges that is
+// closed by itself and as thin bounds nothing (two sheets of one face).
+// Then,
 // only if a triangle is left without a well-defined normal
 // (ill_defined_normals) or the surface crosses itself: a needle is listed
 // from a corner that gives it a good normal, and the ill-defined triangles
@@ -82,8 +87,8 @@ Mesh round_for_export(const Mesh& m, Precision precision, RoundingRepair* report
 
 // check_manifold of the mesh as a file in double holds it (two_manifold()
 // says whether it is one): vertices at one point welded, the triangles that
-// collapse, coincident opposite pairs and pieces too thin to bound a volume
-// removed (round_for_export's first steps). Two solids that touch at a
+// collapse, coincident opposite pairs, pieces too thin to bound a volume and
+// seams welded shut removed (round_for_export's first steps). Two solids that touch at a
 // corner are pinched whether the corner is one vertex or two at one point
 // (is_manifold() in Lua; export refuses the same meshes).
 ManifoldReport check_manifold_as_written(const Mesh& m);
