@@ -343,10 +343,10 @@ return u
 // union keeps a seam of slivers between the two hexagons, which rounding to
 // float welds shut. The STL export removes it (both engines): the file holds
 // the closed solid of genus 0 and the expected volume. In double the plane
-// engine's seam is kept (a valid solid of genus 1, and is_manifold() says
-// so); CGAL's mesh in double has its seam half welded (its own rounding of
-// exact points), which no repair here undoes: is_manifold() says false and
-// the OFF is refused, consistently.
+// engine's seam is kept (a valid solid of genus 1); CGAL's mesh in double
+// has the seam's corners a unit in the last place apart, where its edges
+// are shared wrongly: that edge is collapsed and the seam removed. Either
+// way is_manifold() says true, and the OFF is written.
 TEST(Slivers, TheWeldedSeamOfTurnedPartsIsRemovedOnExport) {
   test::TempDir dir;
   std::string script =
@@ -356,33 +356,24 @@ TEST(Slivers, TheWeldedSeamOfTurnedPartsIsRemovedOnExport) {
   script.replace(end, 8, "print(s:is_manifold())\nreturn s");
   const double hexagon = 3 * std::sqrt(3.0) / 2 * 25, expected = hexagon * 10 * 4 / 3;
   for (const char* engine : {"plane", "cgal"}) {
-    const Outcome stl = run(dir, script, {"-o", (dir / "h.stl").string(), "--engine", engine});
-    ASSERT_EQ(stl.status, 0) << engine << stl.err;
-    const Mesh back = read_mesh_file(dir / "h.stl");
-    EXPECT_TRUE(check_manifold(back).two_manifold()) << engine;
-    EXPECT_EQ(genus(back), 0) << engine;
-    EXPECT_NEAR(volume(back), expected, 1e-6 * expected) << engine;
-    EXPECT_TRUE(ill_defined_normals(back, Precision::Float).triangles.empty()) << engine;
-    // 22, and in the plane engine's two caps where the cone's base edges
-    // pass a prism top corner the seam had cut (each with one more side
-    // triangle; their normals are well-defined).
-    EXPECT_LE(back.triangles.size(), 26u) << engine;
-
-    const Outcome off = run(dir, script, {"-o", (dir / "h.off").string(), "--engine", engine});
-    if (std::string(engine) == "plane") {
-      EXPECT_EQ(stl.out.substr(0, 5), "true\n");
-      ASSERT_EQ(off.status, 0) << off.err;
-      const Mesh exact = read_mesh_file(dir / "h.off");
-      EXPECT_TRUE(check_manifold(exact).two_manifold());
-      EXPECT_EQ(genus(exact), 1);  // the seam, held in double
-      EXPECT_NEAR(volume(exact), expected, 1e-6 * expected);
-      std::filesystem::remove(dir / "h.off");
-    } else {
-      EXPECT_EQ(stl.out.substr(0, 6), "false\n");
-      EXPECT_EQ(off.status, 1);
-      EXPECT_NE(off.err.find("model.lua:8: mesh is not a closed solid: "), std::string::npos)
-          << off.err;
-      EXPECT_FALSE(std::filesystem::exists(dir / "h.off"));
+    for (const char* name : {"h.stl", "h.off"}) {
+      const Outcome o = run(dir, script, {"-o", (dir / name).string(), "--engine", engine});
+      ASSERT_EQ(o.status, 0) << engine << " " << name << o.err;
+      EXPECT_EQ(o.out.substr(0, 5), "true\n") << engine << " " << name;
+      const Mesh back = read_mesh_file(dir / name);
+      EXPECT_TRUE(check_manifold(back).two_manifold()) << engine << " " << name;
+      EXPECT_NEAR(volume(back), expected, 1e-6 * expected) << engine << " " << name;
+      if (std::string(name) == "h.stl") {
+        EXPECT_EQ(genus(back), 0) << engine;
+        EXPECT_TRUE(ill_defined_normals(back, Precision::Float).triangles.empty()) << engine;
+        // 22, and in the plane engine's two caps where the cone's base
+        // edges pass a prism top corner the seam had cut (each with one
+        // more side triangle; their normals are well-defined).
+        EXPECT_LE(back.triangles.size(), 26u) << engine;
+      } else {
+        // The plane engine's seam is real in double; CGAL's is gone.
+        EXPECT_EQ(genus(back), std::string(engine) == "plane" ? 1 : 0) << engine;
+      }
     }
   }
 }

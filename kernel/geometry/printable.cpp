@@ -441,23 +441,59 @@ Mesh welded(const Mesh& input, Precision precision, RoundingRepair& repair) {
   return m;
 }
 
+// The wrong edges (see drop_welded_seams) shorter than `tolerance`: their
+// ends merged (each vertex moved onto the lowest-numbered of those it is
+// merged with), as a needle is collapsed: what rounding left of an edge a
+// few units in the last place long. Returns how many vertices moved.
+std::size_t merge_short_wrong_edges(Mesh& m, const Sides& sides, double tolerance) {
+  std::vector<std::uint32_t> to(m.vertices.size());
+  for (std::uint32_t v = 0; v < to.size(); ++v) to[v] = v;
+  auto root = [&](std::uint32_t v) {
+    while (to[v] != v) v = to[v] = to[to[v]];
+    return v;
+  };
+  std::size_t merged = 0;
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i + 1;
+    while (j < sides.size() && sides[j].first == sides[i].first) ++j;
+    const bool right = j - i == 2 && (sides[i].second & 1) != (sides[i + 1].second & 1);
+    const auto a = static_cast<std::uint32_t>(sides[i].first >> 32),
+               b = static_cast<std::uint32_t>(sides[i].first & 0xffffffffu);
+    if (!right && norm(m.vertices[a] - m.vertices[b]) <= tolerance) {
+      const std::uint32_t ra = root(a), rb = root(b);
+      if (ra != rb) {
+        to[std::max(ra, rb)] = std::min(ra, rb);
+        ++merged;
+      }
+    }
+    i = j;
+  }
+  for (std::uint32_t v = 0; v < to.size(); ++v) m.vertices[v] = m.vertices[root(v)];
+  return merged;
+}
+
 // What rounding made of parts thinner than the grid, removed: pieces too
-// thin to bound a volume, then seams welded shut (a few rounds: removing
-// one can free another). The budget is checked between the steps.
+// thin to bound a volume, seams welded shut, and where edges are still
+// wrong, those shorter than the grid collapsed (and the mesh welded again).
+// A few rounds: one removal can free another. Nothing changes where every
+// edge is right and every piece bounds a volume. The budget is checked
+// between the steps.
 void drop_thin_parts(Mesh& m, Precision precision, RoundingRepair& repair, const Budget& budget) {
   const double tolerance = damage_scale(m, precision, 0.0);
-  budget.check();
-  Sides sides = sorted_sides(m);
-  budget.check();
-  repair.thin_pieces = drop_thin_pieces(m, sides, tolerance);
-  repair.dropped += repair.thin_pieces;
   for (int round = 0; round < 4; ++round) {
     budget.check();
-    if (round > 0 || repair.thin_pieces > 0) sides = sorted_sides(m);
+    Sides sides = sorted_sides(m);
+    budget.check();
+    const std::size_t thin = drop_thin_pieces(m, sides, tolerance);
+    repair.thin_pieces += thin;
+    repair.dropped += thin;
+    if (thin > 0) sides = sorted_sides(m);
     const std::size_t seams = drop_welded_seams(m, sides, tolerance);
-    if (seams == 0) break;
     repair.seams += seams;
     repair.dropped += seams;
+    if (seams > 0) continue;
+    if (merge_short_wrong_edges(m, sides, tolerance) == 0) return;
+    m = welded(m, precision, repair);
   }
 }
 

@@ -81,16 +81,17 @@ struct RoundingRepair {
 // the last place, are removed (edges collapsed onto an endpoint or flipped;
 // no point is made or moved).
 // The result still goes through check_printable, which reports what this
-// cannot fix.
+// cannot fix. The budget is checked between the steps, in the test for
+// crossings and before every collapse or flip.
 Mesh round_for_export(const Mesh& m, Precision precision, RoundingRepair* report = nullptr,
                       const Budget& budget = {});
 
 // check_manifold of the mesh as a file in double holds it (two_manifold()
 // says whether it is one): vertices at one point welded, the triangles that
 // collapse, coincident opposite pairs, pieces too thin to bound a volume and
-// seams welded shut removed (round_for_export's first steps). Two solids that touch at a
-// corner are pinched whether the corner is one vertex or two at one point
-// (is_manifold() in Lua; export refuses the same meshes).
+// seams welded shut removed (round_for_export's first steps). Two solids
+// that touch at a corner are pinched whether the corner is one vertex or two
+// at one point (is_manifold() in Lua; export refuses the same meshes).
 ManifoldReport check_manifold_as_written(const Mesh& m);
 
 }  // namespace versor
