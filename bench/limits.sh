@@ -23,7 +23,7 @@ all_cases=(
   "spheres200k|spheres200k.lua|0|"
   "spheres200k_cgal|spheres200k.lua|0|--engine cgal"
   "extrude1m|extrude1m.lua|3|"
-  "import_stl|import_stl.lua|0.5|"
+  "import_stl|import_stl.lua|0.3|"
 )
 # A case that reads a file runs on a copy of its script beside the file,
 # which versor writes first (once a run): import_stl reads big.stl.
