@@ -23,8 +23,12 @@ target_compile_options(versor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(versor_warnings INTERFACE -Wno-restrict)
 endif()
+# UBSan stops at its first report (-fno-sanitize-recover): by default it prints
+# and goes on, and a test whose code hit undefined behaviour still passed.
+# (UBSAN_OPTIONS=print_stacktrace=1 adds the stack to a report.)
 if(VERSOR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
