@@ -1649,6 +1649,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   const std::uint32_t faces = sc.faces();
   stats.faces = faces;
   stats.snap_ms = ms_since(t0);
+  std::size_t serial = 0;  // steps of the serial loops below, for the budget's checks
+  budget.check();
 
   // Candidates: pairs of faces of different operands whose boxes overlap.
   // Only faces inside another operand's box take part (after an earlier
@@ -1759,6 +1761,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   }
   stats.split_faces = split_faces.size();
   stats.candidates_ms = ms_since(t0);
+  budget.check();
 
   // Split and classify the faces that meet others.
   t0 = Clock::now();
@@ -1778,6 +1781,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       budget);
   for (const Sub& s : subs) stats.cells += s.cells.size();
   stats.split_ms = ms_since(t0);
+  budget.check();
 
   // Each face's windings (of its first cell, when split): across an edge
   // that no other operand's face touches they continue from the face
@@ -1810,6 +1814,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     return x;
   };
   for (std::uint32_t f = 0; f < faces; ++f) {
+    if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     for (std::uint32_t k = 0; k < sc.count(f); ++k) {
       const std::uint32_t t = sc.across[sc.begin[f] + k];
       if (t == kNone || !untouched(f, k)) continue;
@@ -1878,6 +1883,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       budget);
   stats.rays = en.rays;
   stats.classify_ms = ms_since(t0);
+  budget.check();
 
   // Output: the pieces of split faces, and the untouched faces kept whole
   // (as they are or flipped). Untouched faces that meet only untouched
@@ -1914,6 +1920,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<Poly> polys;
   std::vector<std::uint32_t> interior;  // untouched faces off the seam
   for (std::uint32_t f = 0; f < faces; ++f) {
+    if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     if (sub_of[f] != kNone) {
       for (Poly& p : pieces[sub_of[f]]) polys.push_back(std::move(p));
       continue;
@@ -2142,6 +2149,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     return id;
   };
   for (const std::uint32_t g : rep) {
+    if ((++serial & 0xffff) == 0) budget.check();
     const Point& p = point(g);
     made.push_back(p);
     if (p.grid) {
@@ -2169,6 +2177,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
   for (const std::uint32_t f : interior) {
+    if ((++serial & 0xffff) == 0) budget.check();
     const std::uint32_t b = sc.begin[f], n = sc.count(f);
     const bool flipped = kept[f] < 0;
     out->support.push_back(plane_id(2 * sc.support[f] + flipped));
@@ -2193,6 +2202,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     return s + 1 == out->begin[f + 1] ? out->begin[f] : s + 1;
   };
   for (std::uint32_t s = 0; s < sc.corner.size(); ++s) {
+    if ((s & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     if (out_slot[s] == kNone || sc.across[s] == kNone) continue;
     const std::uint32_t t = out_slot[sc.across[s]];
     if (t != kNone && out->across[out_slot[s]] == kNone) {
