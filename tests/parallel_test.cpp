@@ -70,13 +70,15 @@ TEST(Parallel, MaxThreadsCapsOneLoop) {
   EXPECT_EQ(*threads.begin(), std::this_thread::get_id());
 }
 
-TEST(Parallel, LowestFailingIndexIsRethrownAfterAllRan) {
+TEST(Parallel, LowestFailingIndexIsRethrownAndLaterOnesAreSkipped) {
   std::atomic<int> ran{0};
+  std::vector<std::atomic<char>> done(100);
   try {
     parallel_for(
         100,
         [&](std::size_t i) {
           ++ran;
+          done[i] = 1;
           if (i == 17 || i == 60) throw std::runtime_error("task " + std::to_string(i));
         },
         Budget{});
@@ -84,7 +86,29 @@ TEST(Parallel, LowestFailingIndexIsRethrownAfterAllRan) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "task 17");
   }
-  EXPECT_EQ(ran.load(), 100);
+  for (std::size_t i = 0; i <= 17; ++i) EXPECT_TRUE(done[i]) << i;  // every index before it ran
+  EXPECT_LE(ran.load(), 100);
+}
+
+// When every task fails (memory running out in each), each thread runs one
+// and the rest are skipped: 200,000 stored bad_allocs had exhausted the
+// runtime's emergency room for exceptions and ended in std::terminate.
+TEST(Parallel, WhenEveryTaskFailsEachThreadRunsOne) {
+  std::atomic<int> ran{0};
+  try {
+    parallel_for(
+        200000,
+        [&](std::size_t i) {
+          ++ran;
+          throw std::runtime_error("task " + std::to_string(i));
+        },
+        Budget{});
+    FAIL() << "nothing thrown";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "task 0");
+  }
+  EXPECT_GE(ran.load(), 1);
+  EXPECT_LE(static_cast<std::size_t>(ran.load()), pool_threads());
 }
 
 TEST(Parallel, PassedDeadlineSkipsEveryTask) {

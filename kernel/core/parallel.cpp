@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -26,11 +27,21 @@ struct Loop {
   bool run_one() {
     const std::size_t i = next.fetch_add(1);
     if (i >= n) return false;
-    try {
-      budget->check();
-      (*task)(i);
-    } catch (...) {
-      errors[i] = std::current_exception();
+    // Indices after a failed one are skipped: the loop fails anyway, and
+    // when memory runs out, 200,000 tasks each keeping its own bad_alloc
+    // used up the runtime's emergency room for exceptions (std::terminate).
+    // Indices are claimed in order, so every one before the first failure
+    // still runs, and the error rethrown is the lowest index's, as before.
+    if (i < first_failed.load()) {
+      try {
+        budget->check();
+        (*task)(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        std::size_t seen = first_failed.load();
+        while (i < seen && !first_failed.compare_exchange_weak(seen, i)) {
+        }
+      }
     }
     if (finished.fetch_add(1) + 1 == n) {
       const std::lock_guard lock(mutex);
@@ -47,6 +58,7 @@ struct Loop {
   std::size_t helpers = 0;  // under the pool's mutex
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> finished{0};
+  std::atomic<std::size_t> first_failed{SIZE_MAX};
   std::vector<std::exception_ptr> errors;  // slot i written by the one thread that ran i
   std::mutex mutex;
   std::condition_variable done;
