@@ -160,7 +160,7 @@ print(s:genus(), s:triangles(), string.format("%.12f", s:volume()))
 // the same radius) and a second frustum takes the rest: snapping left the
 // ring's corners a hair outside the prism and the difference kept a needle
 // 1e-14 wide along the ring, as a part of its own 0.6 above the result
-// (CGAL has none). Specks thinner than 2^-36 of the model are dropped.
+// (CGAL has none). Specks thinner than 2^-36 of the seam's largest grid coordinate are dropped.
 TEST(EngineCli, ASpeckLeftBySnappingIsDropped) {
   test::TempDir dir;
   const std::string script = R"(

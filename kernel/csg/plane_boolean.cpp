@@ -1498,11 +1498,11 @@ const Stats& last_stats() {
 // prism's edges is a hair outside it, and the difference keeps a needle
 // 1e-14 wide along the ring, as a part of its own, which CGAL, given the
 // same doubles, does not. Nothing that thin can be told from snapping, and
-// no float file could hold it (2^-36 of the model's extent). A result that is all specks (a cube
-// turned by 1e-9 degrees minus itself: wedges) is left as it is, for the export to judge.
-// Only parts made of seam faces (the first `seam` faces of out) can be
-// specks: a part with a face of an operand left whole is taken as solid
-// (so the cost follows the seam, not the result: a chain's later steps).
+// no float file could hold it (2^-36 of the seam's largest grid coordinate). A result that is all
+// specks (a cube turned by 1e-9 degrees minus itself: wedges) is left as it is, for the export to
+// judge. Only parts made of seam faces (the first `seam` faces of out) can be specks: a part with a
+// face of an operand left whole is taken as solid (so the cost follows the seam, not the result: a
+// chain's later steps).
 bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t seam) {
   const auto faces = static_cast<std::uint32_t>(out.faces());
   if (seam == 0 || faces < 2) return false;
@@ -1526,7 +1526,7 @@ bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t s
       part[find(slot_face[s])] = find(slot_face[t]);
   }
   for (const std::uint32_t f : whole) thin[find(f)] = 0;
-  // Thin: every corner within a grid step, and 2^-36 of the seam's extent,
+  // Thin: every corner within a grid step, and 2^-36 of the seam's largest grid coordinate,
   // of the plane of the part's first face (in doubles: their error is far
   // below it). (A grid step alone is not enough: an integer model may be on
   // a grid of step 1, with no snapping at all.)
