@@ -7,9 +7,56 @@
 // getMesh() of the result, never module load.
 import Module from 'manifold-3d';
 
+// Manifold's C++ heap is the wasm instance's linear memory. Emscripten's sbrk
+// never gives pages back and the memory never shrinks, so its size after a
+// model is the heap's high-water mark, rounded up by emscripten's growth step
+// (a growth asks for at least 1.2× the old size: the size is at most 20 %
+// above the true peak once the heap has grown). The module does not export
+// its memory, so the one instantiate call is watched for the instance's
+// exported WebAssembly.Memory.
+let memory = null;
+const instantiate = WebAssembly.instantiate;
+WebAssembly.instantiate = async (...args) => {
+  const result = await instantiate(...args);
+  const instance = result instanceof WebAssembly.Instance ? result : result.instance;
+  for (const e of Object.values(instance.exports))
+    if (e instanceof WebAssembly.Memory) memory = e;
+  return result;
+};
 export const wasm = await Module();
+WebAssembly.instantiate = instantiate;
 wasm.setup();
 export const { Manifold } = wasm;
+
+const MB = 1024 * 1024;
+const mb = (bytes) => Number((bytes / MB).toFixed(1));
+
+// The end of the last nonzero word of the wasm memory. Wasm memory starts
+// zeroed and sbrk hands it out bottom up (static data and stack below the
+// heap), and freeing writes nothing past the highest block ever handed out,
+// so this is the heap's high-water mark as touched memory, the measure that
+// matches a resident set (it misses only a zero tail of the top block).
+function touchedTop() {
+  const words = new Uint32Array(memory.buffer);
+  let i = words.length;
+  while (i > 0 && words[i - 1] === 0) --i;
+  return 4 * i;
+}
+
+// Node's peak resident set so far (getrusage ru_maxrss, KB; bench/run
+// subtracts the peak of a run that only loads the module,
+// bench/peers/baseline.mjs, from a model's), then the wasm memory's size and
+// its touched top (MB). The peak is read first: the scan reads the untouched
+// pages above the top, and those reads count in node's resident set (16 MB
+// more for the baseline). At load the top is 0.1 MB (static data and stack).
+export function memoryNow() {
+  const maxrss_kb = process.resourceUsage().maxRSS;
+  return {
+    maxrss_kb,
+    heap_MB: memory ? mb(memory.buffer.byteLength) : null,
+    heap_top_MB: memory ? mb(touchedTop()) : null,
+  };
+}
 
 // sin and cos of degrees, exact at multiples of 90° and equal halves at odd
 // multiples of 45°, as Versor's own (kernel/math/quaternion.cpp).
@@ -93,7 +140,9 @@ export const now = () => performance.now();
 // Versor's genus sums it over connected surfaces, so where a result has
 // `shells` > 1 (cavities, separate parts) Versor's figure is
 // genus + shells − 1 (rotated_cubes: 20 + 43 − 1 = 62, both engines).
+// The memory fields are taken first, before decompose() copies the result.
 export function report(model, ms, result, extra = {}) {
+  const mem = memoryNow();
   const parts = result.decompose();
   const shells = parts.length;
   for (const p of parts) p.delete();
@@ -104,6 +153,7 @@ export function report(model, ms, result, extra = {}) {
     volume: Number(result.volume().toPrecision(12)),
     genus: result.genus(),
     shells,
+    ...mem,
     ...extra,
   };
   console.log(JSON.stringify(line));
