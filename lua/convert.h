@@ -25,19 +25,29 @@ namespace versor::lua {
 
 // ---- the wrapper ------------------------------------------------------------
 
+// Lua sees a shape as a few bytes, so it would collect the shapes a script
+// dropped rarely, and their booleans' results with them: a step of
+// collection as if the results evaluated since the last call had been
+// allocated by Lua (GeometryMemory::made). `s = s - c; s:volume()` two
+// hundred times kept every step's result (script.cpp).
+void pace_collector(lua_State* L);
+
 // Runs F; a C++ exception it throws (the kernel's Error, bad_alloc, ...) is
 // caught, its message is moved onto the Lua stack with the caller's position,
 // the C++ scope is left, and only then is the Lua error raised. Lua's own
 // errors (luaL_check*) pass through untouched.
 // A kernel Error is worded by located() from the calling line, so geometry
 // made earlier and evaluated now also names the line that made it.
+// After F, the collector is paced by the booleans F evaluated.
 template <lua_CFunction F>
 int guarded(lua_State* L) {
   {
     std::string message;
     std::optional<Error> error;
     try {
-      return F(L);
+      const int results = F(L);
+      pace_collector(L);
+      return results;
     } catch (const std::bad_alloc&) {
       message = "out of memory";
     } catch (const Error& e) {

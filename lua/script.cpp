@@ -33,8 +33,9 @@ struct Guard {
   lua_State* L = nullptr;
   std::size_t used = 0;
   std::uint64_t instructions = 0;
-  std::size_t printed = 0;  // bytes print() wrote
-  std::string hit;          // the first limit reached, with its place: it outlives pcall
+  std::size_t printed = 0;             // bytes print() wrote
+  std::string hit;                     // the first limit reached, with its place: it outlives pcall
+  GeometryMemory* geometry = nullptr;  // the run's shapes
 };
 
 // "file.lua:12: " of the innermost Lua function running, or "".
@@ -111,6 +112,19 @@ Guard* guard_of(lua_State* L) {
   void* ud = nullptr;
   return lua_getallocf(L, &ud) == allocate ? static_cast<Guard*>(ud) : nullptr;
 }
+
+}  // namespace
+
+void pace_collector(lua_State* L) {
+  const Guard* g = guard_of(L);
+  if (!g || !g->geometry) return;
+  std::atomic<std::size_t>& made = g->geometry->made;
+  if (made.load(std::memory_order_relaxed) < (std::size_t{1} << 16)) return;
+  const std::size_t kib = std::min<std::size_t>(made.exchange(0) >> 10, std::size_t{1} << 20);
+  lua_gc(L, LUA_GCSTEP, static_cast<int>(kib));
+}
+
+namespace {
 
 // Lua's print, writing to the session's stream, at most limits.printed
 // bytes a run: a line that would pass the limit is not written.
@@ -455,6 +469,7 @@ ScriptResult run_script(const ScriptOptions& o) {
     return result;
   }
   guard.L = L;
+  guard.geometry = geometry.get();
   lua_sethook(L, hook, LUA_MASKCOUNT, kHookEvery);
   // Shapes the script let go of are freed before the geometry limit refuses
   // a new one; never after the state is closed.

@@ -16,6 +16,7 @@ add_executable(versor_tests
   mesh_test.cpp
   shapes_test.cpp
   csg_test.cpp
+  results_test.cpp
   clip_test.cpp
   io_test.cpp
   export_test.cpp

@@ -199,8 +199,11 @@ std::vector<Shape> BooleanNode::flattened(bool pinched_open) const {
     const auto* inner = dynamic_cast<const BooleanNode*>(&s.node());
     // (An evaluated one is kept whole, unless it has parts meeting at a
     // point only, which no later boolean takes.)
+    std::optional<Solid> kept;
+    if (inner && s.transform().is_identity() && !s.color() && s.name().empty())
+      kept = inner->kept();
     const bool open = inner && s.transform().is_identity() && !s.color() && s.name().empty() &&
-                      (!inner->evaluated_.load() || (pinched_open && inner->result_->pinch()));
+                      (!kept || (pinched_open && kept->pinch()));
     BoolOp want = op_;
     if (op_ == BoolOp::Difference) want = lead ? BoolOp::Difference : BoolOp::Union;
     if (!open || inner->op_ != want) {
@@ -214,16 +217,56 @@ std::vector<Shape> BooleanNode::flattened(bool pinched_open) const {
 }
 
 Solid BooleanNode::solid(const Budget& budget) const {
-  std::call_once(once_, [&] {
-    const std::string what = budget.progress ? kind() : std::string();
-    budget.report(what, false);
-    result_ =
-        budget.engine == Budget::Engine::Plane ? evaluate_plane(budget) : evaluate_cgal(budget);
-    evaluated_ = true;
-    budget.report(what, true);
-  });
-  budget.check_triangles(result_->triangles(), "the " + kind());
-  return *result_;
+  std::optional<Solid> result;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!result_) {
+      const std::string what = budget.progress ? kind() : std::string();
+      budget.report(what, false);
+      result_ =
+          budget.engine == Budget::Engine::Plane ? evaluate_plane(budget) : evaluate_cgal(budget);
+      evaluated_ = true;
+      budget.report(what, true);
+      // (A rough measure of what the result holds: a pace for the front
+      // end's collector, not a limit.)
+      if (GeometryMemory* g = account()) g->made += 128 * result_->triangles();
+      let_go_below();
+    }
+    result = result_;
+  }
+  budget.check_triangles(result->triangles(), "the " + kind());
+  return *std::move(result);
+}
+
+std::optional<Solid> BooleanNode::kept() const {
+  // (Not locked when not evaluated: the node asking may be this one, which
+  // holds the lock while it evaluates.)
+  if (!evaluated_.load()) return std::nullopt;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return result_;
+}
+
+void BooleanNode::let_go_below() const {
+  // Evaluated booleans below, through evaluated ones; a step of a chain
+  // finds the steps before it whose shapes the script's garbage collector
+  // has freed since (a few at most; the walk stops at 64 nodes, so a chain
+  // the script still holds costs nothing much).
+  std::vector<const BooleanNode*> todo{this};
+  for (std::size_t visited = 0; !todo.empty() && visited < 64; ++visited) {
+    const BooleanNode* n = todo.back();
+    todo.pop_back();
+    for (const Shape& s : n->operands_) {
+      const auto* b = dynamic_cast<const BooleanNode*>(&s.node());
+      if (!b || !b->evaluated_.load()) continue;
+      todo.push_back(b);
+      // Held by `n` alone, which has its result: no one can ask for b's
+      // but through n, which does not ask again.
+      if (s.node_.use_count() != 1 || !n->evaluated_.load()) continue;
+      const std::lock_guard<std::mutex> lock(b->mutex_);
+      b->evaluated_ = false;
+      b->result_.reset();
+    }
+  }
 }
 
 namespace {
@@ -333,9 +376,11 @@ class PlaneTree {
       todo.pop_back();
       budget_.check();
       if (const auto* b = dynamic_cast<const BooleanNode*>(it.node)) {
-        if (b->evaluated_.load() && it.map == identity_) {
-          leaves.push_back({it, nullptr});
-          continue;
+        if (it.map == identity_) {
+          if (std::optional<Solid> kept = b->kept()) {
+            leaves.push_back({it, nullptr, std::move(kept)});
+            continue;
+          }
         }
         const std::vector<Shape>& ops = shapes_.emplace_back(b->flattened(false));
         const auto distinct = distinct_operands(b->op_, ops);
@@ -380,6 +425,7 @@ class PlaneTree {
   struct Leaf {
     Item item;
     std::shared_ptr<const Mesh> mesh;  // the mesh of a node that is not a MeshNode
+    std::optional<Solid> result;       // of an evaluated boolean
   };
 
   void leaf(std::uint32_t slot, const plane::Operand& op) {
@@ -390,8 +436,8 @@ class PlaneTree {
   // Makes the operand of one leaf met by evaluate().
   void place(const Leaf& l) {
     const Item& it = l.item;
-    if (const auto* b = dynamic_cast<const BooleanNode*>(it.node)) {
-      leaf(it.slot, plane::operand_of(*b->result_));  // evaluated, unplaced
+    if (l.result) {
+      leaf(it.slot, plane::operand_of(*l.result));  // evaluated, unplaced
       return;
     }
     const auto* mesh_node = dynamic_cast<const MeshNode*>(it.node);

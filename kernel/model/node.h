@@ -43,6 +43,8 @@ class Node {
   // (GeometryScope, shape.h), if any; throws Error(Limit) naming `what` when
   // they would pass its limit.
   void charge(std::size_t bytes, const char* what);
+  // The geometry memory charge() counted against, if any.
+  GeometryMemory* account() const { return account_.get(); }
 
  private:
   std::shared_ptr<GeometryMemory> account_;
@@ -111,13 +113,21 @@ class BooleanNode final : public Node {
   Dim dim() const override { return Dim::Three; }
   std::string kind() const override;
   Mesh mesh(const Budget& budget) const override { return solid(budget).to_mesh(budget); }
-  // Computed once, under the budget of the first evaluation that asks (a
-  // limit that stops it leaves it to be computed again), by the budget's
-  // engine.
+  // Computed under the budget of the first evaluation that asks (a limit
+  // that stops it leaves it to be computed again), by the budget's engine,
+  // and kept while anyone could ask for it again.
   Solid solid(const Budget& budget) const override;
+  // The result, if it is kept.
+  std::optional<Solid> kept() const;
 
  private:
   friend class PlaneTree;
+  // Lets go of the results of booleans below this one that only an
+  // evaluated boolean still holds (no shape of the script, no other
+  // boolean not evaluated yet): a chain `s = s - c` evaluated at each step
+  // would otherwise keep every step's result (370 MB for 200 cuts of a
+  // plate). Such a result is computed again if it is asked for after all.
+  void let_go_below() const;
   // The operands, with unplaced, unevaluated booleans of the same kind
   // spliced in (and, for CGAL, evaluated ones pinched at a point, which it
   // cannot take as operands).
@@ -127,7 +137,7 @@ class BooleanNode final : public Node {
 
   BoolOp op_;
   std::vector<Shape> operands_;
-  mutable std::once_flag once_;
+  mutable std::mutex mutex_;  // guards result_
   mutable std::optional<Solid> result_;
   mutable std::atomic<bool> evaluated_{false};  // result_ is set
 };

@@ -162,6 +162,8 @@ class Shape {
   // The result of a mesh operation called `what` on this shape, checked.
   Shape mesh_operation(const std::string& what, Mesh m) const;
 
+  friend class BooleanNode;  // lets go of results only it holds
+
   std::shared_ptr<const Node> node_;
   Transform record_;
   std::optional<Color> color_;
@@ -180,6 +182,12 @@ struct GeometryMemory {
   // Called once before a shape is refused, on the thread that makes it: a
   // front end frees what its garbage still holds.
   std::function<void()> reclaim;
+  // Bytes of boolean results computed since the front end last looked. They
+  // are not counted in `used` (a result is made at evaluation, not by the
+  // call that made the shape), but a front end with a garbage collector
+  // should collect at their pace: a result held only by an evaluated boolean
+  // is let go of once no garbage holds its shape (BooleanNode).
+  std::atomic<std::size_t> made{0};
 };
 
 class GeometryScope {
