@@ -1681,6 +1681,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                  }
                },
                budget);
+  // (Faces outside every other operand's box are `far`: see the windings.)
+  const std::vector<char> inbox = active;
   en.near.resize(ops);
   en.near_faces.resize(ops);
   // An operand's box can hold far more of another's faces than its surface
@@ -1785,13 +1787,22 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
 
   // Each face's windings (of its first cell, when split): across an edge
   // that no other operand's face touches they continue from the face
-  // across, so one ray serves each connected group of faces.
+  // across, so one ray serves each connected group of faces. In front of a
+  // far face (outside every other operand's box) every winding is 0: its
+  // own operand's, as in front of any face of a valid solid, and the
+  // others', being away from them. Far faces need no ray and join no group
+  // (a step of a chain cuts a large result in a few places: most of its
+  // faces are far); a group with a far face across one of its untouched
+  // edges takes its windings from there.
   t0 = Clock::now();
   std::vector<std::uint32_t> slot_face(sc.corner.size());
   for (std::uint32_t f = 0; f < faces; ++f)
     for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) slot_face[s] = f;
   std::vector<Tree::Winding> face_w(faces);
   std::vector<char> based(faces, 0);
+  std::vector<std::uint32_t> near_all;  // the faces that are not far
+  for (std::uint32_t f = 0; f < faces; ++f)
+    if (inbox[f]) near_all.push_back(f);
   auto untouched = [&](std::uint32_t f, std::uint32_t k) {
     return sub_of[f] == kNone || !subs[sub_of[f]].touched[k];
   };
@@ -1806,25 +1817,39 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       for (const Tree::Entry& e : *d) add_to(w, e.op, sign * e.w);
     return w;
   };
-  // The groups (faces joined across untouched edges) and a ray for each.
+  // The groups (faces joined across untouched edges) and a ray for each
+  // that has no far face beside it.
   std::vector<std::uint32_t> group(faces);
   std::iota(group.begin(), group.end(), 0u);
   auto find = [&](std::uint32_t x) {
     while (group[x] != x) x = group[x] = group[group[x]];
     return x;
   };
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> beside_far;  // (face, edge) onto a far face
+  for (const std::uint32_t f : near_all) {
+    if ((++serial & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     for (std::uint32_t k = 0; k < sc.count(f); ++k) {
       const std::uint32_t t = sc.across[sc.begin[f] + k];
       if (t == kNone || !untouched(f, k)) continue;
       const std::uint32_t g = slot_face[t];
-      if (untouched(g, t - sc.begin[g])) group[find(f)] = find(g);
+      if (!inbox[g]) {
+        beside_far.emplace_back(f, k);
+      } else if (untouched(g, t - sc.begin[g])) {
+        group[find(f)] = find(g);
+      }
     }
   }
-  std::vector<std::uint32_t> roots;
-  for (std::uint32_t f = 0; f < faces; ++f)
-    if (find(f) == f) roots.push_back(f);
+  std::vector<std::uint32_t> start(faces, kNone);  // a group's root -> the face it starts from
+  for (const auto& [f, k] : beside_far) {
+    std::uint32_t& at = start[find(f)];
+    if (at != kNone) continue;
+    at = f;
+    face_w[f] = plus({}, along(f, k), -1);
+    based[f] = 1;
+  }
+  std::vector<std::uint32_t> roots;  // of groups without a far face beside them
+  for (const std::uint32_t f : near_all)
+    if (find(f) == f && start[f] == kNone) roots.push_back(f);
   // A ray tests every face of an operand without a hierarchy; building one
   // costs some tens of such tests a face: worth it for more rays than that.
   en.all.resize(ops);
@@ -1854,18 +1879,20 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       },
       budget);
   std::vector<std::uint32_t> queue;
-  for (const std::uint32_t root : roots) {
-    based[root] = 1;
-    queue.assign(1, root);
+  for (const std::uint32_t f : near_all) {
+    if (!(find(f) == f)) continue;
+    const std::uint32_t first = start[f] == kNone ? f : start[f];
+    based[first] = 1;
+    queue.assign(1, first);
     while (!queue.empty()) {
-      const std::uint32_t f = queue.back();
+      const std::uint32_t h = queue.back();
       queue.pop_back();
-      for (std::uint32_t k = 0; k < sc.count(f); ++k) {
-        const std::uint32_t t = sc.across[sc.begin[f] + k];
-        if (t == kNone || !untouched(f, k)) continue;
+      for (std::uint32_t k = 0; k < sc.count(h); ++k) {
+        const std::uint32_t t = sc.across[sc.begin[h] + k];
+        if (t == kNone || !untouched(h, k)) continue;
         const std::uint32_t g = slot_face[t], kg = t - sc.begin[g];
-        if (based[g] || !untouched(g, kg)) continue;
-        face_w[g] = plus(plus(face_w[f], along(f, k), 1), along(g, kg), -1);
+        if (!inbox[g] || based[g] || !untouched(g, kg)) continue;
+        face_w[g] = plus(plus(face_w[h], along(h, k), 1), along(g, kg), -1);
         based[g] = 1;
         queue.push_back(g);
       }
@@ -1904,8 +1931,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     return subs[i].local[g - base[i]];
   };
   std::vector<std::int8_t> kept(faces, 0);  // untouched faces: +1 as it is, -1 flipped
-  for (std::uint32_t f = 0; f < faces; ++f)
-    if (sub_of[f] == kNone) kept[f] = decide(en.tree, sc.op[f], face_w[f], {});
+  std::vector<std::int8_t> far_kept(ops);   // a far face of each operand
+  for (std::uint32_t k = 0; k < ops; ++k) far_kept[k] = decide(en.tree, k, {}, {});
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (sub_of[f] != kNone) continue;
+    kept[f] = inbox[f] ? decide(en.tree, sc.op[f], face_w[f], {}) : far_kept[sc.op[f]];
+  }
   // An untouched face is on the seam when some edge's face across is not an
   // untouched face kept the same way.
   auto seam_slot = [&](std::uint32_t f, std::uint32_t s) {
