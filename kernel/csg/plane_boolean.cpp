@@ -705,16 +705,25 @@ struct Cand {
   bool same;   // coplanar and facing the same way
 };
 
+// The side of p relative to the scene's plane j. On a plane it was made
+// from there is no test: the filter cannot tell a zero, and the exact test
+// was a tenth of a plate's whole run (the corners of a hole's faces lie on
+// the planes of its neighbouring faces).
+int side_at(const Point& p, const Scene& sc, std::uint32_t j) {
+  if (p.def[0] == j || p.def[1] == j || p.def[2] == j) return 0;
+  return side(p, sc.planes[j]);
+}
+
 // How the corners of face f lie relative to a plane.
 struct Sides {
   int pos = 0, neg = 0, zero = 0;
   // On one side, touching the plane at one corner at most: cannot matter.
   bool apart() const { return (pos == 0 || neg == 0) && zero <= 1 && (pos || neg); }
 };
-Sides sides_of(const Scene& sc, std::uint32_t f, const Plane& p) {
+Sides sides_of(const Scene& sc, std::uint32_t f, std::uint32_t plane) {
   Sides r;
   for (std::uint32_t k = 0; k < sc.count(f); ++k) {
-    const int s = side(sc.at(f, k), p);
+    const int s = side_at(sc.at(f, k), sc, plane);
     r.pos += s > 0;
     r.neg += s < 0;
     r.zero += s == 0;
@@ -793,7 +802,7 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
 bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
   const Plane& sf = sc.planes[sc.support[f]];
   const Plane& sg = sc.planes[sc.support[g]];
-  const Sides gs = sides_of(sc, g, sf);
+  const Sides gs = sides_of(sc, g, sc.support[f]);
   c = {g, false, gs.pos > 0, false};
   if (gs.pos == 0 && gs.neg == 0) {
     c.coplanar = true;
@@ -801,7 +810,7 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
     c.same = dot_sign(sf.n, sg.n) > 0;
     return true;
   }
-  return !gs.apart() && !sides_of(sc, f, sg).apart() && may_touch(sc, f, g);
+  return !gs.apart() && !sides_of(sc, f, sc.support[g]).apart() && may_touch(sc, f, g);
 }
 
 // Whether candidate face c.g may touch the segment a-b (in doubles with a
@@ -875,7 +884,7 @@ const Plane& plane_at(const Scene& sc, std::uint32_t ref) {
   return sc.planes[ref >> 1];
 }
 int side_ref(const Point& p, const Scene& sc, std::uint32_t ref) {
-  const int s = side(p, plane_at(sc, ref));
+  const int s = side_at(p, sc, ref >> 1);
   return ref & 1 ? -s : s;
 }
 int side_ref(const Perturbed& p, const Scene& sc, std::uint32_t ref) {
@@ -1241,19 +1250,19 @@ void edge_delta(const Engine& en, const Sub& sub, const CandIndex& index, std::u
   index.each(sub, false, eb, [&](const Cand& c) {
     const std::uint32_t g = c.g;
     if (!sc.box[g].overlaps(eb)) return;
-    const Plane& sg = sc.planes[sc.support[g]];
-    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) return;
+    const std::uint32_t sg = sc.support[g];
+    if ((e.plane >> 1) != sg && (side_at(a, sc, sg) != 0 || side_at(b, sc, sg) != 0)) return;
     bool inside = true;
     for (std::uint32_t k = 0; k < sc.count(g) && inside; ++k) {
-      const Plane& l = sc.plane_of(g, k);
-      const int sa = side(a, l);
-      inside = sa > 0 || (sa == 0 && side(b, l) >= 0);
+      const std::uint32_t l = sc.edge[sc.begin[g] + k];
+      const int sa = side_at(a, sc, l);
+      inside = sa > 0 || (sa == 0 && side_at(b, sc, l) >= 0);
     }
     if (!inside) return;
     // Which side of g the cell across lies on.
     int s = 0;
     for (std::uint32_t t = sub.he[q].next; t != q && s == 0; t = sub.he[t].next)
-      s = side(point_of(sc, sub, sub.he[t].v), sg);
+      s = side_at(point_of(sc, sub, sub.he[t].v), sc, sg);
     if (s == 0) throw Unsupported("a cell lies in a crossing plane");
     add_to(w, sc.op[g], -s);
   });
