@@ -37,7 +37,10 @@ double area(const Mesh& m) {
 }
 
 void validate_solid(const Mesh& m, const std::string& what) {
-  const ManifoldReport r = check_manifold(m);
+  validate_solid(m, what, check_manifold(m));
+}
+
+void validate_solid(const Mesh& m, const std::string& what, const ManifoldReport& r) {
   if (!r.ok()) fail(ErrorCode::Geometry, what + " is not a closed solid: " + r.describe());
   const double v = volume(m);
   if (v < 0) fail(ErrorCode::Geometry, what + " is inside out (its faces wind inward)");

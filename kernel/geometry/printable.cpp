@@ -312,7 +312,7 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
   const ManifoldReport topology = check_manifold(m);
   if (!topology.two_manifold())
     fail(ErrorCode::Geometry, "mesh is not a closed solid: " + topology.describe());
-  validate_solid(m, "mesh");
+  validate_solid(m, "mesh", topology);  // (the same report: checking twice cost 1% of an export)
 
   // Two vertices that rounding puts on one point are welded by any reader,
   // which changes the topology that was just checked.

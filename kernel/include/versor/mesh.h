@@ -79,6 +79,8 @@ ManifoldReport check_manifold(const Mesh& m);
 // not a closed solid: <report>", "<what> is inside out (its faces wind
 // inward)" or "<what> is flat (zero volume)".
 void validate_solid(const Mesh& m, const std::string& what);
+// The same with m's check_manifold report, made already.
+void validate_solid(const Mesh& m, const std::string& what, const ManifoldReport& report);
 
 // @name Shared steps of mesh algorithms
 // The vertex index drop_unused_vertices gives a vertex it leaves out.
