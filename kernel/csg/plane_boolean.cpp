@@ -705,16 +705,25 @@ struct Cand {
   bool same;   // coplanar and facing the same way
 };
 
+// The side of p relative to the scene's plane j. On a plane it was made
+// from there is no test: the filter cannot tell a zero, and the exact test
+// was a tenth of a plate's whole run (the corners of a hole's faces lie on
+// the planes of its neighbouring faces).
+int side_at(const Point& p, const Scene& sc, std::uint32_t j) {
+  if (p.def[0] == j || p.def[1] == j || p.def[2] == j) return 0;
+  return side(p, sc.planes[j]);
+}
+
 // How the corners of face f lie relative to a plane.
 struct Sides {
   int pos = 0, neg = 0, zero = 0;
   // On one side, touching the plane at one corner at most: cannot matter.
   bool apart() const { return (pos == 0 || neg == 0) && zero <= 1 && (pos || neg); }
 };
-Sides sides_of(const Scene& sc, std::uint32_t f, const Plane& p) {
+Sides sides_of(const Scene& sc, std::uint32_t f, std::uint32_t plane) {
   Sides r;
   for (std::uint32_t k = 0; k < sc.count(f); ++k) {
-    const int s = side(sc.at(f, k), p);
+    const int s = side_at(sc.at(f, k), sc, plane);
     r.pos += s > 0;
     r.neg += s < 0;
     r.zero += s == 0;
@@ -793,7 +802,7 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
 bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
   const Plane& sf = sc.planes[sc.support[f]];
   const Plane& sg = sc.planes[sc.support[g]];
-  const Sides gs = sides_of(sc, g, sf);
+  const Sides gs = sides_of(sc, g, sc.support[f]);
   c = {g, false, gs.pos > 0, false};
   if (gs.pos == 0 && gs.neg == 0) {
     c.coplanar = true;
@@ -801,7 +810,7 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
     c.same = dot_sign(sf.n, sg.n) > 0;
     return true;
   }
-  return !gs.apart() && !sides_of(sc, f, sg).apart() && may_touch(sc, f, g);
+  return !gs.apart() && !sides_of(sc, f, sc.support[g]).apart() && may_touch(sc, f, g);
 }
 
 // Whether candidate face c.g may touch the segment a-b (in doubles with a
@@ -875,7 +884,7 @@ const Plane& plane_at(const Scene& sc, std::uint32_t ref) {
   return sc.planes[ref >> 1];
 }
 int side_ref(const Point& p, const Scene& sc, std::uint32_t ref) {
-  const int s = side(p, plane_at(sc, ref));
+  const int s = side_at(p, sc, ref >> 1);
   return ref & 1 ? -s : s;
 }
 int side_ref(const Perturbed& p, const Scene& sc, std::uint32_t ref) {
@@ -1241,19 +1250,19 @@ void edge_delta(const Engine& en, const Sub& sub, const CandIndex& index, std::u
   index.each(sub, false, eb, [&](const Cand& c) {
     const std::uint32_t g = c.g;
     if (!sc.box[g].overlaps(eb)) return;
-    const Plane& sg = sc.planes[sc.support[g]];
-    if ((e.plane >> 1) != sc.support[g] && (side(a, sg) != 0 || side(b, sg) != 0)) return;
+    const std::uint32_t sg = sc.support[g];
+    if ((e.plane >> 1) != sg && (side_at(a, sc, sg) != 0 || side_at(b, sc, sg) != 0)) return;
     bool inside = true;
     for (std::uint32_t k = 0; k < sc.count(g) && inside; ++k) {
-      const Plane& l = sc.plane_of(g, k);
-      const int sa = side(a, l);
-      inside = sa > 0 || (sa == 0 && side(b, l) >= 0);
+      const std::uint32_t l = sc.edge[sc.begin[g] + k];
+      const int sa = side_at(a, sc, l);
+      inside = sa > 0 || (sa == 0 && side_at(b, sc, l) >= 0);
     }
     if (!inside) return;
     // Which side of g the cell across lies on.
     int s = 0;
     for (std::uint32_t t = sub.he[q].next; t != q && s == 0; t = sub.he[t].next)
-      s = side(point_of(sc, sub, sub.he[t].v), sg);
+      s = side_at(point_of(sc, sub, sub.he[t].v), sc, sg);
     if (s == 0) throw Unsupported("a cell lies in a crossing plane");
     add_to(w, sc.op[g], -s);
   });
@@ -1681,6 +1690,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                  }
                },
                budget);
+  // (Faces outside every other operand's box are `far`: see the windings.)
+  const std::vector<char> inbox = active;
   en.near.resize(ops);
   en.near_faces.resize(ops);
   // An operand's box can hold far more of another's faces than its surface
@@ -1785,13 +1796,22 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
 
   // Each face's windings (of its first cell, when split): across an edge
   // that no other operand's face touches they continue from the face
-  // across, so one ray serves each connected group of faces.
+  // across, so one ray serves each connected group of faces. In front of a
+  // far face (outside every other operand's box) every winding is 0: its
+  // own operand's, as in front of any face of a valid solid, and the
+  // others', being away from them. Far faces need no ray and join no group
+  // (a step of a chain cuts a large result in a few places: most of its
+  // faces are far); a group with a far face across one of its untouched
+  // edges takes its windings from there.
   t0 = Clock::now();
   std::vector<std::uint32_t> slot_face(sc.corner.size());
   for (std::uint32_t f = 0; f < faces; ++f)
     for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) slot_face[s] = f;
   std::vector<Tree::Winding> face_w(faces);
   std::vector<char> based(faces, 0);
+  std::vector<std::uint32_t> near_all;  // the faces that are not far
+  for (std::uint32_t f = 0; f < faces; ++f)
+    if (inbox[f]) near_all.push_back(f);
   auto untouched = [&](std::uint32_t f, std::uint32_t k) {
     return sub_of[f] == kNone || !subs[sub_of[f]].touched[k];
   };
@@ -1806,25 +1826,39 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       for (const Tree::Entry& e : *d) add_to(w, e.op, sign * e.w);
     return w;
   };
-  // The groups (faces joined across untouched edges) and a ray for each.
+  // The groups (faces joined across untouched edges) and a ray for each
+  // that has no far face beside it.
   std::vector<std::uint32_t> group(faces);
   std::iota(group.begin(), group.end(), 0u);
   auto find = [&](std::uint32_t x) {
     while (group[x] != x) x = group[x] = group[group[x]];
     return x;
   };
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> beside_far;  // (face, edge) onto a far face
+  for (const std::uint32_t f : near_all) {
+    if ((++serial & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     for (std::uint32_t k = 0; k < sc.count(f); ++k) {
       const std::uint32_t t = sc.across[sc.begin[f] + k];
       if (t == kNone || !untouched(f, k)) continue;
       const std::uint32_t g = slot_face[t];
-      if (untouched(g, t - sc.begin[g])) group[find(f)] = find(g);
+      if (!inbox[g]) {
+        beside_far.emplace_back(f, k);
+      } else if (untouched(g, t - sc.begin[g])) {
+        group[find(f)] = find(g);
+      }
     }
   }
-  std::vector<std::uint32_t> roots;
-  for (std::uint32_t f = 0; f < faces; ++f)
-    if (find(f) == f) roots.push_back(f);
+  std::vector<std::uint32_t> start(faces, kNone);  // a group's root -> the face it starts from
+  for (const auto& [f, k] : beside_far) {
+    std::uint32_t& at = start[find(f)];
+    if (at != kNone) continue;
+    at = f;
+    face_w[f] = plus({}, along(f, k), -1);
+    based[f] = 1;
+  }
+  std::vector<std::uint32_t> roots;  // of groups without a far face beside them
+  for (const std::uint32_t f : near_all)
+    if (find(f) == f && start[f] == kNone) roots.push_back(f);
   // A ray tests every face of an operand without a hierarchy; building one
   // costs some tens of such tests a face: worth it for more rays than that.
   en.all.resize(ops);
@@ -1854,18 +1888,20 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       },
       budget);
   std::vector<std::uint32_t> queue;
-  for (const std::uint32_t root : roots) {
-    based[root] = 1;
-    queue.assign(1, root);
+  for (const std::uint32_t f : near_all) {
+    if (!(find(f) == f)) continue;
+    const std::uint32_t first = start[f] == kNone ? f : start[f];
+    based[first] = 1;
+    queue.assign(1, first);
     while (!queue.empty()) {
-      const std::uint32_t f = queue.back();
+      const std::uint32_t h = queue.back();
       queue.pop_back();
-      for (std::uint32_t k = 0; k < sc.count(f); ++k) {
-        const std::uint32_t t = sc.across[sc.begin[f] + k];
-        if (t == kNone || !untouched(f, k)) continue;
+      for (std::uint32_t k = 0; k < sc.count(h); ++k) {
+        const std::uint32_t t = sc.across[sc.begin[h] + k];
+        if (t == kNone || !untouched(h, k)) continue;
         const std::uint32_t g = slot_face[t], kg = t - sc.begin[g];
-        if (based[g] || !untouched(g, kg)) continue;
-        face_w[g] = plus(plus(face_w[f], along(f, k), 1), along(g, kg), -1);
+        if (!inbox[g] || based[g] || !untouched(g, kg)) continue;
+        face_w[g] = plus(plus(face_w[h], along(h, k), 1), along(g, kg), -1);
         based[g] = 1;
         queue.push_back(g);
       }
@@ -1904,8 +1940,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     return subs[i].local[g - base[i]];
   };
   std::vector<std::int8_t> kept(faces, 0);  // untouched faces: +1 as it is, -1 flipped
-  for (std::uint32_t f = 0; f < faces; ++f)
-    if (sub_of[f] == kNone) kept[f] = decide(en.tree, sc.op[f], face_w[f], {});
+  std::vector<std::int8_t> far_kept(ops);   // a far face of each operand
+  for (std::uint32_t k = 0; k < ops; ++k) far_kept[k] = decide(en.tree, k, {}, {});
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (sub_of[f] != kNone) continue;
+    kept[f] = inbox[f] ? decide(en.tree, sc.op[f], face_w[f], {}) : far_kept[sc.op[f]];
+  }
   // An untouched face is on the seam when some edge's face across is not an
   // untouched face kept the same way.
   auto seam_slot = [&](std::uint32_t f, std::uint32_t s) {
