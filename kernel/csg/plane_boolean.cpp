@@ -1826,44 +1826,66 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       for (const Tree::Entry& e : *d) add_to(w, e.op, sign * e.w);
     return w;
   };
-  // The groups (faces joined across untouched edges) and a ray for each
-  // that has no far face beside it.
-  std::vector<std::uint32_t> group(faces);
-  std::iota(group.begin(), group.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (group[x] != x) x = group[x] = group[group[x]];
-    return x;
+  // The groups (faces joined across untouched edges), each walked once
+  // from its first face with windings relative to that face's; then one
+  // known winding a group (a far face beside it, or a ray) sets them all.
+  // (A walk, not a union-find: finding roots was 6% of a chain.)
+  struct Group {
+    std::uint32_t root;
+    std::uint32_t begin, end;                    // its faces: walked[begin, end)
+    std::uint32_t beside = kNone, beside_k = 0;  // a face with a far face across edge beside_k
   };
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> beside_far;  // (face, edge) onto a far face
+  std::vector<Group> groups;
+  std::vector<std::uint32_t> walked;  // faces, group by group
+  std::vector<std::uint32_t> queue;
   for (const std::uint32_t f : near_all) {
-    if ((++serial & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
-    for (std::uint32_t k = 0; k < sc.count(f); ++k) {
-      const std::uint32_t t = sc.across[sc.begin[f] + k];
-      if (t == kNone || !untouched(f, k)) continue;
-      const std::uint32_t g = slot_face[t];
-      if (!inbox[g]) {
-        beside_far.emplace_back(f, k);
-      } else if (untouched(g, t - sc.begin[g])) {
-        group[find(f)] = find(g);
+    if (based[f]) continue;
+    Group gr{f, static_cast<std::uint32_t>(walked.size()), 0};
+    based[f] = 1;  // (face_w[f] is none: the group's windings are relative to f's)
+    walked.push_back(f);
+    queue.assign(1, f);
+    while (!queue.empty()) {
+      const std::uint32_t h = queue.back();
+      queue.pop_back();
+      if ((++serial & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
+      for (std::uint32_t k = 0; k < sc.count(h); ++k) {
+        const std::uint32_t t = sc.across[sc.begin[h] + k];
+        if (t == kNone || !untouched(h, k)) continue;
+        const std::uint32_t g = slot_face[t], kg = t - sc.begin[g];
+        if (!inbox[g]) {
+          if (gr.beside == kNone) gr.beside = h, gr.beside_k = k;
+          continue;
+        }
+        if (based[g] || !untouched(g, kg)) continue;
+        face_w[g] = plus(plus(face_w[h], along(h, k), 1), along(g, kg), -1);
+        based[g] = 1;
+        walked.push_back(g);
+        queue.push_back(g);
       }
     }
+    gr.end = static_cast<std::uint32_t>(walked.size());
+    groups.push_back(gr);
   }
-  std::vector<std::uint32_t> start(faces, kNone);  // a group's root -> the face it starts from
-  for (const auto& [f, k] : beside_far) {
-    std::uint32_t& at = start[find(f)];
-    if (at != kNone) continue;
-    at = f;
-    face_w[f] = plus({}, along(f, k), -1);
-    based[f] = 1;
+  // What to add to a group's relative windings: from the far face beside
+  // it, or from a ray.
+  std::vector<Tree::Winding> offset(groups.size());
+  std::vector<std::uint32_t> rayed;  // groups without a far face beside them
+  for (std::uint32_t i = 0; i < groups.size(); ++i) {
+    const Group& gr = groups[i];
+    if (gr.beside == kNone) {
+      rayed.push_back(i);
+      continue;
+    }
+    // In front of the far face: none; so, in front of the face beside it,
+    // as the walk goes across.
+    const Tree::Winding known = plus({}, along(gr.beside, gr.beside_k), -1);
+    offset[i] = plus(known, &face_w[gr.beside], -1);
   }
-  std::vector<std::uint32_t> roots;  // of groups without a far face beside them
-  for (const std::uint32_t f : near_all)
-    if (find(f) == f && start[f] == kNone) roots.push_back(f);
   // A ray tests every face of an operand without a hierarchy; building one
   // costs some tens of such tests a face: worth it for more rays than that.
   en.all.resize(ops);
   en.has_all.assign(ops, 0);
-  if (roots.size() > 32) {
+  if (rayed.size() > 32) {
     parallel_for(
         ops,
         [&](std::size_t k) {
@@ -1874,38 +1896,23 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         budget);
   }
   parallel_for(
-      roots.size(),
+      rayed.size(),
       [&](std::size_t i) {
-        const std::uint32_t root = roots[i];
+        const std::uint32_t root = groups[rayed[i]].root;  // (its relative windings are none)
         const Perturbed seed = en.corner_point(root);
         const Tree::Winding w = en.ray(seed);
         if (sub_of[root] == kNone) {
-          face_w[root] = w;
+          offset[rayed[i]] = w;
         } else {
           const Sub& sub = subs[sub_of[root]];
-          face_w[root] = plus(w, &sub.cells[locate(sc, sub, seed)].front, -1);
+          offset[rayed[i]] = plus(w, &sub.cells[locate(sc, sub, seed)].front, -1);
         }
       },
       budget);
-  std::vector<std::uint32_t> queue;
-  for (const std::uint32_t f : near_all) {
-    if (!(find(f) == f)) continue;
-    const std::uint32_t first = start[f] == kNone ? f : start[f];
-    based[first] = 1;
-    queue.assign(1, first);
-    while (!queue.empty()) {
-      const std::uint32_t h = queue.back();
-      queue.pop_back();
-      for (std::uint32_t k = 0; k < sc.count(h); ++k) {
-        const std::uint32_t t = sc.across[sc.begin[h] + k];
-        if (t == kNone || !untouched(h, k)) continue;
-        const std::uint32_t g = slot_face[t], kg = t - sc.begin[g];
-        if (!inbox[g] || based[g] || !untouched(g, kg)) continue;
-        face_w[g] = plus(plus(face_w[h], along(h, k), 1), along(g, kg), -1);
-        based[g] = 1;
-        queue.push_back(g);
-      }
-    }
+  for (std::uint32_t i = 0; i < groups.size(); ++i) {
+    if (offset[i].empty()) continue;
+    for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j)
+      face_w[walked[j]] = plus(face_w[walked[j]], &offset[i], 1);
   }
   parallel_for(
       subs.size(),
