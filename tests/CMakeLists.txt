@@ -164,13 +164,21 @@ add_test(NAME install.find_package
 # The script regression suite, as a user runs it from their project folder:
 # every script under scripts/regression/ (the bundled examples included, by
 # the link scripts/regression/examples) against its reference in models/.
-add_test(NAME regression.suite COMMAND versor test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Under the sanitizers a script runs some 30 times slower, and the 120 s
+# each may take by default is too little for the largest (hinge.lua,
+# enclosure.lua) on a busy machine.
+set(regression_limits)
+if(VERSOR_SANITIZE)
+  set(regression_limits --max-seconds 900)
+endif()
+add_test(NAME regression.suite COMMAND versor test ${regression_limits}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Every bundled script is within the plane engine's reach: none may need its
 # fallback to CGAL (which prints one note and runs at CGAL's speed).
 set_tests_properties(regression.suite PROPERTIES FAIL_REGULAR_EXPRESSION
                      "plane engine cannot take")
 # The same references hold with the oracle engine (CGAL's corefinement).
-add_test(NAME regression.suite_cgal COMMAND versor test --engine cgal
+add_test(NAME regression.suite_cgal COMMAND versor test --engine cgal ${regression_limits}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # ---- reader fuzz targets --------------------------------------------------------
