@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/node.h"
+#include "script.h"
 #include "support.h"
 
 namespace versor {
@@ -74,6 +75,37 @@ TEST(Results, AResultLetGoIsComputedAgainWhenAskedFor) {
   // And a boolean taking it unplaced uses its result.
   EXPECT_DOUBLE_EQ(volume_of(Shape::boolean(BoolOp::Union, {s, box({10, 10, 10}, {30, 0, 0})})),
                    8000 - 4 * 80 + 1000);
+}
+
+// A script's chain, each step evaluated, the earlier steps dropped by the
+// script: Lua frees their shapes soon (its collector is paced by the
+// results evaluated, lua/script.cpp), and the steps let go of theirs.
+TEST(Results, AScriptsChainLetsGoOfTheStepsItDropped) {
+  const test::TempDir dir;
+  test::write_file(dir / "chain.lua", R"(
+local s = cube{20, 20, 20}
+for i = 0, 29 do
+  s = s - cylinder{r = 0.2, h = 40, fn = 64}:translate(0.5 + 0.6 * i, 5, -10)
+  s:volume()
+end
+return s
+)");
+  lua::ScriptOptions o;
+  o.script = dir / "chain.lua";
+  const lua::ScriptResult r = lua::run_script(o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.shapes.size(), 1u);
+  int steps = 0, kept = 0;
+  for (const Shape* at = &r.shapes[0].shape;;) {
+    const auto* b = dynamic_cast<const BooleanNode*>(&at->node());
+    if (!b) break;
+    ++steps;
+    kept += b->kept().has_value();
+    at = &b->operands().front();
+  }
+  EXPECT_EQ(steps, 30);
+  EXPECT_GE(kept, 1);  // the last step, which the script returned
+  EXPECT_LE(kept, 3) << "of " << steps << " steps";
 }
 
 }  // namespace

@@ -119,6 +119,7 @@ class BooleanNode final : public Node {
   Solid solid(const Budget& budget) const override;
   // The result, if it is kept.
   std::optional<Solid> kept() const;
+  const std::vector<Shape>& operands() const { return operands_; }
 
  private:
   friend class PlaneTree;
