@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace versor {
@@ -79,13 +80,21 @@ Distance one_way(const Mesh& from, const Mesh& to, const Budget& budget) {
     return d;
   }
   Tree tree(triangles.begin(), triangles.end());
-  tree.accelerate_distance_queries();
+  // (No search index: each query starts from the last one's answer.)
   budget.check();  // (building the tree is one call)
   double worst = -1;
   std::size_t done = 0;
+  // Samples come triangle by triangle, so the closest point of one is a
+  // good first guess for the next: the search starts from it instead of
+  // asking the tree's own index for a guess (1.7 s of `versor test` on
+  // hinge.lua, whose script runs in 0.05 s).
+  std::optional<Point> hint;
   for (const Vec3& s : samples(from)) {
     if ((++done & 4095) == 0) budget.check();
-    const double squared = tree.squared_distance(Point(s.x, s.y, s.z));
+    const Point q(s.x, s.y, s.z);
+    const Point closest = hint ? tree.closest_point(q, *hint) : tree.closest_point(q);
+    hint = closest;
+    const double squared = CGAL::squared_distance(q, closest);
     if (squared > worst) {
       worst = squared;
       d.where = s;
