@@ -80,7 +80,10 @@ Distance one_way(const Mesh& from, const Mesh& to, const Budget& budget) {
     return d;
   }
   Tree tree(triangles.begin(), triangles.end());
-  // (No search index: each query starts from the last one's answer.)
+  // No search index (CGAL would build one at the first query without a
+  // hint): each query starts from the last one's answer.
+  tree.do_not_accelerate_distance_queries();
+  tree.build();    // (else the first query would build it)
   budget.check();  // (building the tree is one call)
   double worst = -1;
   std::size_t done = 0;
