@@ -737,7 +737,7 @@ Sides sides_of(const Scene& sc, std::uint32_t f, std::uint32_t plane) {
 bool crossing_interval(const Scene& sc, std::uint32_t f, const Plane& q, const double u[3],
                        double& lo, double& hi) {
   const std::uint32_t n = sc.count(f);
-  const double scale = std::fabs(q.dn[0]) + std::fabs(q.dn[1]) + std::fabs(q.dn[2]);
+  const double scale = std::fabs(q.dn(0)) + std::fabs(q.dn(1)) + std::fabs(q.dn(2));
   double dist[64];
   std::vector<double> more;
   double* dv = n <= 64 ? dist : (more.resize(n), more.data());
@@ -748,7 +748,7 @@ bool crossing_interval(const Scene& sc, std::uint32_t f, const Plane& q, const d
   bool pos = false, neg = false;
   for (std::uint32_t k = 0; k < n; ++k) {
     const Point& p = sc.at(f, k);
-    const double d = (q.dn[0] * p.ax + q.dn[1] * p.ay + q.dn[2] * p.az + q.dd) / scale;
+    const double d = (q.dn(0) * p.ax + q.dn(1) * p.ay + q.dn(2) * p.az + q.dd) / scale;
     const double tol = 1e-6 + 1e-12 * (std::fabs(p.ax) + std::fabs(p.ay) + std::fabs(p.az));
     dv[k] = std::fabs(d) <= tol ? 0 : d;
     pos |= dv[k] >= 0;
@@ -780,12 +780,12 @@ bool crossing_interval(const Scene& sc, std::uint32_t f, const Plane& q, const d
 // by mistake costs only a wasted split, one it dropped would be wrong).
 bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
   const Plane &pf = sc.planes[sc.support[f]], &pg = sc.planes[sc.support[g]];
-  double u[3] = {pf.dn[1] * pg.dn[2] - pf.dn[2] * pg.dn[1],
-                 pf.dn[2] * pg.dn[0] - pf.dn[0] * pg.dn[2],
-                 pf.dn[0] * pg.dn[1] - pf.dn[1] * pg.dn[0]};
+  double u[3] = {pf.dn(1) * pg.dn(2) - pf.dn(2) * pg.dn(1),
+                 pf.dn(2) * pg.dn(0) - pf.dn(0) * pg.dn(2),
+                 pf.dn(0) * pg.dn(1) - pf.dn(1) * pg.dn(0)};
   const double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  const double nf = std::sqrt(pf.dn[0] * pf.dn[0] + pf.dn[1] * pf.dn[1] + pf.dn[2] * pf.dn[2]);
-  const double ng = std::sqrt(pg.dn[0] * pg.dn[0] + pg.dn[1] * pg.dn[1] + pg.dn[2] * pg.dn[2]);
+  const double nf = std::sqrt(pf.dn(0) * pf.dn(0) + pf.dn(1) * pf.dn(1) + pf.dn(2) * pf.dn(2));
+  const double ng = std::sqrt(pg.dn(0) * pg.dn(0) + pg.dn(1) * pg.dn(1) + pg.dn(2) * pg.dn(2));
   // Nearly parallel planes: the line is ill-defined; keep the pair.
   if (!(len > 1e-6 * nf * ng)) return true;
   for (double& c : u) c /= len;
@@ -824,8 +824,8 @@ bool may_touch_edge(const Scene& sc, const Cand& c, const Point& a, const Point&
   if (c.coplanar) return true;
   const Plane& q = sc.planes[sc.support[g]];
   auto dist = [](const Plane& pl, double x, double y, double z) {
-    const double sc2 = std::fabs(pl.dn[0]) + std::fabs(pl.dn[1]) + std::fabs(pl.dn[2]);
-    return (pl.dn[0] * x + pl.dn[1] * y + pl.dn[2] * z + pl.dd) / sc2;
+    const double sc2 = std::fabs(pl.dn(0)) + std::fabs(pl.dn(1)) + std::fabs(pl.dn(2));
+    return (pl.dn(0) * x + pl.dn(1) * y + pl.dn(2) * z + pl.dd) / sc2;
   };
   const double margin = 1e-3 + 1e-9 * (std::fabs(a.ax) + std::fabs(a.ay) + std::fabs(a.az));
   const double da = dist(q, a.ax, a.ay, a.az), db = dist(q, b.ax, b.ay, b.az);
@@ -1551,10 +1551,10 @@ bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t s
     if (first[r] == kNone) first[r] = f;
     if (!thin[r]) continue;
     const Plane p = out.planes[out.support[first[r]]].plane();
-    const double len = std::sqrt(p.dn[0] * p.dn[0] + p.dn[1] * p.dn[1] + p.dn[2] * p.dn[2]);
+    const double len = std::sqrt(p.dn(0) * p.dn(0) + p.dn(1) * p.dn(1) + p.dn(2) * p.dn(2));
     for (std::uint32_t s = out.begin[f]; s < out.begin[f + 1] && thin[r]; ++s) {
       const Point& q = made[out.corner[s]];
-      const double d = p.dn[0] * q.ax + p.dn[1] * q.ay + p.dn[2] * q.az + p.dd;
+      const double d = p.dn(0) * q.ax + p.dn(1) * q.ay + p.dn(2) * q.az + p.dd;
       thin[r] = std::fabs(d) <= reach * len;
     }
   }
@@ -2200,9 +2200,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     const Point& p = point(g);
     made.push_back(p);
     if (p.grid) {
-      out->points.push_back({{static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g[0])),
-                              static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g[1])),
-                              static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g[2]))},
+      out->points.push_back({{static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(0))),
+                              static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(1))),
+                              static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(2)))},
                              true});
     } else {
       out->points.push_back(

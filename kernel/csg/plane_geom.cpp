@@ -15,8 +15,8 @@ Side value(const Point& p, const Plane& q) {
 
 // n·p + d at a grid point, exactly (|n·p| < 3·2^93, |d| < 2^95).
 i128 grid_value(const Point& p, const Plane& q) {
-  return static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
-         static_cast<i128>(q.n[2]) * p.g[2] + q.d;
+  return static_cast<i128>(q.n[0]) * p.g(0) + static_cast<i128>(q.n[1]) * p.g(1) +
+         static_cast<i128>(q.n[2]) * p.g(2) + q.d;
 }
 
 // q at p in double, with a bound on its error.
@@ -29,7 +29,9 @@ Approx approx_value(const Point& p, const Plane& q) {
     const double v = static_cast<double>(grid_value(p, q));
     return {v, std::fabs(v) * 0x1p-52};
   }
-  const double t0 = q.dn[0] * p.fx, t1 = q.dn[1] * p.fy, t2 = q.dn[2] * p.fz, t3 = q.dd * p.fw;
+  // In units of 1/W (the sign and the ratio of two values at p are those of
+  // n·X + d·W; see side() for the bound).
+  const double t0 = q.dn(0) * p.ax, t1 = q.dn(1) * p.ay, t2 = q.dn(2) * p.az, t3 = q.dd;
   return {(t0 + t1) + (t2 + t3),
           kFilter * ((std::fabs(t0) + std::fabs(t1)) + (std::fabs(t2) + std::fabs(t3)))};
 }
@@ -38,11 +40,11 @@ Approx approx_value(const Point& p, const Plane& q) {
 Int<5> crossing_value(const Point& p, const Plane& s, const Plane& l) {
   if (p.grid) {
     const Int<3> lv =
-        Int<3>::from(static_cast<i128>(l.n[0]) * p.g[0] + static_cast<i128>(l.n[1]) * p.g[1] +
-                     static_cast<i128>(l.n[2]) * p.g[2] + l.d);
+        Int<3>::from(static_cast<i128>(l.n[0]) * p.g(0) + static_cast<i128>(l.n[1]) * p.g(1) +
+                     static_cast<i128>(l.n[2]) * p.g(2) + l.d);
     const Int<3> sv =
-        Int<3>::from(static_cast<i128>(s.n[0]) * p.g[0] + static_cast<i128>(s.n[1]) * p.g[1] +
-                     static_cast<i128>(s.n[2]) * p.g[2] + s.d);
+        Int<3>::from(static_cast<i128>(s.n[0]) * p.g(0) + static_cast<i128>(s.n[1]) * p.g(1) +
+                     static_cast<i128>(s.n[2]) * p.g(2) + s.d);
     return exact::mul<5>(Int<1>(s.n[0]), lv) - exact::mul<5>(Int<1>(l.n[0]), sv);
   }
   return exact::mul<5>(Int<1>(s.n[0]), value(p, l)) - exact::mul<5>(Int<1>(l.n[0]), value(p, s));
@@ -50,9 +52,9 @@ Int<5> crossing_value(const Point& p, const Plane& s, const Plane& l) {
 
 int crossing_sign(const Point& p, const Plane& s, const Plane& l) {
   const Approx lv = approx_value(p, l), sv = approx_value(p, s);
-  const double a = s.dn[0] * lv.v, b = l.dn[0] * sv.v;
+  const double a = s.dn(0) * lv.v, b = l.dn(0) * sv.v;
   const double g = a - b;
-  const double bound = std::fabs(s.dn[0]) * lv.err + std::fabs(l.dn[0]) * sv.err +
+  const double bound = std::fabs(s.dn(0)) * lv.err + std::fabs(l.dn(0)) * sv.err +
                        (std::fabs(a) + std::fabs(b)) * 0x1p-51;
   if (g > bound) return 1;
   if (g < -bound) return -1;
@@ -121,7 +123,7 @@ int ray_crossing(const Perturbed& o, const Plane& s, const Plane* const* edges, 
 
 int compare_coord(const Point& a, const Point& b, int axis) {
   if (a.grid && b.grid) {
-    const std::int64_t u = a.g[axis], v = b.g[axis];
+    const std::int64_t u = a.g(axis), v = b.g(axis);
     return (u > v) - (u < v);
   }
   // a_k/a_w - b_k/b_w has the sign of a_k·b_w - b_k·a_w (both w > 0).
@@ -134,7 +136,7 @@ int compare_coord(const Point& a, const Point& b, int axis) {
 }
 
 bool same_point(const Point& a, const Point& b) {
-  if (a.grid && b.grid) return a.g == b.g;
+  if (a.grid && b.grid) return a.ax == b.ax && a.ay == b.ay && a.az == b.az;
   for (int k = 0; k < 3; ++k)
     if (compare_coord(a, b, k) != 0) return false;
   return true;

@@ -53,20 +53,24 @@ inline int sgn(double v) {
   return (v > 0) - (v < 0);
 }
 
+// An int128 aligned as its two halves are: a Plane is 48 bytes, not 80
+// (with 16-byte alignment it padded after n and after the doubles). GCC's
+// aligned attribute may lower a typedef's alignment; x86-64 loads it as two
+// words either way.
+__extension__ typedef __int128 i128_8 __attribute__((aligned(8)));
+
 struct Plane {
   // n·p + d = 0; the positive side is where n points.
   std::int64_t n[3] = {0, 0, 0};
-  i128 d = 0;
-  double dn[3] = {0, 0, 0};  // the nearest doubles (for filters)
-  double dd = 0;
+  i128_8 d = 0;
+  double dd = 0;  // the nearest double to d (for filters; the normal's are dn())
 
   Plane() = default;
-  Plane(std::int64_t nx, std::int64_t ny, std::int64_t nz, i128 d_) : n{nx, ny, nz}, d(d_) {
-    dn[0] = static_cast<double>(nx);
-    dn[1] = static_cast<double>(ny);
-    dn[2] = static_cast<double>(nz);
-    dd = static_cast<double>(d_);
-  }
+  Plane(std::int64_t nx, std::int64_t ny, std::int64_t nz, i128 d_)
+      : n{nx, ny, nz}, d(d_), dd(static_cast<double>(d_)) {}
+  // The nearest double to n[k] (converted when asked: keeping three doubles
+  // made every plane 24 bytes larger, and a scene has four per triangle).
+  double dn(int k) const { return static_cast<double>(n[k]); }
   Plane flipped() const { return Plane(-n[0], -n[1], -n[2], -d); }
   bool degenerate() const { return n[0] == 0 && n[1] == 0 && n[2] == 0; }
   // The axis of the largest normal component (the plane projects best
@@ -79,6 +83,7 @@ struct Plane {
     return k;
   }
 };
+static_assert(sizeof(Plane) == 48);
 
 using Grid3 = std::array<std::int64_t, 3>;
 
@@ -132,31 +137,27 @@ inline Plane edge_plane(const Grid3& a, const Grid3& b, int axis, const Grid3& c
   return Plane(n[0], n[1], n[2], d);
 }
 
-// A point in homogeneous integer coordinates (X/W, Y/W, Z/W), W > 0. Grid
-// points (W = 1) keep their coordinates as plain integers too, so their
-// predicates need no filter.
+// A point in homogeneous integer coordinates (X/W, Y/W, Z/W), W > 0. A grid
+// point (W = 1) has its coordinates exactly in its doubles too (|c| < 2^30),
+// so its predicates need no filter.
 struct Point {
   Coord x, y, z, w;
-  double fx = 0, fy = 0, fz = 0, fw = 1;  // double(X), ..., double(W): for filters
-  double ax = 0, ay = 0, az = 0;          // X/W, ... in grid units (approximately)
-  Grid3 g{};                              // the coordinates, when grid
-  bool grid = false;
+  double ax = 0, ay = 0, az = 0;  // X/W, ... in grid units (approximately; exactly, when grid)
   // Bookkeeping of the engine: three planes (indices in the table the point
   // came with) that meet here, for a point that is not on the grid.
   std::array<std::uint32_t, 3> def{~0u, ~0u, ~0u};
+  bool grid = false;
 
   static Point on_grid(const Grid3& c) {
     Point p;
     p.grid = true;
-    p.g = c;
     p.x = Coord(c[0]);
     p.y = Coord(c[1]);
     p.z = Coord(c[2]);
     p.w = Coord(1);
-    p.fx = p.ax = static_cast<double>(c[0]);
-    p.fy = p.ay = static_cast<double>(c[1]);
-    p.fz = p.az = static_cast<double>(c[2]);
-    p.fw = 1;
+    p.ax = static_cast<double>(c[0]);
+    p.ay = static_cast<double>(c[1]);
+    p.az = static_cast<double>(c[2]);
     return p;
   }
   // From exact homogeneous coordinates (any sign of W, W != 0).
@@ -177,18 +178,20 @@ struct Point {
     p.y = y;
     p.z = z;
     p.w = w;
-    p.fx = x.to_double();
-    p.fy = y.to_double();
-    p.fz = z.to_double();
-    p.fw = w.to_double();
-    p.ax = p.fx / p.fw;
-    p.ay = p.fy / p.fw;
-    p.az = p.fz / p.fw;
+    // Each of X and W to within 2^-53 + 2^-64 of itself (to_double), the
+    // quotient rounded once more: X/W within 3.1 · 2^-53 (side() relies on it).
+    const double fw = w.to_double();
+    p.ax = x.to_double() / fw;
+    p.ay = y.to_double() / fw;
+    p.az = z.to_double() / fw;
     return p;
   }
   double approx(int axis) const { return axis == 0 ? ax : axis == 1 ? ay : az; }
   const Coord& coord(int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
+  // A grid point's coordinate (exact: its double holds an integer below 2^53).
+  std::int64_t g(int axis) const { return static_cast<std::int64_t>(approx(axis)); }
 };
+static_assert(sizeof(Point) == 168);
 
 // Where three planes meet; none when their normals are linearly dependent.
 std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c);
@@ -197,13 +200,17 @@ std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c);
 int side_exact(const Point& p, const Plane& q);
 inline int side(const Point& p, const Plane& q) {
   if (p.grid) {
-    return sgn(static_cast<i128>(q.n[0]) * p.g[0] + static_cast<i128>(q.n[1]) * p.g[1] +
-               static_cast<i128>(q.n[2]) * p.g[2] + q.d);  // below 2^96: exact
+    return sgn(static_cast<i128>(q.n[0]) * p.g(0) + static_cast<i128>(q.n[1]) * p.g(1) +
+               static_cast<i128>(q.n[2]) * p.g(2) + q.d);  // below 2^96: exact
   }
-  const double t0 = q.dn[0] * p.fx, t1 = q.dn[1] * p.fy, t2 = q.dn[2] * p.fz, t3 = q.dd * p.fw;
-  const double s = (t0 + t1) + (t2 + t3);
+  const double t0 = q.dn(0) * p.ax, t1 = q.dn(1) * p.ay, t2 = q.dn(2) * p.az;
+  // The sign of n·X + d·W is that of n·(X/W) + d (W > 0). Each term below is
+  // within 5.2 · 2^-53 of its exact value (X/W to 3.1 units of 2^-53, n_k and
+  // d rounded to doubles, the product rounded) and the sum adds 3 more of
+  // the sum of their sizes: 9.2e-16 of it in all, under kFilter.
+  const double s = (t0 + t1) + (t2 + q.dd);
   const double bound =
-      kFilter * ((std::fabs(t0) + std::fabs(t1)) + (std::fabs(t2) + std::fabs(t3)));
+      kFilter * ((std::fabs(t0) + std::fabs(t1)) + (std::fabs(t2) + std::fabs(q.dd)));
   if (s > bound) return 1;
   if (s < -bound) return -1;
   return side_exact(p, q);
