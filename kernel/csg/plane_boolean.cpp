@@ -798,8 +798,10 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
 }
 
 // How face g meets the plane of face f; false when it cannot matter (it
-// stays on one side, touching the plane at one point at most).
-bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
+// stays on one side, touching the plane at one point at most). `touch` is
+// set when the two may touch rather than cross: coplanar, or a corner of
+// one on the other's plane (see the T-junctions in evaluate).
+bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c, bool& touch) {
   const Plane& sf = sc.planes[sc.support[f]];
   const Plane& sg = sc.planes[sc.support[g]];
   const Sides gs = sides_of(sc, g, sc.support[f]);
@@ -808,9 +810,14 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c) {
     c.coplanar = true;
     c.front = false;
     c.same = dot_sign(sf.n, sg.n) > 0;
+    touch = true;
     return true;
   }
-  return !gs.apart() && !sides_of(sc, f, sc.support[g]).apart() && may_touch(sc, f, g);
+  touch = touch || gs.zero > 0;
+  if (gs.apart()) return false;
+  const Sides fs = sides_of(sc, f, sc.support[g]);
+  touch = touch || fs.zero > 0;
+  return !fs.apart() && may_touch(sc, f, g);
 }
 
 // Whether candidate face c.g may touch the segment a-b (in doubles with a
@@ -1745,23 +1752,29 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // Each such face against the faces of the other operands whose boxes it
   // overlaps.
   std::vector<std::vector<Cand>> cands(near_list.size());
+  // Whether any two faces may touch rather than cross (per chunk).
+  std::vector<char> touching((near_list.size() + 255) / 256, 0);
   parallel_for((near_list.size() + 255) / 256,
                [&](std::size_t chunk) {
                  const std::size_t lo = chunk * 256, hi = std::min(near_list.size(), lo + 256);
+                 bool touch = false;
                  for (std::size_t i = lo; i < hi; ++i) {
                    const std::uint32_t f = near_list[i];
                    en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
                      if (k == sc.op[f]) return;
                      en.near[k].query(sc.box[f], [&](std::uint32_t j) {
                        Cand c{};
-                       if (classify_pair(sc, f, en.near_faces[k][j], c)) cands[i].push_back(c);
+                       if (classify_pair(sc, f, en.near_faces[k][j], c, touch))
+                         cands[i].push_back(c);
                      });
                    });
                    std::sort(cands[i].begin(), cands[i].end(),
                              [](const Cand& x, const Cand& y) { return x.g < y.g; });
                  }
+                 touching[chunk] = touch;
                },
                budget);
+  const bool crossings_only = std::find(touching.begin(), touching.end(), 1) == touching.end();
   std::vector<std::uint32_t> split_faces;
   std::vector<std::uint32_t> cand_of;  // split_faces[i]'s index in cands
   for (std::size_t i = 0; i < near_list.size(); ++i) {
@@ -2080,14 +2093,22 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     };
     // Candidates: every corner of a polygon cut from a split face (where
     // operands touch, two sheets may meet along an edge whose vertices only
-    // one of them has), and both ends of every unmatched seam edge.
+    // one of them has), and both ends of every unmatched seam edge. Where
+    // faces only cross (no two coplanar, no corner of one on the plane of a
+    // face it meets), a third sheet never meets an edge run both ways: each
+    // corner inside an edge splits the faces on both sides of it, and a
+    // T-junction leaves the edge unmatched (a whole face beside a split one,
+    // or a corner dropped where a merged polygon runs straight on). Then
+    // only unmatched edges are searched (a sphere grid's seam had 150,000
+    // matched edges to look along, a third of its output stage).
+    const bool every_edge = !crossings_only;
+    auto searched = [&](const Poly& p, std::uint32_t i) {
+      return p.seam[i] && ((p.split && every_edge) || !matched(p.v[i], p.v[(i + 1) % p.v.size()]));
+    };
     std::vector<char> candidate(rep.size(), 0);
     for (const Poly& p : polys) {
-      for (std::uint32_t i = 0; i < p.v.size(); ++i) {
-        if (!p.seam[i]) continue;
-        const std::uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
-        if (p.split || !matched(a, b)) candidate[a] = candidate[b] = 1;
-      }
+      for (std::uint32_t i = 0; i < p.v.size(); ++i)
+        if (searched(p, i)) candidate[p.v[i]] = candidate[p.v[(i + 1) % p.v.size()]] = 1;
     }
     std::vector<std::uint32_t> loose;
     std::vector<Box3> loose_box;
@@ -2149,7 +2170,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
             on.clear();
             at.clear();
             for (std::uint32_t i = 0; i < p.v.size(); ++i) {
-              if (!p.seam[i] || (!p.split && matched(p.v[i], p.v[(i + 1) % p.v.size()]))) continue;
+              if (!searched(p, i)) continue;
               inside_edge(p, i, on);
               at.resize(on.size(), i);
             }
