@@ -797,6 +797,21 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
   return !(fhi + margin < glo || ghi + margin < flo);
 }
 
+// Whether every point of box b is strictly on one side of plane q, in
+// doubles with a bound far above their error (each product and sum adds a
+// rounding of at most 2^-53 of the sum of the terms' sizes: ten of them).
+bool box_apart(const Box3& b, const Plane& q) {
+  double lo = q.dd, hi = q.dd, size = std::fabs(q.dd);
+  for (int k = 0; k < 3; ++k) {
+    const double n = q.dn(k), x = n * b.lo[k], y = n * b.hi[k];
+    lo += std::min(x, y);
+    hi += std::max(x, y);
+    size += std::max(std::fabs(x), std::fabs(y));
+  }
+  const double err = 1e-14 * size;
+  return lo > err || hi < -err;
+}
+
 // How face g meets the plane of face f; false when it cannot matter (it
 // stays on one side, touching the plane at one point at most). `touch` is
 // set when the two may touch rather than cross: coplanar, or a corner of
@@ -804,6 +819,11 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
 bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c, bool& touch) {
   const Plane& sf = sc.planes[sc.support[f]];
   const Plane& sg = sc.planes[sc.support[g]];
+  // (A face whose box lies on one side of the other's plane has all its
+  // corners there: the tests below would say so from the corners, which are
+  // scattered in memory. A chain's tilted cylinder has thousands of the
+  // plate's faces in its box, most of them far from each of its planes.)
+  if (box_apart(sc.box[f], sg) || box_apart(sc.box[g], sf)) return false;
   const Sides gs = sides_of(sc, g, sc.support[f]);
   c = {g, false, gs.pos > 0, false};
   if (gs.pos == 0 && gs.neg == 0) {
