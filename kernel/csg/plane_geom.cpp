@@ -77,6 +77,35 @@ int crossing_sign(const Perturbed& o, const Plane& s, const Plane& l) {
 
 }  // namespace
 
+namespace {
+
+using exact::u128;
+
+// u·v exactly for any 128-bit integers, in 256 bits (|u·v| <= 2^254): the
+// unsigned product of their bits, less 2^128 v when u < 0 and 2^128 u when
+// v < 0 (two's complement, modulo 2^256). Without the generic product's
+// negations and loops, meet() takes half the instructions (it was 6% of a
+// sphere grid's run).
+Coord product(i128 u, i128 v) {
+  const auto uu = static_cast<u128>(u), uv = static_cast<u128>(v);
+  const auto u0 = static_cast<std::uint64_t>(uu), u1 = static_cast<std::uint64_t>(uu >> 64);
+  const auto v0 = static_cast<std::uint64_t>(uv), v1 = static_cast<std::uint64_t>(uv >> 64);
+  const u128 p00 = static_cast<u128>(u0) * v0, p01 = static_cast<u128>(u0) * v1;
+  const u128 p10 = static_cast<u128>(u1) * v0, p11 = static_cast<u128>(u1) * v1;
+  const u128 mid = (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
+  u128 top = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);  // the unsigned product / 2^128
+  if (u < 0) top -= uv;
+  if (v < 0) top -= uu;
+  Coord r;
+  r.limb[0] = static_cast<std::uint64_t>(p00);
+  r.limb[1] = static_cast<std::uint64_t>(mid);
+  r.limb[2] = static_cast<std::uint64_t>(top);
+  r.limb[3] = static_cast<std::uint64_t>(top >> 64);
+  return r;
+}
+
+}  // namespace
+
 std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c) {
   auto cross = [](const Plane& p, const Plane& q, int k) {
     const int i = (k + 1) % 3, j = (k + 2) % 3;
@@ -88,14 +117,11 @@ std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c) {
     ca[k] = cross(c, a, k);
     ab[k] = cross(a, b, k);
   }
-  Coord w;
-  for (int k = 0; k < 3; ++k) w += exact::mul<4>(Int<1>(a.n[k]), Int<2>::from(bc[k]));
+  const Coord w = product(a.n[0], bc[0]) + product(a.n[1], bc[1]) + product(a.n[2], bc[2]);
   if (w.zero()) return std::nullopt;
   Coord x[3];
-  for (int k = 0; k < 3; ++k) {
-    x[k] = -(exact::mul<4>(wide2(a.d), wide2(bc[k])) + exact::mul<4>(wide2(b.d), wide2(ca[k])) +
-             exact::mul<4>(wide2(c.d), wide2(ab[k])));
-  }
+  for (int k = 0; k < 3; ++k)
+    x[k] = -(product(a.d, bc[k]) + product(b.d, ca[k]) + product(c.d, ab[k]));
   return Point::homogeneous(x[0], x[1], x[2], w);
 }
 
