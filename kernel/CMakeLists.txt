@@ -79,4 +79,8 @@ set_target_properties(versor_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON EXPO
                                                VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR})
 # Calls inside the library need not go through the PLT: nothing interposes them.
+# (-fno-semantic-interposition lets the compiler inline and bind them; the
+# linker's -Bsymbolic-functions binds the calls it still makes, to inline
+# functions the compiler kept out of line: plane::side() was a PLT call.)
 target_compile_options(versor_kernel PRIVATE -fno-semantic-interposition)
+target_link_options(versor_kernel PRIVATE -Wl,-Bsymbolic-functions)

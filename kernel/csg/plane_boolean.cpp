@@ -950,6 +950,14 @@ void start_sub(const Scene& sc, Sub& sub) {
   cell_box(sc, sub, 0);
 }
 
+// Scratch vectors of one thread's subdivisions (kept: growing them is what
+// costs).
+struct Scratch {
+  std::vector<std::uint32_t> loop, walk, todo;
+  std::vector<int> sign, walk_sign;
+  std::vector<const Point*> pts;
+};
+
 // Puts vertex w inside half-edge h (and inside its twin).
 void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
   const auto h2 = static_cast<std::uint32_t>(sub.he.size());
@@ -970,11 +978,13 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
 }
 
 // Splits cell c by plane ref x when x crosses its inside; false when not.
-bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
+// (noclone: GCC would otherwise make a copy that reads `scratch` as the
+// thread_local it always is, one __tls_get_addr per use again.)
+[[gnu::noclone]] bool split_cell(const Scene& sc, Sub& sub, Scratch& scratch, std::uint32_t c,
+                                 std::uint32_t x) {
   const Plane& sf = sc.planes[sc.support[sub.face]];
-  // (Scratch kept per thread: this runs for every cell a plane may cross.)
-  thread_local std::vector<std::uint32_t> loop, walk;
-  thread_local std::vector<int> sign, walk_sign;
+  std::vector<std::uint32_t>&loop = scratch.loop, &walk = scratch.walk;
+  std::vector<int>&sign = scratch.sign, &walk_sign = scratch.walk_sign;
   loop.clear();
   sign.clear();
   for (std::uint32_t h = sub.cells[c].edge;;) {
@@ -1050,16 +1060,16 @@ bool split_cell(const Scene& sc, Sub& sub, std::uint32_t c, std::uint32_t x) {
 // Splits every cell that `box` overlaps by plane ref x; the points `pts`
 // (the splitting face's corners) prune the BSP: a subtree on the other side
 // of a node's plane from all of them cannot be touched.
-void insert(const Scene& sc, Sub& sub, std::uint32_t x, const Box3& box,
-            const std::vector<const Point*>& pts) {
-  thread_local std::vector<std::uint32_t> todo;
+[[gnu::noclone]] void insert(const Scene& sc, Sub& sub, Scratch& scratch, std::uint32_t x,
+                             const Box3& box, const std::vector<const Point*>& pts) {
+  std::vector<std::uint32_t>& todo = scratch.todo;
   todo.assign(1, 0);
   while (!todo.empty()) {
     const std::uint32_t n = todo.back();
     todo.pop_back();
     if (sub.bsp[n].cell != kNone) {
       const std::uint32_t c = sub.bsp[n].cell;
-      if (sub.cells[c].box.overlaps(box)) split_cell(sc, sub, c, x);
+      if (sub.cells[c].box.overlaps(box)) split_cell(sc, sub, scratch, c, x);
       continue;
     }
     bool pos = false, neg = false;
@@ -1075,13 +1085,18 @@ void insert(const Scene& sc, Sub& sub, std::uint32_t x, const Box3& box,
 
 void subdivide(const Scene& sc, Sub& sub) {
   start_sub(sc, sub);
-  thread_local std::vector<const Point*> pts;
+  // (Scratch kept per thread, found once a face: a thread_local in this
+  // shared library is a call to __tls_get_addr at each use, and split_cell
+  // runs for every cell a plane may cross: 1.4% of a sphere grid.)
+  thread_local Scratch kept;
+  Scratch& scratch = kept;
+  std::vector<const Point*>& pts = scratch.pts;
   for (const Cand& c : sub.cands) {
     const std::uint32_t g = c.g;
     if (!c.coplanar) {
       pts.clear();
       for (std::uint32_t k = 0; k < sc.count(g); ++k) pts.push_back(&sc.at(g, k));
-      insert(sc, sub, 2 * sc.support[g], sc.box[g], pts);
+      insert(sc, sub, scratch, 2 * sc.support[g], sc.box[g], pts);
     } else {
       const std::uint32_t n = sc.count(g);
       for (std::uint32_t k = 0; k < n; ++k) {
@@ -1091,7 +1106,7 @@ void subdivide(const Scene& sc, Sub& sub) {
         b.add(&q.ax);
         b = b.grown(margin_for(b));
         pts.assign({&p, &q});
-        insert(sc, sub, 2 * sc.edge[sc.begin[g] + k], b, pts);
+        insert(sc, sub, scratch, 2 * sc.edge[sc.begin[g] + k], b, pts);
       }
     }
   }
