@@ -2268,17 +2268,39 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   }
   std::vector<std::uint32_t> out_slot(sc.corner.size(), kNone);  // scene slot -> output slot
   std::vector<std::uint32_t> seam_slots;                         // output slots of seam edges
+  std::vector<std::uint32_t> pending;  // scene slots to link through the scene's links (below)
+  {
+    std::size_t corners = 0;
+    for (const Poly& p : polys) corners += p.v.size();
+    for (const std::uint32_t f : interior) corners += sc.count(f);
+    const std::size_t n = polys.size() + interior.size();
+    out->support.reserve(n);
+    out->begin.reserve(n + 1);
+    out->corner.reserve(corners);
+    out->edge.reserve(corners);
+    out->across.assign(corners, kNone);
+  }
   for (const Poly& p : polys) {
     out->support.push_back(plane_id(p.support));
     for (std::uint32_t i = 0; i < p.v.size(); ++i) {
       const auto o = static_cast<std::uint32_t>(out->corner.size());
-      if (p.slot[i] != kNone) out_slot[p.slot[i]] = o;
+      if (p.slot[i] != kNone) {
+        out_slot[p.slot[i]] = o;
+        pending.push_back(p.slot[i]);
+      }
       if (p.seam[i]) seam_slots.push_back(o);
       out->corner.push_back(p.v[i]);
       out->edge.push_back(plane_id(p.plane[i]));
     }
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
+  // Faces off the seam, linked as they are copied where the face across is
+  // off the seam too (the same scene edge, run both ways, with the same
+  // welded corners); an edge to a face on the seam is left to the loop
+  // below. (That loop went over every slot of the scene: a chain's step
+  // spent a sixth of its output there.)
+  std::vector<char> off_seam(faces, 0);
+  for (const std::uint32_t f : interior) off_seam[f] = 1;
   for (const std::uint32_t f : interior) {
     if ((++serial & 0xffff) == 0) budget.check();
     const std::uint32_t b = sc.begin[f], n = sc.count(f);
@@ -2288,15 +2310,23 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       // Flipped: corners in reverse, edge i running the old edge n - 2 - i.
       const std::uint32_t c = flipped ? n - 1 - i : i;
       const std::uint32_t e = flipped ? (2 * n - 2 - i) % n : i;
-      out_slot[b + e] = static_cast<std::uint32_t>(out->corner.size());
+      const auto o = static_cast<std::uint32_t>(out->corner.size());
+      out_slot[b + e] = o;
       out->corner.push_back(weld[sc.corner[b + c]]);
       out->edge.push_back(plane_id(2 * sc.edge[b + e]));
+      const std::uint32_t t = sc.across[b + e];
+      if (t == kNone) continue;
+      if (!off_seam[slot_face[t]]) {
+        pending.push_back(b + e);
+      } else if (out_slot[t] != kNone) {
+        out->across[o] = out_slot[t];
+        out->across[out_slot[t]] = o;
+      }
     }
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
   // Links: across unchanged edges through the scene's links; across the seam
   // by matching, where every edge must be run exactly once each way.
-  out->across.assign(out->corner.size(), kNone);
   std::vector<std::uint32_t> out_face(out->corner.size());
   for (std::uint32_t f = 0; f < out->faces(); ++f)
     for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s) out_face[s] = f;
@@ -2304,8 +2334,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     const std::uint32_t f = out_face[s];
     return s + 1 == out->begin[f + 1] ? out->begin[f] : s + 1;
   };
-  for (std::uint32_t s = 0; s < sc.corner.size(); ++s) {
-    if ((s & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
+  for (const std::uint32_t s : pending) {
+    if ((++serial & 0xffff) == 0) budget.check();
     if (out_slot[s] == kNone || sc.across[s] == kNone) continue;
     const std::uint32_t t = out_slot[sc.across[s]];
     if (t != kNone && out->across[out_slot[s]] == kNone) {
