@@ -126,6 +126,8 @@ TEST(PlaneEngine, PointsWherePlanesMeetLieOnThemExactly) {
       ASSERT_EQ(rational_side(*m, p[k]), 0);
     }
     ASSERT_EQ(side(*m, p[3]), rational_side(*m, p[3]));
+    ASSERT_EQ(side_exact(*m, p[3]), rational_side(*m, p[3]));  // without the filter
+    ASSERT_EQ(side_exact(*m, p[3].flipped()), -rational_side(*m, p[3]));
     // A plane through the point (the fourth's normal, offset to pass through
     // a grid point near it) is decided exactly too.
     filtered_out += side(*m, p[3]) != 0;

@@ -3,14 +3,47 @@
 namespace versor::plane {
 namespace {
 
-Int<2> wide2(i128 v) {
-  return Int<2>::from(v);
-}
-
-// n·X + d·W exactly (see the header for the bound).
+// n·X + d·W exactly (see the header for the bound: it fits in 320 bits, so
+// its value modulo 2^320 is it). Column by column: each product of a 64-bit
+// word of one factor and a 64-bit word of the other is below 2^127 in size
+// (or, for two unsigned words, split in two), and adds its low word to its
+// column and its signed high word to the next; the columns (a few words
+// each) then carry into one another. The generic product, which negated
+// its operands and its result, took 600 instructions a call here: 4.6% of
+// a plate's run (the exact side of a point on a plane it was not made
+// from has no shortcut).
 Side value(const Point& p, const Plane& q) {
-  return exact::mul<5>(Int<1>(q.n[0]), p.x) + exact::mul<5>(Int<1>(q.n[1]), p.y) +
-         exact::mul<5>(Int<1>(q.n[2]), p.z) + exact::mul<5>(wide2(q.d), p.w);
+  i128 c[5] = {0, 0, 0, 0, 0};
+  auto put = [&c](int j, i128 product) {  // product · 2^(64 j), j <= 3
+    c[j] += static_cast<i128>(static_cast<std::uint64_t>(product));
+    c[j + 1] += product >> 64;  // (arithmetic: the high word with its sign)
+  };
+  auto term = [&put](std::int64_t n, const Coord& x) {  // x's top word is signed
+    for (int i = 0; i < 3; ++i) put(i, static_cast<i128>(n) * static_cast<i128>(x.limb[i]));
+    put(3, static_cast<i128>(n) * static_cast<std::int64_t>(x.limb[3]));
+  };
+  term(q.n[0], p.x);
+  term(q.n[1], p.y);
+  term(q.n[2], p.z);
+  // d·W, d = hi·2^64 + lo (lo unsigned).
+  const auto ud = static_cast<exact::u128>(static_cast<i128>(q.d));
+  const auto lo = static_cast<std::uint64_t>(ud);
+  const auto hi = static_cast<std::int64_t>(static_cast<i128>(q.d) >> 64);
+  for (int i = 0; i < 3; ++i) {
+    const exact::u128 u = static_cast<exact::u128>(lo) * p.w.limb[i];  // two unsigned words
+    c[i] += static_cast<i128>(static_cast<std::uint64_t>(u));
+    c[i + 1] += static_cast<i128>(static_cast<std::uint64_t>(u >> 64));
+  }
+  put(3, static_cast<i128>(lo) * static_cast<std::int64_t>(p.w.limb[3]));
+  for (int i = 0; i < 3; ++i) put(i + 1, static_cast<i128>(hi) * static_cast<i128>(p.w.limb[i]));
+  c[4] += static_cast<i128>(hi) * static_cast<std::int64_t>(p.w.limb[3]);  // (its low word counts)
+  Side r;
+  for (int j = 0; j < 4; ++j) {
+    r.limb[j] = static_cast<std::uint64_t>(c[j]);
+    c[j + 1] += c[j] >> 64;
+  }
+  r.limb[4] = static_cast<std::uint64_t>(c[4]);
+  return r;
 }
 
 // n·p + d at a grid point, exactly (|n·p| < 3·2^93, |d| < 2^95).
