@@ -135,6 +135,62 @@ TEST(PlaneEngine, PointsWherePlanesMeetLieOnThemExactly) {
   EXPECT_GT(filtered_out, 2000);
 }
 
+// sign(a_k/a_w - b_k/b_w) with GMP.
+int rational_compare(const Point& a, const Point& b, int axis) {
+  Mpz x1, w1, x2, w2;
+  to_mpz(x1.v, a.coord(axis));
+  to_mpz(w1.v, a.w);
+  to_mpz(x2.v, b.coord(axis));
+  to_mpz(w2.v, b.w);
+  mpz_mul(x1.v, x1.v, w2.v);
+  mpz_mul(x2.v, x2.v, w1.v);
+  return mpz_cmp(x1.v, x2.v) > 0 ? 1 : mpz_cmp(x1.v, x2.v) < 0 ? -1 : 0;
+}
+
+TEST(PlaneEngine, CoordinatesCompareExactly) {
+  // Points where random planes meet, at the full bit budget, compared axis
+  // by axis against GMP; and each against itself made from its planes
+  // scaled by 3 (another homogeneous form of the same point, which only
+  // the exact comparison can call equal).
+  std::mt19937_64 g(12);
+  int compared = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Plane p[6];
+    for (int k = 0; k < 6; ++k) {
+      const std::int64_t range = k < 3 ? kLimit : kLimit / 4;
+      do {
+        p[k] = plane_through(random_grid(g, range), random_grid(g, range), random_grid(g, range));
+      } while (p[k].degenerate());
+    }
+    const std::optional<Point> a = meet(p[0], p[1], p[2]), b = meet(p[3], p[4], p[5]);
+    if (!a || !b) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      ASSERT_EQ(compare_coord(*a, *b, axis), rational_compare(*a, *b, axis));
+      ASSERT_EQ(compare_coord(*b, *a, axis), -rational_compare(*a, *b, axis));
+    }
+    Plane thrice[3];
+    for (int k = 0; k < 3; ++k)
+      thrice[k] = Plane(3 * p[3 + k].n[0], 3 * p[3 + k].n[1], 3 * p[3 + k].n[2], 3 * p[3 + k].d);
+    const std::optional<Point> c = meet(thrice[0], thrice[1], thrice[2]);
+    ASSERT_TRUE(c.has_value());
+    ASSERT_FALSE(c->w == b->w);  // (another form)
+    ASSERT_TRUE(same_point(*b, *c));
+    ASSERT_EQ(same_point(*a, *c), same_point(*a, *b));
+    // A point a hair from b (one plane moved by one unit of its offset: far
+    // below what the doubles can tell), in both of b's forms.
+    const std::optional<Point> near =
+        meet(p[3], p[4], Plane(p[5].n[0], p[5].n[1], p[5].n[2], p[5].d + 1));
+    ASSERT_TRUE(near.has_value());
+    for (int axis = 0; axis < 3; ++axis) {
+      ASSERT_EQ(compare_coord(*near, *b, axis), rational_compare(*near, *b, axis));
+      ASSERT_EQ(compare_coord(*c, *near, axis), rational_compare(*c, *near, axis));
+    }
+    ASSERT_FALSE(same_point(*near, *b));
+    ++compared;
+  }
+  EXPECT_GT(compared, 1900);
+}
+
 TEST(PlaneEngine, GridFromBoundsAndExactCoordinates) {
   // Whole millimetres snap to themselves: a cube minus a cube at integer
   // coordinates has the exact volume.
