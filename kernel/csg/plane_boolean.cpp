@@ -983,8 +983,10 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
 [[gnu::noclone]] bool split_cell(const Scene& sc, Sub& sub, Scratch& scratch, std::uint32_t c,
                                  std::uint32_t x) {
   const Plane& sf = sc.planes[sc.support[sub.face]];
-  std::vector<std::uint32_t>&loop = scratch.loop, &walk = scratch.walk;
-  std::vector<int>&sign = scratch.sign, &walk_sign = scratch.walk_sign;
+  std::vector<std::uint32_t>& loop = scratch.loop;
+  std::vector<std::uint32_t>& walk = scratch.walk;
+  std::vector<int>& sign = scratch.sign;
+  std::vector<int>& walk_sign = scratch.walk_sign;
   loop.clear();
   sign.clear();
   for (std::uint32_t h = sub.cells[c].edge;;) {
