@@ -1917,19 +1917,98 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     groups.push_back(gr);
   }
   // What to add to a group's relative windings: from the far face beside
-  // it, or from a ray.
+  // it, from a group beside it (below), or from a ray.
   std::vector<Tree::Winding> offset(groups.size());
-  std::vector<std::uint32_t> rayed;  // groups without a far face beside them
+  std::vector<char> known(groups.size(), 0);
+  std::vector<std::uint32_t> spreading;  // groups whose offsets are known, to spread
   for (std::uint32_t i = 0; i < groups.size(); ++i) {
     const Group& gr = groups[i];
-    if (gr.beside == kNone) {
-      rayed.push_back(i);
-      continue;
-    }
+    if (gr.beside == kNone) continue;
     // In front of the far face: none; so, in front of the face beside it,
     // as the walk goes across.
-    const Tree::Winding known = plus({}, along(gr.beside, gr.beside_k), -1);
-    offset[i] = plus(known, &face_w[gr.beside], -1);
+    const Tree::Winding far = plus({}, along(gr.beside, gr.beside_k), -1);
+    offset[i] = plus(far, &face_w[gr.beside], -1);
+    known[i] = 1;
+    spreading.push_back(i);
+  }
+  // Where faces only cross (crossings_only), windings continue across a
+  // touched edge too, just after its first corner a: no other face passes
+  // through a or along the edge, and the faces crossing it do so further
+  // on. There, in front of face f's cell on its edge's first piece and in
+  // front of the face across's cell on its edge's last piece (which ends
+  // at a), the windings are the same. So a group beside one whose offset is
+  // known across such an edge needs no ray: one ray (or far face) serves
+  // all the groups of an operand's connected surface (a sphere grid cast
+  // 1,856 rays, one for each piece of each sphere between the curves where
+  // it meets the others; now one for each sphere).
+  std::vector<std::uint32_t> group_of(crossings_only ? faces : 0, kNone);
+  for (std::uint32_t i = 0; crossings_only && i < groups.size(); ++i)
+    for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j) group_of[walked[j]] = i;
+  // The relative windings in front of face f's cell along its edge k just
+  // after its corner a (first piece: true) or just before its end (last
+  // piece: false); none when f is not split. False when no such cell is
+  // found (then the edge relates nothing).
+  auto at_corner = [&](std::uint32_t f, std::uint32_t k, bool first,
+                       const Tree::Winding*& w) -> bool {
+    w = nullptr;
+    if (sub_of[f] == kNone) return true;
+    const Sub& sub = subs[sub_of[f]];
+    if (first) {
+      w = &sub.cells[sub.he[k].cell].front;  // (half-edge k keeps its first corner)
+      return true;
+    }
+    const std::uint32_t end = sc.corner[sc.begin[f] + (k + 1) % sc.count(f)];
+    for (const HalfEdge& e : sub.he) {
+      if (e.slot == k && sub.he[e.next].v == end) {
+        w = &sub.cells[e.cell].front;
+        return true;
+      }
+    }
+    return false;
+  };
+  // Spreads known offsets to the unknown groups beside them; with `mark`
+  // only, marks them (a component to be given one ray).
+  auto spread = [&](std::vector<std::uint32_t>& todo, std::vector<char>& seen, bool mark) {
+    while (!todo.empty()) {
+      const std::uint32_t i = todo.back();
+      todo.pop_back();
+      for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j) {
+        const std::uint32_t f = walked[j];
+        if ((++serial & 0xffff) == 0) budget.check();
+        for (std::uint32_t k = 0; k < sc.count(f); ++k) {
+          const std::uint32_t t = sc.across[sc.begin[f] + k];
+          if (t == kNone) continue;
+          const std::uint32_t g = slot_face[t];
+          if (!inbox[g] || group_of[g] == kNone || seen[group_of[g]]) continue;
+          const std::uint32_t to = group_of[g];
+          if (!mark) {
+            const Tree::Winding *wf = nullptr, *wg = nullptr;
+            if (!at_corner(f, k, true, wf) || !at_corner(g, t - sc.begin[g], false, wg)) continue;
+            // offset[to] + face_w[g] + wg = offset[i] + face_w[f] + wf
+            Tree::Winding w = plus(plus(offset[i], &face_w[f], 1), wf, 1);
+            offset[to] = plus(plus(w, &face_w[g], -1), wg, -1);
+          }
+          seen[to] = 1;
+          todo.push_back(to);
+        }
+      }
+    }
+  };
+  std::vector<std::uint32_t> rayed;  // groups given a ray
+  if (crossings_only) {
+    spread(spreading, known, false);
+    // One ray for each connected set of groups left.
+    std::vector<char> marked = known;
+    for (std::uint32_t i = 0; i < groups.size(); ++i) {
+      if (marked[i]) continue;
+      rayed.push_back(i);
+      marked[i] = 1;
+      spreading.assign(1, i);
+      spread(spreading, marked, true);
+    }
+  } else {
+    for (std::uint32_t i = 0; i < groups.size(); ++i)
+      if (!known[i]) rayed.push_back(i);
   }
   // A ray tests every face of an operand without a hierarchy; building one
   // costs some tens of such tests a face: worth it for more rays than that.
@@ -1959,6 +2038,11 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         }
       },
       budget);
+  if (crossings_only) {
+    for (const std::uint32_t i : rayed) known[i] = 1;
+    spreading = rayed;
+    spread(spreading, known, false);
+  }
   for (std::uint32_t i = 0; i < groups.size(); ++i) {
     if (offset[i].empty()) continue;
     for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j)
