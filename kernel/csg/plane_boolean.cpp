@@ -1940,14 +1940,51 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // known across such an edge needs no ray: one ray (or far face) serves
   // all the groups of an operand's connected surface (a sphere grid cast
   // 1,856 rays, one for each piece of each sphere between the curves where
-  // it meets the others; now one for each sphere).
-  std::vector<std::uint32_t> group_of(crossings_only ? faces : 0, kNone);
-  for (std::uint32_t i = 0; crossings_only && i < groups.size(); ++i)
-    for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j) group_of[walked[j]] = i;
+  // it meets the others; now one for each sphere). An edge between two
+  // groups is touched on one side at least, so it is an edge of a split
+  // face: the links are found from those alone (a chain's step has two
+  // groups of 20,000 faces, and walking them again cost more than its two
+  // rays).
+  struct Link {
+    std::uint32_t f, k, g, kg;  // face f's edge k starts where face g's edge kg ends
+  };
+  std::vector<Link> links;
+  std::vector<std::uint32_t> link_begin, link_at;                   // per group: its links (CSR)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link_group;  // each link's two groups
+  if (crossings_only && !groups.empty()) {
+    std::vector<std::uint32_t> group_of(faces, kNone);
+    for (std::uint32_t i = 0; i < groups.size(); ++i)
+      for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j) group_of[walked[j]] = i;
+    for (const Sub& sub : subs) {
+      const std::uint32_t f = sub.face;
+      if (group_of[f] == kNone) continue;
+      for (std::uint32_t k = 0; k < sc.count(f); ++k) {
+        const std::uint32_t t = sc.across[sc.begin[f] + k];
+        if (t == kNone) continue;
+        const std::uint32_t g = slot_face[t];
+        if (group_of[g] == kNone || group_of[g] == group_of[f]) continue;
+        links.push_back({f, k, g, t - sc.begin[g]});
+      }
+    }
+    link_begin.assign(groups.size() + 1, 0);
+    for (const Link& l : links) {
+      ++link_begin[group_of[l.f] + 1];
+      ++link_begin[group_of[l.g] + 1];
+    }
+    for (std::size_t i = 0; i < groups.size(); ++i) link_begin[i + 1] += link_begin[i];
+    link_at.resize(2 * links.size());
+    std::vector<std::uint32_t> fill(link_begin.begin(), link_begin.end() - 1);
+    for (std::uint32_t i = 0; i < links.size(); ++i) {
+      link_at[fill[group_of[links[i].f]]++] = i;
+      link_at[fill[group_of[links[i].g]]++] = i;
+    }
+    link_group.resize(links.size());
+    for (std::uint32_t i = 0; i < links.size(); ++i)
+      link_group[i] = {group_of[links[i].f], group_of[links[i].g]};
+  }
   // The relative windings in front of face f's cell along its edge k just
-  // after its corner a (first piece: true) or just before its end (last
-  // piece: false); none when f is not split. False when no such cell is
-  // found (then the edge relates nothing).
+  // after its first corner (first: true) or just before its end (false);
+  // none when f is not split. False when no such cell is found.
   auto at_corner = [&](std::uint32_t f, std::uint32_t k, bool first,
                        const Tree::Winding*& w) -> bool {
     w = nullptr;
@@ -1966,36 +2003,36 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     return false;
   };
-  // Spreads known offsets to the unknown groups beside them; with `mark`
-  // only, marks them (a component to be given one ray).
+  // Spreads offsets from the groups in `todo` to the groups linked to them
+  // that `seen` does not have yet (with `mark`, marks them only).
   auto spread = [&](std::vector<std::uint32_t>& todo, std::vector<char>& seen, bool mark) {
     while (!todo.empty()) {
       const std::uint32_t i = todo.back();
       todo.pop_back();
-      for (std::uint32_t j = groups[i].begin; j < groups[i].end; ++j) {
-        const std::uint32_t f = walked[j];
-        if ((++serial & 0xffff) == 0) budget.check();
-        for (std::uint32_t k = 0; k < sc.count(f); ++k) {
-          const std::uint32_t t = sc.across[sc.begin[f] + k];
-          if (t == kNone) continue;
-          const std::uint32_t g = slot_face[t];
-          if (!inbox[g] || group_of[g] == kNone || seen[group_of[g]]) continue;
-          const std::uint32_t to = group_of[g];
-          if (!mark) {
-            const Tree::Winding *wf = nullptr, *wg = nullptr;
-            if (!at_corner(f, k, true, wf) || !at_corner(g, t - sc.begin[g], false, wg)) continue;
-            // offset[to] + face_w[g] + wg = offset[i] + face_w[f] + wf
-            Tree::Winding w = plus(plus(offset[i], &face_w[f], 1), wf, 1);
-            offset[to] = plus(plus(w, &face_w[g], -1), wg, -1);
+      for (std::uint32_t a = link_begin[i]; a < link_begin[i + 1]; ++a) {
+        const Link& l = links[link_at[a]];
+        const auto [gf, gg] = link_group[link_at[a]];
+        const std::uint32_t to = gf == i ? gg : gf;
+        if (seen[to]) continue;
+        if (!mark) {
+          const Tree::Winding *wf = nullptr, *wg = nullptr;
+          if (!at_corner(l.f, l.k, true, wf) || !at_corner(l.g, l.kg, false, wg)) continue;
+          // offset[gf] + face_w[f] + wf = offset[gg] + face_w[g] + wg
+          if (to == gg) {
+            const Tree::Winding w = plus(plus(offset[gf], &face_w[l.f], 1), wf, 1);
+            offset[gg] = plus(plus(w, &face_w[l.g], -1), wg, -1);
+          } else {
+            const Tree::Winding w = plus(plus(offset[gg], &face_w[l.g], 1), wg, 1);
+            offset[gf] = plus(plus(w, &face_w[l.f], -1), wf, -1);
           }
-          seen[to] = 1;
-          todo.push_back(to);
         }
+        seen[to] = 1;
+        todo.push_back(to);
       }
     }
   };
   std::vector<std::uint32_t> rayed;  // groups given a ray
-  if (crossings_only) {
+  if (!links.empty()) {
     spread(spreading, known, false);
     // One ray for each connected set of groups left.
     std::vector<char> marked = known;
@@ -2038,7 +2075,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         }
       },
       budget);
-  if (crossings_only) {
+  if (!links.empty()) {
     for (const std::uint32_t i : rayed) known[i] = 1;
     spreading = rayed;
     spread(spreading, known, false);
