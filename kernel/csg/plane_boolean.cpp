@@ -2014,9 +2014,11 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         const auto [gf, gg] = link_group[link_at[a]];
         const std::uint32_t to = gf == i ? gg : gf;
         if (seen[to]) continue;
+        // (A link whose cells are not found relates nothing, in both modes:
+        // a group marked as reached must be reached when spreading.)
+        const Tree::Winding *wf = nullptr, *wg = nullptr;
+        if (!at_corner(l.f, l.k, true, wf) || !at_corner(l.g, l.kg, false, wg)) continue;
         if (!mark) {
-          const Tree::Winding *wf = nullptr, *wg = nullptr;
-          if (!at_corner(l.f, l.k, true, wf) || !at_corner(l.g, l.kg, false, wg)) continue;
           // offset[gf] + face_w[f] + wf = offset[gg] + face_w[g] + wg
           if (to == gg) {
             const Tree::Winding w = plus(plus(offset[gf], &face_w[l.f], 1), wf, 1);
