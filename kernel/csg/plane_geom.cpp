@@ -108,10 +108,6 @@ int crossing_sign(const Perturbed& o, const Plane& s, const Plane& l) {
   return dot.sign();
 }
 
-}  // namespace
-
-namespace {
-
 using exact::u128;
 
 // u·v exactly for any 128-bit integers, in 256 bits (|u·v| <= 2^254): the

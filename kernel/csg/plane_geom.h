@@ -169,7 +169,9 @@ struct Point {
       w = -w;
     }
     if (w == Coord(1)) {
-      // A grid point after all (kept exact: |X| < 2^63 here).
+      // A grid point after all. (Its coordinates are read back from its
+      // doubles, g(): exact below 2^53, and every point the engine keeps
+      // lies in the grid's box, below 2^31.)
       return on_grid({static_cast<std::int64_t>(x.limb[0]), static_cast<std::int64_t>(y.limb[0]),
                       static_cast<std::int64_t>(z.limb[0])});
     }
