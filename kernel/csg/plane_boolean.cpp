@@ -1190,19 +1190,20 @@ struct Engine {
       const int c = ray_crossing(o, sc.planes[sc.support[g]], list, static_cast<int>(n));
       if (c) add_to(w, sc.op[g], c);
     };
+    Box3 q;  // (as Bvh::ray_x)
+    q.lo[0] = v.ax - margin;
+    q.hi[0] = 1e300;
+    q.lo[1] = v.ay - margin;
+    q.hi[1] = v.ay + margin;
+    q.lo[2] = v.az - margin;
+    q.hi[2] = v.az + margin;
     ops_bvh.ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t k) {
+      if (!sc.op_box[k].overlaps(q)) return;  // (a leaf's neighbour: see Bvh::query)
       const std::uint32_t first = sc.op_begin[k];
       if (has_all[k]) {
         all[k].ray_x(v.ax, v.ay, v.az, margin, [&](std::uint32_t j) { visit(first + j); });
         return;
       }
-      Box3 q;  // (as Bvh::ray_x)
-      q.lo[0] = v.ax - margin;
-      q.hi[0] = 1e300;
-      q.lo[1] = v.ay - margin;
-      q.hi[1] = v.ay + margin;
-      q.lo[2] = v.az - margin;
-      q.hi[2] = v.az + margin;
       for (std::uint32_t g = first; g < sc.op_begin[k + 1]; ++g)
         if (sc.box[g].overlaps(q)) visit(g);
     });
@@ -1722,7 +1723,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   }
   en.ops_bvh.build(sc.op_box);
   // The faces inside another operand's box: only they can meet a face of
-  // another operand (whose box lies in its operand's).
+  // another operand (whose box lies in its operand's). (The hierarchy also
+  // reports the other operands of a leaf: their boxes are tested here. A
+  // boolean of two is one leaf, and every face of a chain's step was near.)
   std::vector<char> active(faces, 0);
   parallel_for((faces + 1023) / 1024,
                [&](std::size_t chunk) {
@@ -1730,7 +1733,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                  const std::uint32_t hi = std::min(faces, lo + 1024);
                  for (std::uint32_t f = lo; f < hi; ++f) {
                    const std::uint32_t own = sc.op[f];
-                   en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) { active[f] |= k != own; });
+                   en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
+                     active[f] |= k != own && sc.op_box[k].overlaps(sc.box[f]);
+                   });
                  }
                },
                budget);

@@ -91,7 +91,11 @@ class Bvh {
     }
   }
 
-  // Calls f(item) for every item whose box overlaps q.
+  // Calls f(item) for every item whose box overlaps q, and for others
+  // beside them: the items of every leaf whose box overlaps q (up to kLeaf;
+  // the boxes of items are not kept). A caller that needs the exact set
+  // tests the item's own box (a boolean of two operands is one leaf: every
+  // face was "near" the other operand).
   template <class F>
   void query(const Box3& q, F&& f) const {
     if (nodes_.empty()) return;
