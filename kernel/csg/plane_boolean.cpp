@@ -1746,7 +1746,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // An operand's box can hold far more of another's faces than its surface
   // comes near (a long tilted cylinder across a plate): an operand with many
   // active faces keeps only those whose boxes meet an active face of another
-  // (whose hierarchy is built first).
+  // (whose hierarchy is built first) and reach its plane (as classify_pair
+  // asks: a tilted cylinder's sides have boxes nearly as large as its own).
   std::vector<std::uint32_t> order(ops);
   std::iota(order.begin(), order.end(), 0u);
   std::vector<std::size_t> count(ops, 0);
@@ -1768,7 +1769,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                        for (std::uint32_t j = 0; j < ops && !near; ++j) {
                          if (j == k || !built[j] || !sc.op_box[j].overlaps(sc.box[f])) continue;
                          en.near[j].query(sc.box[f], [&](std::uint32_t at) {
-                           near = near || sc.box[en.near_faces[j][at]].overlaps(sc.box[f]);
+                           const std::uint32_t g = en.near_faces[j][at];
+                           near = near || (sc.box[g].overlaps(sc.box[f]) &&
+                                           !box_apart(sc.box[f], sc.planes[sc.support[g]]));
                          });
                        }
                        // (against operands not built yet, the box test stands)
@@ -1792,30 +1795,59 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   for (std::uint32_t k = 0; k < ops; ++k)
     near_list.insert(near_list.end(), en.near_faces[k].begin(), en.near_faces[k].end());
   // Each such face against the faces of the other operands whose boxes it
-  // overlaps.
+  // overlaps and whose planes it reaches. Each pair of faces is found once,
+  // from the operand with fewer active faces (a chain's cylinder, not the
+  // plate), where the hierarchy of the other's is pruned by the face's plane,
+  // and classified both ways (the two faces' lists are merged after).
+  std::vector<std::uint32_t> near_at(ops + 1, 0);  // operand k's faces in near_list
+  for (std::uint32_t k = 0; k < ops; ++k)
+    near_at[k + 1] = near_at[k] + static_cast<std::uint32_t>(en.near_faces[k].size());
+  auto asks = [&](std::uint32_t a, std::uint32_t b) {  // whether a's faces look for b's
+    const std::size_t na = en.near_faces[a].size(), nb = en.near_faces[b].size();
+    return na < nb || (na == nb && a < b);
+  };
   std::vector<std::vector<Cand>> cands(near_list.size());
+  const std::size_t chunks = (near_list.size() + 255) / 256;
+  // The pairs found for faces of the other operand: (its near_list index, cand).
+  std::vector<std::vector<std::pair<std::uint32_t, Cand>>> mirrored(chunks);
   // Whether any two faces may touch rather than cross (per chunk).
-  std::vector<char> touching((near_list.size() + 255) / 256, 0);
-  parallel_for((near_list.size() + 255) / 256,
-               [&](std::size_t chunk) {
-                 const std::size_t lo = chunk * 256, hi = std::min(near_list.size(), lo + 256);
-                 bool touch = false;
-                 for (std::size_t i = lo; i < hi; ++i) {
-                   const std::uint32_t f = near_list[i];
-                   en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
-                     if (k == sc.op[f]) return;
-                     en.near[k].query(sc.box[f], [&](std::uint32_t j) {
-                       Cand c{};
-                       if (classify_pair(sc, f, en.near_faces[k][j], c, touch))
-                         cands[i].push_back(c);
-                     });
-                   });
-                   std::sort(cands[i].begin(), cands[i].end(),
-                             [](const Cand& x, const Cand& y) { return x.g < y.g; });
-                 }
-                 touching[chunk] = touch;
-               },
-               budget);
+  std::vector<char> touching(chunks, 0);
+  parallel_for(
+      chunks,
+      [&](std::size_t chunk) {
+        const std::size_t lo = chunk * 256, hi = std::min(near_list.size(), lo + 256);
+        bool touch = false;
+        for (std::size_t i = lo; i < hi; ++i) {
+          const std::uint32_t f = near_list[i], own = sc.op[f];
+          const Plane& pf = sc.planes[sc.support[f]];
+          en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
+            if (k == own || !asks(own, k) || !sc.op_box[k].overlaps(sc.box[f])) return;
+            en.near[k].query(
+                sc.box[f], [&](const Box3& b) { return !box_apart(b, pf); },
+                [&](std::uint32_t j) {
+                  const std::uint32_t g = en.near_faces[k][j];
+                  if (!sc.box[g].overlaps(sc.box[f])) return;
+                  Cand c{};
+                  if (classify_pair(sc, f, g, c, touch)) cands[i].push_back(c);
+                  if (classify_pair(sc, g, f, c, touch))
+                    mirrored[chunk].emplace_back(near_at[k] + j, c);
+                });
+          });
+        }
+        touching[chunk] = touch;
+      },
+      budget);
+  for (const auto& list : mirrored)
+    for (const auto& [i, c] : list) cands[i].push_back(c);
+  parallel_for(
+      chunks,
+      [&](std::size_t chunk) {
+        const std::size_t lo = chunk * 256, hi = std::min(near_list.size(), lo + 256);
+        for (std::size_t i = lo; i < hi; ++i)
+          std::sort(cands[i].begin(), cands[i].end(),
+                    [](const Cand& x, const Cand& y) { return x.g < y.g; });
+      },
+      budget);
   const bool crossings_only = std::find(touching.begin(), touching.end(), 1) == touching.end();
   std::vector<std::uint32_t> split_faces;
   std::vector<std::uint32_t> cand_of;  // split_faces[i]'s index in cands

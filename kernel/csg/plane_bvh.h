@@ -98,13 +98,20 @@ class Bvh {
   // face was "near" the other operand).
   template <class F>
   void query(const Box3& q, F&& f) const {
+    query(q, [](const Box3&) { return true; }, f);
+  }
+
+  // As query, skipping every node whose box `keep` turns down (items inside
+  // it are not reported either).
+  template <class K, class F>
+  void query(const Box3& q, K&& keep, F&& f) const {
     if (nodes_.empty()) return;
     std::uint32_t stack[64];
     int top = 0;
     stack[top++] = 0;
     while (top) {
       const Node& n = nodes_[stack[--top]];
-      if (!n.box.overlaps(q)) continue;
+      if (!n.box.overlaps(q) || !keep(n.box)) continue;
       if (n.count) {
         for (std::uint32_t i = n.first; i < n.first + n.count; ++i) f(items_[i]);
       } else {
