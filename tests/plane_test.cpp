@@ -8,9 +8,12 @@
 #include <versor/geometry.h>
 #include <versor/mesh.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "csg/exact_int.h"
 #include "csg/plane_geom.h"
@@ -260,6 +263,58 @@ TEST(PlaneEngine, SpheresUnite) {
   const double va = volume(a);
   EXPECT_NEAR(volume(u) + volume(i), 2 * va, 1e-6 * va);
   EXPECT_NEAR(volume(d) + volume(i), va, 1e-6 * va);
+}
+
+// A chain of booleans whose first operand is the earlier result: the result
+// keeps that operand's points and planes with their indices (see `compact`
+// in plane_boolean.cpp), so points it cut away stay until they are a
+// quarter of all. Every step: the exact volume, a closed 2-manifold, and at
+// most a quarter of the points unused; both states are reached.
+TEST(PlaneEngine, AChainKeepsItsEarlierResultsPointsAndDropsThemInTime) {
+  const Mesh start = cube_mesh({20, 20, 20}, false);
+  Expression ex = pair(BoolOp::Difference);
+  std::shared_ptr<const PlaneMesh> r;
+  double expect = 8000;
+  bool kept_unused = false, compacted = false;
+  std::size_t last_unused = 0;
+  for (int i = 0; i < 30; ++i) {
+    SCOPED_TRACE(i);
+    Mesh cut;
+    BoolOp op = BoolOp::Difference;
+    if (i < 20) {
+      // A slab off the top half, one millimetre further along x each time.
+      cut = transformed(cube_mesh({1, 22, 11}, false),
+                        Mat4::translation({static_cast<double>(i), -1, 10}));
+      expect -= 200;
+    } else if (i % 2 == 0) {
+      // A post on top (union), 1 x 1 x 5 at the back.
+      op = BoolOp::Union;
+      cut = transformed(cube_mesh({1, 1, 15}, false),
+                        Mat4::translation({static_cast<double>(i - 20), 19, 5}));
+      expect += 10;
+    } else {
+      // Everything below z = 1 (intersection with a box above it).
+      op = BoolOp::Intersection;
+      cut = transformed(cube_mesh({40, 40, 40}, false), Mat4::translation({-10, -10, 1}));
+      if (i == 21) expect -= 400;
+    }
+    ex.nodes[0].op = op;
+    const Operand first = r ? Operand{nullptr, r.get()} : Operand{&start, nullptr};
+    r = evaluate({first, Operand{&cut, nullptr}}, ex);
+    const Mesh m = to_mesh(*r);
+    ASSERT_TRUE(check_manifold(m).ok()) << check_manifold(m).describe();
+    EXPECT_DOUBLE_EQ(volume(m), expect);
+    EXPECT_NEAR(r->volume, expect, 1e-9 * expect);
+    std::vector<char> used(r->points.size(), 0);
+    for (const std::uint32_t v : r->corner) used[v] = 1;
+    const auto unused = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+    EXPECT_LE(4 * unused, r->points.size());
+    kept_unused = kept_unused || unused > 0;
+    compacted = compacted || (last_unused > 0 && unused == 0);
+    last_unused = unused;
+  }
+  EXPECT_TRUE(kept_unused);
+  EXPECT_TRUE(compacted);
 }
 
 }  // namespace

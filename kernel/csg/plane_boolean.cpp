@@ -504,7 +504,9 @@ i128 rescaled(i128 x, int k, i128 s) {
 // An earlier result on this grid: the same points and planes, with
 // coordinates multiplied by 2^k and shifted (exact; the bounds of
 // plane_geom.h still hold, since every plane passes through the box).
-void add_solid(Scene& sc, const PlaneMesh& pm) {
+// True when nothing was rescaled or shifted (the points and planes are the
+// result's own, in its order).
+bool add_solid(Scene& sc, const PlaneMesh& pm) {
   const int k = static_cast<int>(std::lround(std::log2(pm.grid.h / sc.grid.h)));
   std::int64_t shift[3];
   for (int i = 0; i < 3; ++i)
@@ -579,6 +581,7 @@ void add_solid(Scene& sc, const PlaneMesh& pm) {
     for (std::uint32_t j = 1; j < sc.count(g); ++j) b.add(&sc.at(g, j).ax);
     sc.box.push_back(b.grown(margin_for(b)));
   }
+  return same;
 }
 
 // ---- the expression -----------------------------------------------------------
@@ -1634,6 +1637,52 @@ bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t s
   return true;
 }
 
+// Drops the points no face uses (`used`) and the planes nothing refers to,
+// renumbering the rest, when they are more than a quarter of all: a result
+// that keeps an earlier one's points and planes (a chain's step) leaves the
+// ones it cut away; each compaction costs what renumbering at every step
+// did.
+void compact(PlaneMesh& m, std::vector<Point>& made, const std::vector<char>& used) {
+  std::vector<char> plane_used(m.planes.size(), 0);
+  for (const std::uint32_t p : m.support) plane_used[p] = 1;
+  for (const std::uint32_t p : m.edge) plane_used[p] = 1;
+  std::size_t points = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (!used[v]) continue;
+    ++points;
+    if (!m.points[v].grid)
+      for (const std::uint32_t p : m.points[v].at) plane_used[p] = 1;
+  }
+  const auto planes = static_cast<std::size_t>(std::count(plane_used.begin(), plane_used.end(), 1));
+  if (4 * (m.points.size() - points) <= m.points.size() &&
+      4 * (m.planes.size() - planes) <= m.planes.size())
+    return;
+  std::vector<std::uint32_t> new_plane(m.planes.size(), kNone), new_point(m.points.size(), kNone);
+  std::uint32_t n = 0;
+  for (std::size_t p = 0; p < m.planes.size(); ++p) {
+    if (!plane_used[p]) continue;
+    m.planes[n] = m.planes[p];
+    new_plane[p] = n++;
+  }
+  m.planes.resize(n);
+  n = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (!used[v]) continue;
+    Corner c = m.points[v];
+    if (!c.grid)
+      for (std::uint32_t& p : c.at) p = new_plane[p];
+    m.points[n] = c;
+    made[n] = made[v];
+    if (!c.grid) made[n].def = c.at;
+    new_point[v] = n++;
+  }
+  m.points.resize(n);
+  made.resize(n);
+  for (std::uint32_t& p : m.support) p = new_plane[p];
+  for (std::uint32_t& p : m.edge) p = new_plane[p];
+  for (std::uint32_t& v : m.corner) v = new_point[v];
+}
+
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                                           const Expression& expression, const Budget& budget) {
   const StageTimer timer(Stage::Boolean);
@@ -1684,6 +1733,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   }
   std::vector<Mesh> resnapped(operands.size());
   const auto ops = static_cast<std::uint32_t>(operands.size());
+  // Scene operand 0 when it is an earlier result on this grid: its points
+  // and planes are scene points and planes [0, n) in its order, and keep
+  // their indices in the result (see the output).
+  const PlaneMesh* kept_solid = nullptr;
   for (const std::uint32_t i : by_position) {
     budget.check();  // (a model of many operands spends seconds here)
     const Operand& op = operands[i];
@@ -1696,7 +1749,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       resnapped[i] = to_mesh(*op.solid);
       add_mesh(sc, resnapped[i]);
     } else if (op.solid) {
-      add_solid(sc, *op.solid);
+      if (add_solid(sc, *op.solid) && sc.op_begin.size() == 1) kept_solid = op.solid;
     }
     sc.op_begin.push_back(sc.faces());  // scene operand k is expression position k
   }
@@ -2204,9 +2257,18 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   }
 
   // Weld equal points (exactly), by a hash of their approximations, on the
-  // seam.
+  // seam. With a kept solid (scene operand 0, an earlier result on this
+  // grid), its points keep their indices: welded id v is its point v, and
+  // the result's points start as a copy of its points (those no face uses
+  // any more stay, unused, until they are many: see `compact`). A chain's
+  // step renumbered all 40,000 points and 60,000 planes of the plate
+  // instead.
+  const std::uint32_t kept_points =
+      kept_solid ? static_cast<std::uint32_t>(kept_solid->points.size()) : 0;
+  const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
   std::vector<std::uint32_t> weld(total, kNone);
-  std::vector<std::uint32_t> rep;  // welded id -> global ref
+  std::vector<std::uint32_t> rep(kept_points);  // welded id -> global ref
+  std::iota(rep.begin(), rep.end(), 0u);
   {
     std::size_t corners = 0;
     for (const Poly& p : polys) corners += p.v.size();
@@ -2215,7 +2277,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     // into neighbours within that distance.
     const double q = 1.0 / 1024, slack = 1e-3;
     FlatMap cells(corners);
-    std::vector<std::uint32_t> chain;  // welded id -> the next in its cell
+    std::vector<std::uint32_t> chain(kept_points, kNone);  // welded id -> the next in its cell
     auto cell_key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
       const std::uint64_t k = static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ULL ^
                               static_cast<std::uint64_t>(y) * 0xc2b2ae3d27d4eb4fULL ^
@@ -2244,23 +2306,39 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
             }
           }
       if (found == kNone) {
-        found = static_cast<std::uint32_t>(rep.size());
-        rep.push_back(v);
+        if (v < kept_points) {
+          found = v;  // (the kept solid's points are all different)
+        } else {
+          found = static_cast<std::uint32_t>(rep.size());
+          rep.push_back(v);
+          chain.push_back(kNone);
+        }
         bool fresh = false;
         std::uint32_t& head = cells.get(cell_key(static_cast<std::int64_t>(std::floor(c[0])),
                                                  static_cast<std::int64_t>(std::floor(c[1])),
                                                  static_cast<std::int64_t>(std::floor(c[2]))),
                                         found, fresh);
-        chain.push_back(fresh ? kNone : head);
+        chain[found] = fresh ? kNone : head;
         head = found;
       }
       return weld[v] = found;
     };
+    // (The kept solid's points first: a point made where faces meet that is
+    // one of them takes its index.)
     for (Poly& p : polys)
-      for (std::uint32_t& v : p.v) v = hashed(v);
+      for (std::uint32_t& v : p.v)
+        if (v < kept_points) v = hashed(v);
+    for (std::uint32_t v = 0; v < kept_points; ++v)
+      if (weld[v] == kNone) weld[v] = v;
+    for (Poly& p : polys)
+      for (std::uint32_t& v : p.v)
+        if (v >= kept_points) v = hashed(v);
     // Off the seam, each point is its operand's own (operands' points meet
     // only where their faces do, which is on the seam).
-    for (const std::uint32_t f : interior) {
+    const auto others =
+        std::lower_bound(interior.begin(), interior.end(), kept_faces);  // (faces in order)
+    for (auto it = others; it != interior.end(); ++it) {
+      const std::uint32_t f = *it;
       for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
         const std::uint32_t v = sc.corner[s];
         if (weld[v] != kNone) continue;
@@ -2403,8 +2481,18 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<Point> made;  // the result's points with their coordinates (for boxes)
   made.reserve(rep.size());
   out->points.reserve(rep.size());
+  // (A kept solid's planes keep their indices too, as they are; flipped,
+  // they are new planes.)
+  const auto kept_planes = static_cast<std::uint32_t>(kept_solid ? kept_solid->planes.size() : 0);
+  if (kept_solid) {
+    out->planes.reserve(kept_planes + 2 * (sc.planes.size() - kept_planes));
+    out->planes = kept_solid->planes;
+    out->points = kept_solid->points;
+    made.assign(sc.points.begin(), sc.points.begin() + kept_points);
+  }
   std::vector<std::uint32_t> plane_index(2 * sc.planes.size(), kNone);
   auto plane_id = [&](std::uint32_t ref) {
+    if (ref < 2 * kept_planes && !(ref & 1)) return ref >> 1;
     std::uint32_t& id = plane_index[ref];
     if (id == kNone) {
       id = static_cast<std::uint32_t>(out->planes.size());
@@ -2413,9 +2501,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     return id;
   };
-  for (const std::uint32_t g : rep) {
+  for (std::size_t id = kept_points; id < rep.size(); ++id) {
     if ((++serial & 0xffff) == 0) budget.check();
-    const Point& p = point(g);
+    const Point& p = point(rep[id]);
     made.push_back(p);
     if (p.grid) {
       out->points.push_back({{static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(0))),
@@ -2598,8 +2686,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       }
     }
   }
-  if (drop_specks(*out, made, static_cast<std::uint32_t>(polys.size()))) {
-    for (const std::uint32_t v : out->corner) out->box.add(out->world(made[v]));
+  const bool dropped = drop_specks(*out, made, static_cast<std::uint32_t>(polys.size()));
+  if (dropped || kept_solid) {
+    // Some points are no longer used (and, with a kept solid, planes): the
+    // box is of those used; when unused ones are many, they go.
+    std::vector<char> used(made.size(), 0);
+    for (const std::uint32_t v : out->corner) used[v] = 1;
+    for (std::size_t v = 0; v < made.size(); ++v)
+      if (used[v]) out->box.add(out->world(made[v]));
+    if (kept_solid) compact(*out, made, used);
   } else {
     for (const Point& p : made) out->box.add(out->world(p));
   }
