@@ -525,17 +525,21 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
   }
   // Each corner where its planes (rescaled) meet; grid points rescaled.
   const auto point_base = static_cast<std::uint32_t>(sc.points.size());
-  const std::shared_ptr<const std::vector<Point>> kept = same ? pm.cache.take() : nullptr;
-  if (kept && kept->size() == pm.points.size()) {
-    for (const Point& p : *kept) {
+  // (The first operand takes the cached array itself, not a copy: a chain's
+  // step copied 6.7 MB of points here, and again into its result.)
+  std::vector<Point> kept;
+  const bool cached = same && pm.cache.take(point_base == 0 ? sc.points : kept) &&
+                      (point_base == 0 ? sc.points : kept).size() == pm.points.size();
+  if (!cached && point_base == 0) sc.points.clear();
+  if (cached && point_base != 0) {
+    for (const Point& p : kept) {
       sc.points.push_back(p);
       if (!p.grid) {
         for (std::uint32_t& d : sc.points.back().def) d += plane_base;
       }
     }
   }
-  for (std::size_t n = kept && kept->size() == pm.points.size() ? pm.points.size() : 0;
-       n < pm.points.size(); ++n) {
+  for (std::size_t n = cached ? pm.points.size() : 0; n < pm.points.size(); ++n) {
     const Corner& c = pm.points[n];
     if (c.grid) {
       Grid3 g;
@@ -1699,9 +1703,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // Scene operands in expression order.
   std::vector<std::uint32_t> by_position(operands.size());
   for (std::uint32_t i = 0; i < operands.size(); ++i) by_position[en.tree.order[i]] = i;
+  std::size_t points = 0;  // (all operands')
   {
     // One allocation for each of the scene's arrays (growing them copies).
-    std::size_t points = 0, faces = 0, slots = 0, planes = 0;
+    std::size_t faces = 0, slots = 0, planes = 0;
     for (std::size_t i = 0; i < operands.size(); ++i) {
       const Operand& op = operands[i];
       const Mesh* m = op.mesh ? op.mesh : op.other ? &converted[i] : nullptr;
@@ -1751,6 +1756,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     } else if (op.solid) {
       if (add_solid(sc, *op.solid) && sc.op_begin.size() == 1) kept_solid = op.solid;
     }
+    // (A first operand's cached points come with their own array: room
+    // for the others'.)
+    if (sc.op_begin.size() == 1 && sc.points.capacity() < points) sc.points.reserve(points);
     sc.op_begin.push_back(sc.faces());  // scene operand k is expression position k
   }
   const std::uint32_t faces = sc.faces();
@@ -2479,7 +2487,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   auto out = std::make_shared<PlaneMesh>();
   out->grid = sc.grid;
   std::vector<Point> made;  // the result's points with their coordinates (for boxes)
-  made.reserve(rep.size());
+  if (!kept_solid) made.reserve(rep.size());
   out->points.reserve(rep.size());
   // (A kept solid's planes keep their indices too, as they are; flipped,
   // they are new planes.)
@@ -2488,7 +2496,6 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     out->planes.reserve(kept_planes + 2 * (sc.planes.size() - kept_planes));
     out->planes = kept_solid->planes;
     out->points = kept_solid->points;
-    made.assign(sc.points.begin(), sc.points.begin() + kept_points);
   }
   std::vector<std::uint32_t> plane_index(2 * sc.planes.size(), kNone);
   auto plane_id = [&](std::uint32_t ref) {
@@ -2501,10 +2508,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     return id;
   };
+  std::vector<Point> appended;  // (with a kept solid, its points are moved in after)
+  std::vector<Point>& add = kept_solid ? appended : made;
   for (std::size_t id = kept_points; id < rep.size(); ++id) {
     if ((++serial & 0xffff) == 0) budget.check();
     const Point& p = point(rep[id]);
-    made.push_back(p);
+    add.push_back(p);
     if (p.grid) {
       out->points.push_back({{static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(0))),
                               static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(1))),
@@ -2513,8 +2522,18 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     } else {
       out->points.push_back(
           {{plane_id(2 * p.def[0]), plane_id(2 * p.def[1]), plane_id(2 * p.def[2])}, false});
-      made.back().def = out->points.back().at;
+      add.back().def = out->points.back().at;
     }
+  }
+  if (kept_solid) {
+    // The scene's points start with the kept solid's (which are no longer
+    // needed in the scene): the result's, with room for the next step's
+    // operands (growing would copy them all).
+    made = std::move(sc.points);
+    made.resize(kept_points);
+    const std::size_t want = rep.size() + rep.size() / 32 + 1024;
+    if (made.capacity() < rep.size()) made.reserve(want);
+    made.insert(made.end(), appended.begin(), appended.end());
   }
   std::vector<std::uint32_t> out_slot(sc.corner.size(), kNone);  // scene slot -> output slot
   std::vector<std::uint32_t> seam_slots;                         // output slots of seam edges

@@ -53,13 +53,25 @@ class PointCache {
   PointCache(const PointCache&) {}  // (a copy makes its own)
   PointCache& operator=(const PointCache&) { return *this; }
   void keep(std::vector<Point> points) {
-    auto p = std::make_shared<const std::vector<Point>>(std::move(points));
+    auto p = std::make_shared<std::vector<Point>>(std::move(points));
     const std::lock_guard<std::mutex> g(m_);
     points_ = std::move(p);
   }
-  std::shared_ptr<const std::vector<Point>> take() const {
-    const std::lock_guard<std::mutex> g(m_);
-    return std::move(points_);
+  // The points, taken out of the cache: the array itself when nothing else
+  // holds it (to_mesh may be reading it; then a copy). False when there are
+  // none.
+  bool take(std::vector<Point>& out) const {
+    std::shared_ptr<std::vector<Point>> p;
+    {
+      const std::lock_guard<std::mutex> g(m_);
+      p = std::move(points_);
+    }
+    if (!p) return false;
+    if (p.use_count() == 1)
+      out = std::move(*p);
+    else
+      out = *p;
+    return true;
   }
   std::shared_ptr<const std::vector<Point>> peek() const {
     const std::lock_guard<std::mutex> g(m_);
@@ -68,7 +80,7 @@ class PointCache {
 
  private:
   mutable std::mutex m_;
-  mutable std::shared_ptr<const std::vector<Point>> points_;
+  mutable std::shared_ptr<std::vector<Point>> points_;
 };
 
 struct PlaneMesh {
