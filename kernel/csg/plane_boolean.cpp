@@ -525,13 +525,20 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
   }
   // Each corner where its planes (rescaled) meet; grid points rescaled.
   const auto point_base = static_cast<std::uint32_t>(sc.points.size());
-  // (The first operand takes the cached array itself, not a copy: a chain's
-  // step copied 6.7 MB of points here, and again into its result.)
+  // (The first operand takes the cached arrays themselves, not copies: a
+  // chain's step copied 6.7 MB of points here, and again into its result,
+  // and read every face's corners for its box.)
+  const bool first = point_base == 0 && sc.box.empty();
   std::vector<Point> kept;
-  const bool cached = same && pm.cache.take(point_base == 0 ? sc.points : kept) &&
-                      (point_base == 0 ? sc.points : kept).size() == pm.points.size();
-  if (!cached && point_base == 0) sc.points.clear();
-  if (cached && point_base != 0) {
+  std::vector<Box3> kept_boxes;
+  const bool cached = same &&
+                      pm.cache.take(first ? sc.points : kept, first ? sc.box : kept_boxes) &&
+                      (first ? sc.points : kept).size() == pm.points.size();
+  if (first && (!cached || sc.box.size() != pm.faces())) sc.box.clear();
+  if (!cached && first) sc.points.clear();
+  if (cached && !first && kept_boxes.size() == pm.faces())
+    sc.box.insert(sc.box.end(), kept_boxes.begin(), kept_boxes.end());
+  if (cached && !first) {
     for (const Point& p : kept) {
       sc.points.push_back(p);
       if (!p.grid) {
@@ -579,7 +586,7 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
     for (std::size_t i = 0; i < pm.across.size(); ++i)
       out[i] = pm.across[i] == kNone ? kNone : slot_base + pm.across[i];
   }
-  for (std::size_t f = 0; f < pm.faces(); ++f) {
+  while (sc.box.size() < sc.faces()) {
     const std::uint32_t g = static_cast<std::uint32_t>(sc.box.size());
     Box3 b = Box3::around(&sc.at(g, 0).ax);
     for (std::uint32_t j = 1; j < sc.count(g); ++j) b.add(&sc.at(g, j).ax);
@@ -1703,21 +1710,21 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // Scene operands in expression order.
   std::vector<std::uint32_t> by_position(operands.size());
   for (std::uint32_t i = 0; i < operands.size(); ++i) by_position[en.tree.order[i]] = i;
-  std::size_t points = 0;  // (all operands')
+  std::size_t all_points = 0, all_faces = 0;  // (all operands')
   {
     // One allocation for each of the scene's arrays (growing them copies).
-    std::size_t faces = 0, slots = 0, planes = 0;
+    std::size_t slots = 0, planes = 0;
     for (std::size_t i = 0; i < operands.size(); ++i) {
       const Operand& op = operands[i];
       const Mesh* m = op.mesh ? op.mesh : op.other ? &converted[i] : nullptr;
       if (m) {
-        points += m->vertices.size();
-        faces += m->triangles.size();
+        all_points += m->vertices.size();
+        all_faces += m->triangles.size();
         slots += 3 * m->triangles.size();
         planes += 4 * m->triangles.size();
       } else if (op.solid) {
-        points += op.solid->points.size();
-        faces += op.solid->faces();
+        all_points += op.solid->points.size();
+        all_faces += op.solid->faces();
         slots += op.solid->corner.size();
         planes += op.solid->planes.size();
       }
@@ -1726,12 +1733,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     auto room = [](auto& v, std::size_t n) {
       if (v.capacity() < n) v.reserve(n + n / 2);
     };
-    room(sc.points, points);
+    // (An earlier result first brings its points and boxes in arrays of
+    // its own: room is made for the others' once it is in, below.)
+    const bool arrays_come = !operands.empty() && operands[by_position[0]].solid;
+    if (!arrays_come) room(sc.points, all_points);
     room(sc.planes, planes);
-    room(sc.op, faces);
-    room(sc.support, faces);
-    room(sc.begin, faces + 1);
-    room(sc.box, faces);
+    room(sc.op, all_faces);
+    room(sc.support, all_faces);
+    room(sc.begin, all_faces + 1);
+    if (!arrays_come) room(sc.box, all_faces);
     room(sc.corner, slots);
     room(sc.edge, slots);
     room(sc.across, slots);
@@ -1756,9 +1766,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     } else if (op.solid) {
       if (add_solid(sc, *op.solid) && sc.op_begin.size() == 1) kept_solid = op.solid;
     }
-    // (A first operand's cached points come with their own array: room
+    // (A first operand's cached points and boxes come with their own arrays: room
     // for the others'.)
-    if (sc.op_begin.size() == 1 && sc.points.capacity() < points) sc.points.reserve(points);
+    if (sc.op_begin.size() == 1) {
+      if (sc.points.capacity() < all_points) sc.points.reserve(all_points);
+      if (sc.box.capacity() < all_faces) sc.box.reserve(all_faces);
+    }
     sc.op_begin.push_back(sc.faces());  // scene operand k is expression position k
   }
   const std::uint32_t faces = sc.faces();
@@ -2731,7 +2744,23 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     out->volume = v / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
   }
-  out->cache.keep(std::move(made));
+  // With a kept solid (a chain, likely to go on), each face's box too, for
+  // the next step: a face off the seam has its scene box.
+  std::vector<Box3> boxes;
+  if (kept_solid && !dropped) {
+    boxes.reserve(out->faces());
+    for (std::uint32_t f = 0; f < out->faces(); ++f) {
+      if (f >= polys.size()) {
+        boxes.push_back(sc.box[interior[f - polys.size()]]);
+        continue;
+      }
+      Box3 b = Box3::around(&made[out->corner[out->begin[f]]].ax);
+      for (std::uint32_t s = out->begin[f] + 1; s < out->begin[f + 1]; ++s)
+        b.add(&made[out->corner[s]].ax);
+      boxes.push_back(b.grown(margin_for(b)));
+    }
+  }
+  out->cache.keep(std::move(made), std::move(boxes));
   stats.output_faces = out->faces();
   stats.output_ms = ms_since(t0);
   // One line of figures per evaluation, for bench/ (VERSOR_ENGINE_STATS=1).

@@ -23,6 +23,7 @@
 #include <versor/geometry.h>
 #include <versor/mesh.h>
 
+#include "csg/plane_bvh.h"
 #include "csg/plane_geom.h"
 
 namespace versor::plane {
@@ -52,35 +53,46 @@ class PointCache {
   PointCache() = default;
   PointCache(const PointCache&) {}  // (a copy makes its own)
   PointCache& operator=(const PointCache&) { return *this; }
-  void keep(std::vector<Point> points) {
-    auto p = std::make_shared<std::vector<Point>>(std::move(points));
+  // The points, and (if not empty) each face's box in grid units as the
+  // evaluation had it (a chain's next step need not read every face's
+  // corners again).
+  void keep(std::vector<Point> points, std::vector<Box3> boxes = {}) {
+    auto p = std::make_shared<Made>(Made{std::move(points), std::move(boxes)});
     const std::lock_guard<std::mutex> g(m_);
-    points_ = std::move(p);
+    made_ = std::move(p);
   }
-  // The points, taken out of the cache: the array itself when nothing else
-  // holds it (to_mesh may be reading it; then a copy). False when there are
-  // none.
-  bool take(std::vector<Point>& out) const {
-    std::shared_ptr<std::vector<Point>> p;
+  // The points and boxes, taken out of the cache: the arrays themselves
+  // when nothing else holds them (to_mesh may be reading the points; then
+  // copies). False when there are none.
+  bool take(std::vector<Point>& points, std::vector<Box3>& boxes) const {
+    std::shared_ptr<Made> p;
     {
       const std::lock_guard<std::mutex> g(m_);
-      p = std::move(points_);
+      p = std::move(made_);
     }
     if (!p) return false;
-    if (p.use_count() == 1)
-      out = std::move(*p);
-    else
-      out = *p;
+    if (p.use_count() == 1) {
+      points = std::move(p->points);
+      boxes = std::move(p->boxes);
+    } else {
+      points = p->points;
+      boxes = p->boxes;
+    }
     return true;
   }
   std::shared_ptr<const std::vector<Point>> peek() const {
     const std::lock_guard<std::mutex> g(m_);
-    return points_;
+    if (!made_) return nullptr;
+    return {made_, &made_->points};
   }
 
  private:
+  struct Made {
+    std::vector<Point> points;
+    std::vector<Box3> boxes;
+  };
   mutable std::mutex m_;
-  mutable std::shared_ptr<std::vector<Point>> points_;
+  mutable std::shared_ptr<Made> made_;
 };
 
 struct PlaneMesh {
