@@ -826,11 +826,15 @@ bool box_apart(const Box3& b, const Plane& q) {
   return lo > err || hi < -err;
 }
 
-// How face g meets the plane of face f; false when it cannot matter (it
-// stays on one side, touching the plane at one point at most). `touch` is
-// set when the two may touch rather than cross: coplanar, or a corner of
-// one on the other's plane (see the T-junctions in evaluate).
-bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c, bool& touch) {
+// How faces f and g meet, as a candidate of each for the other (cf: g for
+// f, cg: f for g); false when they cannot matter (one stays on one side of
+// the other's plane, touching it at one point at most, or they do not
+// overlap where their planes meet). The answer is the same both ways, so
+// both are worked out at once. `touch` is set when the two may touch rather
+// than cross: coplanar, or a corner of one on the other's plane (see the
+// T-junctions in evaluate).
+bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& cf, Cand& cg,
+                   bool& touch) {
   const Plane& sf = sc.planes[sc.support[f]];
   const Plane& sg = sc.planes[sc.support[g]];
   // (A face whose box lies on one side of the other's plane has all its
@@ -839,19 +843,20 @@ bool classify_pair(const Scene& sc, std::uint32_t f, std::uint32_t g, Cand& c, b
   // plate's faces in its box, most of them far from each of its planes.)
   if (box_apart(sc.box[f], sg) || box_apart(sc.box[g], sf)) return false;
   const Sides gs = sides_of(sc, g, sc.support[f]);
-  c = {g, false, gs.pos > 0, false};
   if (gs.pos == 0 && gs.neg == 0) {
-    c.coplanar = true;
-    c.front = false;
-    c.same = dot_sign(sf.n, sg.n) > 0;
+    // g lies in f's plane, so f in g's.
+    const bool same = dot_sign(sf.n, sg.n) > 0;
+    cf = {g, true, false, same};
+    cg = {f, true, false, same};
     touch = true;
     return true;
   }
-  touch = touch || gs.zero > 0;
-  if (gs.apart()) return false;
   const Sides fs = sides_of(sc, f, sc.support[g]);
-  touch = touch || fs.zero > 0;
-  return !fs.apart() && may_touch(sc, f, g);
+  touch = touch || gs.zero > 0 || fs.zero > 0;
+  if (gs.apart() || fs.apart() || !may_touch(sc, f, g)) return false;
+  cf = {g, false, gs.pos > 0, false};
+  cg = {f, false, fs.pos > 0, false};
+  return true;
 }
 
 // Whether candidate face c.g may touch the segment a-b (in doubles with a
@@ -1901,10 +1906,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                 [&](std::uint32_t j) {
                   const std::uint32_t g = en.near_faces[k][j];
                   if (!sc.box[g].overlaps(sc.box[f])) return;
-                  Cand c{};
-                  if (classify_pair(sc, f, g, c, touch)) cands[i].push_back(c);
-                  if (classify_pair(sc, g, f, c, touch))
-                    mirrored[chunk].emplace_back(near_at[k] + j, c);
+                  Cand cf{}, cg{};
+                  if (!classify_pair(sc, f, g, cf, cg, touch)) return;
+                  cands[i].push_back(cf);
+                  mirrored[chunk].emplace_back(near_at[k] + j, cg);
                 });
           });
         }
