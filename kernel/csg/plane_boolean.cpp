@@ -1531,6 +1531,23 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
       } while (h != head[root]);
     }
   }
+  // The merged polygon across half-edge h, if a kept one.
+  auto across = [&](std::uint32_t h) {
+    const std::uint32_t t = sub.he[h].twin;
+    if (t == kNone || !sub.he[t].alive) return kNone;
+    const std::uint32_t c = find(sub.he[t].cell);
+    return sub.cells[c].keep ? c : kNone;
+  };
+  // Whether the corner between half-edges `into` and `from` (running straight
+  // on) is a corner of a kept polygon across them: one is there, and it does
+  // not run straight on as well (its two half-edges there are these twins).
+  auto corner_across = [&](std::uint32_t into, std::uint32_t from) {
+    const std::uint32_t a = across(into), b = across(from);
+    if (a == kNone && b == kNone) return false;
+    return a != b || sub.he[sub.he[from].twin].next != sub.he[into].twin;
+  };
+  std::vector<char> turn, keep;  // per corner of a polygon's loop
+  std::vector<char> turns;       // per corner of the polygon
   for (std::size_t c = 0; c < cells; ++c) {
     if (!sub.cells[c].keep || find(static_cast<std::uint32_t>(c)) != c) continue;
     // Corners, without the ones where the boundary runs straight on.
@@ -1544,17 +1561,46 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
     p.support = 2 * sup;
     p.split = true;
     const std::size_t n = loop.size();
+    // Where the boundary runs straight on, the corner is dropped, unless a
+    // polygon of this face across either edge has its corner there (it
+    // turns, or ends the run it shares): then both keep it, and no
+    // T-junction is left between two polygons of one face (a plate's top had
+    // 20,000 of them to find). Such a corner's edge keeps the plane of the
+    // edge it is on, and the polygon starts where it turns, as when the
+    // T-junction was filled after.
+    turn.resize(n);
+    keep.resize(n);
+    std::size_t first = n;
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t into = loop[(i + n - 1) % n];
       const Point& next = point_of(sc, sub, end_of(loop[i]));
-      if (side_ref(next, sc, sub.he[into].plane) == 0) continue;  // straight on
+      turn[i] = side_ref(next, sc, sub.he[into].plane) != 0;
+      keep[i] = turn[i] || corner_across(into, loop[i]);
+      if (turn[i] && first == n) first = i;
+    }
+    std::uint32_t along = kNone;  // the plane of the edge from the last turn
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = (first == n ? k : first + k) % n;
+      if (!keep[i]) continue;
+      if (turn[i] || along == kNone) along = sub.he[loop[i]].plane;
       p.v.push_back(global(sub.he[loop[i]].v));
-      p.plane.push_back(sub.he[loop[i]].plane);
+      p.plane.push_back(along);
+      turns.push_back(turn[i]);
     }
     // Each kept corner's edge runs to the next kept corner on its plane.
     p.slot.assign(p.v.size(), kNone);
     p.seam.assign(p.v.size(), 1);
-    if (sub.cells[c].keep < 0) flip(p);
+    if (sub.cells[c].keep < 0) {
+      flip(p);
+      // (Starting where it turns again.)
+      std::reverse(turns.begin(), turns.end());
+      const auto j = std::find(turns.begin(), turns.end(), 1) - turns.begin();
+      if (j > 0 && j < static_cast<std::ptrdiff_t>(turns.size())) {
+        std::rotate(p.v.begin(), p.v.begin() + j, p.v.end());
+        std::rotate(p.plane.begin(), p.plane.begin() + j, p.plane.end());
+      }
+    }
+    turns.clear();
     out.push_back(std::move(p));
   }
 }
