@@ -2634,27 +2634,44 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // spent a sixth of its output there.)
   std::vector<char> off_seam(faces, 0);
   for (const std::uint32_t f : interior) off_seam[f] = 1;
+  // Scene slot s, copied to output slot o: linked now if the face across is
+  // off the seam and copied already (else when it is), left for the loop
+  // below if it is on the seam.
+  auto link_copied = [&](std::uint32_t s, std::uint32_t o) {
+    out_slot[s] = o;
+    const std::uint32_t t = sc.across[s];
+    if (t == kNone) return;
+    if (!off_seam[slot_face[t]]) {
+      pending.push_back(s);
+    } else if (out_slot[t] != kNone) {
+      out->across[o] = out_slot[t];
+      out->across[out_slot[t]] = o;
+    }
+  };
   for (const std::uint32_t f : interior) {
     if ((++serial & 0xffff) == 0) budget.check();
     const std::uint32_t b = sc.begin[f], n = sc.count(f);
     const bool flipped = kept[f] < 0;
+    if (f < kept_faces && !flipped) {
+      // A face of the kept solid as it was: its corners and planes keep
+      // their indices.
+      const auto o = static_cast<std::uint32_t>(out->corner.size());
+      out->support.push_back(sc.support[f]);
+      out->corner.insert(out->corner.end(), sc.corner.begin() + b, sc.corner.begin() + b + n);
+      out->edge.insert(out->edge.end(), sc.edge.begin() + b, sc.edge.begin() + b + n);
+      for (std::uint32_t i = 0; i < n; ++i) link_copied(b + i, o + i);
+      out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
+      continue;
+    }
     out->support.push_back(plane_id(2 * sc.support[f] + flipped));
     for (std::uint32_t i = 0; i < n; ++i) {
       // Flipped: corners in reverse, edge i running the old edge n - 2 - i.
       const std::uint32_t c = flipped ? n - 1 - i : i;
       const std::uint32_t e = flipped ? (2 * n - 2 - i) % n : i;
       const auto o = static_cast<std::uint32_t>(out->corner.size());
-      out_slot[b + e] = o;
       out->corner.push_back(weld[sc.corner[b + c]]);
       out->edge.push_back(plane_id(2 * sc.edge[b + e]));
-      const std::uint32_t t = sc.across[b + e];
-      if (t == kNone) continue;
-      if (!off_seam[slot_face[t]]) {
-        pending.push_back(b + e);
-      } else if (out_slot[t] != kNone) {
-        out->across[o] = out_slot[t];
-        out->across[out_slot[t]] = o;
-      }
+      link_copied(b + e, o);
     }
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
