@@ -2301,6 +2301,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       subs.size(), [&](std::size_t i) { emit_cells(sc, subs[i], base[i], pieces[i]); }, budget);
   std::vector<Poly> polys;
   std::vector<std::uint32_t> interior;  // untouched faces off the seam
+  // A far face of the kept solid (whose edges are all linked) is off the
+  // seam unless a face across is not far: those are marked from the near
+  // side (a chain's step checked all 80,000 edges of the plate).
+  const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
+  std::vector<char> beside_near(kept_faces, 0);
+  for (const std::uint32_t f : near_all)
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s)
+      if (sc.across[s] != kNone && slot_face[sc.across[s]] < kept_faces)
+        beside_near[slot_face[sc.across[s]]] = 1;
   for (std::uint32_t f = 0; f < faces; ++f) {
     if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     if (sub_of[f] != kNone) {
@@ -2308,6 +2317,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       continue;
     }
     if (!kept[f]) continue;
+    if (f < kept_faces && !inbox[f] && !beside_near[f]) {
+      interior.push_back(f);
+      continue;
+    }
     bool on_seam = false;
     for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1] && !on_seam; ++s)
       on_seam = seam_slot(f, s);
@@ -2337,7 +2350,6 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // instead.
   const std::uint32_t kept_points =
       kept_solid ? static_cast<std::uint32_t>(kept_solid->points.size()) : 0;
-  const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
   std::vector<std::uint32_t> weld(total, kNone);
   std::vector<std::uint32_t> rep(kept_points);  // welded id -> global ref
   std::iota(rep.begin(), rep.end(), 0u);
