@@ -2000,6 +2000,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       [&](std::size_t i) {
         subdivide(sc, subs[i]);
         classify(en, subs[i]);
+        // (Their arrays grew by doubling: the room left over was a third
+        // of a large boolean's peak.)
+        subs[i].he.shrink_to_fit();
+        subs[i].cells.shrink_to_fit();
+        subs[i].bsp.shrink_to_fit();
+        subs[i].local.shrink_to_fit();
       },
       budget);
   for (const Sub& s : subs) stats.cells += s.cells.size();
