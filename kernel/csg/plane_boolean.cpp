@@ -2320,6 +2320,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     if (sub_of[f] != kNone) {
       for (Poly& p : pieces[sub_of[f]]) polys.push_back(std::move(p));
+      std::vector<Poly>().swap(pieces[sub_of[f]]);  // (all of them twice was a peak)
       continue;
     }
     if (!kept[f]) continue;
