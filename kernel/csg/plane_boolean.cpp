@@ -2756,22 +2756,26 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     std::vector<char> on_seam(rep.size(), 0);
     for (const Poly& p : polys)
       for (const std::uint32_t v : p.v) on_seam[v] = 1;
-    std::vector<std::uint32_t> prev(out->corner.size());
-    for (std::uint32_t f = 0; f < out->faces(); ++f)
-      for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s)
-        prev[s] = s == out->begin[f] ? out->begin[f + 1] - 1 : s - 1;
+    auto prev = [&](std::uint32_t s) {
+      const std::uint32_t f = out_face[s];
+      return s == out->begin[f] ? out->begin[f + 1] - 1 : s - 1;
+    };
     std::vector<char> seen(out->corner.size(), 0), fans(rep.size(), 0);
     bool pinched = false;
-    for (std::uint32_t s = 0; s < out->corner.size(); ++s) {
+    // (Fans are counted from the seam's polygons, the first faces: a fan of
+    // faces all off the seam around a point of the seam is one where the
+    // operands only touch at that point, which is let be anyway. A chain's
+    // step went over all 80,000 corners here.)
+    for (std::uint32_t s = 0; s < out->begin[polys.size()]; ++s) {
       const std::uint32_t v = out->corner[s];
       if (!on_seam[v] || seen[s]) continue;
       pinched |= fans[v] != 0;
       fans[v] = static_cast<char>(std::min(fans[v] + 1, 2));
       // Around v: from the corner at v of one face to the corner at v of the
       // face across the edge coming into it.
-      for (std::uint32_t t = s; !seen[t]; t = out->across[prev[t]]) {
+      for (std::uint32_t t = s; !seen[t]; t = out->across[prev(t)]) {
         seen[t] = 1;
-        if (out->across[prev[t]] == kNone) throw Unsupported("an edge of the result is unlinked");
+        if (out->across[prev(t)] == kNone) throw Unsupported("an edge of the result is unlinked");
       }
     }
     // (Two pinched points at the ends of one edge may be two point contacts:
@@ -2788,7 +2792,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         const std::uint32_t f = out_face[s];
         if (side(pw, out->planes[out->support[f]].plane()) != 0) continue;
         if (side(pw, out->planes[out->edge[s]].plane()) > 0 &&
-            side(pw, out->planes[out->edge[prev[s]]].plane()) > 0)
+            side(pw, out->planes[out->edge[prev(s)]].plane()) > 0)
           return true;
       }
       return false;
