@@ -2353,7 +2353,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // grid), its points keep their indices: welded id v is its point v, and
   // the result's points start as a copy of its points (those no face uses
   // any more stay, unused, until they are many: see `compact`). A chain's
-  // step renumbered all 40,000 points and 60,000 planes of the plate
+  // step renumbered all 32,000 points and 17,700 planes of the plate
   // instead.
   const std::uint32_t kept_points =
       kept_solid ? static_cast<std::uint32_t>(kept_solid->points.size()) : 0;
