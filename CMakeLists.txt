@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(Versor VERSION 0.1.0 LANGUAGES CXX)
+project(Versor VERSION 0.1.0 LANGUAGES C CXX)  # (C: the launcher, lua/launcher.c)
 
 option(VERSOR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VERSOR_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)

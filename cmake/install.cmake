@@ -3,7 +3,8 @@
 #                                       Clipper, lib3mf and libzip are its own)
 #   include/versor/*.h                  the kernel's public headers
 #   lib/cmake/versor/versorConfig.cmake find_package(versor) -> versor::kernel
-#   bin/versor                          the command (finds the library beside it)
+#   bin/versor                          the command's launcher (lua/launcher.c)
+#   lib/libversor_cli.so*               the command, which the launcher loads
 #   share/versor/versor.d.lua           type definitions for editors (LuaLS)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -16,7 +17,9 @@ install(TARGETS versor_kernel EXPORT versorTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/kernel/include/versor
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set_target_properties(versor PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(versor_cli PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS versor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS versor_cli LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
 install(FILES ${PROJECT_SOURCE_DIR}/lua/versor.d.lua DESTINATION ${CMAKE_INSTALL_DATADIR}/versor)
 
 install(EXPORT versorTargets NAMESPACE versor:: DESTINATION ${versor_cmake_dir})

@@ -1,0 +1,23 @@
+// The command proper, loaded by the `versor` program (launcher.c) once the
+// process runs with the settings it needs from its start.
+#include <malloc.h>
+
+#include <iostream>
+
+#include <versor/io.h>
+
+#include "runner.h"
+#include "watchdog.h"
+
+extern "C" [[gnu::visibility("default")]] int versor_cli_main(int argc, char** argv) {
+  // Booleans make and free large arrays over and over: keep freed memory in
+  // the process instead of handing it back to the system and faulting it in
+  // again (page faults were a tenth of an iterated boolean's time).
+  // (32 MiB is the largest threshold glibc takes.)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  versor::lua::enable_watchdog();  // this is the process (lua/watchdog.h)
+  // Ctrl-C or a kill during a write leaves no temporary file behind.
+  versor::remove_temporaries_on_signal();
+  return versor::lua::main(argc, argv, std::cout, std::cerr);
+}
