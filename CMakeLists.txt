@@ -9,7 +9,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The build tree is laid out as an installed prefix is (bin/, and the shared
+# libraries in lib/ or lib/<triplet>/), so that every program and library
+# finds ours by one run path relative to itself, the same built and
+# installed. CMake's own build run path is absolute and padded with ':' for
+# rewriting at install, and the empty entry that leaves made the loader look
+# for every library in the current folder first (a planted libm.so.6 there
+# would have run inside build/bin/versor).
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH versor_bin_to_lib ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${versor_bin_to_lib}" "$ORIGIN")
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 # Warnings for our own targets only (CGAL's headers are not ours to fix).
 # Options structs are meant to be filled partly ({.height = 2}) with the

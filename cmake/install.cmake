@@ -6,7 +6,7 @@
 #   bin/versor                          the command's launcher (lua/launcher.c)
 #   lib/libversor_cli.so*               the command, which the launcher loads
 #   share/versor/versor.d.lua           type definitions for editors (LuaLS)
-include(GNUInstallDirs)
+# (Run paths: CMAKE_INSTALL_RPATH, in the top CMakeLists.txt.)
 include(CMakePackageConfigHelpers)
 
 set(versor_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/versor)
@@ -16,8 +16,6 @@ install(TARGETS versor_kernel EXPORT versorTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/kernel/include/versor
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-set_target_properties(versor PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-set_target_properties(versor_cli PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS versor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS versor_cli LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
 install(FILES ${PROJECT_SOURCE_DIR}/lua/versor.d.lua DESTINATION ${CMAKE_INSTALL_DATADIR}/versor)

@@ -40,7 +40,7 @@ add_executable(versor launcher.c)
 target_link_libraries(versor PRIVATE versor_warnings ${CMAKE_DL_LIBS})
 target_compile_definitions(versor PRIVATE
                            VERSOR_CLI_LIBRARY="libversor_cli.so.${PROJECT_VERSION_MAJOR}")
-# versor loads versor_cli by name from its run path; built with it.
+# versor loads versor_cli by name from its run path (lib/ beside bin/, built
+# and installed); built with it.
 add_dependencies(versor versor_cli)
-set_target_properties(versor PROPERTIES BUILD_RPATH "${CMAKE_CURRENT_BINARY_DIR}"
-                                        C_STANDARD 11)
+set_target_properties(versor PROPERTIES C_STANDARD 11)
