@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <versor/csg.h>
 #include <versor/eval.h>
 #include <versor/export.h>
 #include <versor/io.h>
@@ -75,6 +76,44 @@ void BM_Sphere1MExportContract(benchmark::State& state) {
   for (auto _ : state) check_printable(m, Precision::Float);
 }
 BENCHMARK(BM_Sphere1MExportContract)->Unit(benchmark::kMillisecond);
+
+// The export contract's checks (closed, 2-manifold, no crossings after
+// rounding: the self-intersection test is most of it) on two bench models'
+// boolean results: bench/models/plate_holes.lua (flat faces meeting at
+// right angles) and a 4 x 4 x 4 corner of rotated_cubes.lua (turned faces).
+Mesh plate_holes() {
+  std::vector<Shape> parts{Shape::cube({100, 100, 5})};
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      parts.push_back(
+          Shape::cylinder(20, 3, 3, {.fn = 32}).translated({10.0 * i + 5, 10.0 * j + 5, -5}));
+  return to_mesh(Shape::boolean(BoolOp::Difference, parts));
+}
+
+Mesh rotated_cubes() {
+  std::vector<Shape> parts;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k)
+        parts.push_back(Shape::cube({10, 10, 10}, true)
+                            .rotated(Quat::from_axis_angle({1, 2, 3}, 7 * i + 3 * j + k))
+                            .translated({9.0 * i, 9.0 * j, 9.0 * k}));
+  return to_mesh(Shape::boolean(BoolOp::Union, parts));
+}
+
+void BM_ExportChecksPlateHoles(benchmark::State& state) {
+  const Mesh m = plate_holes();
+  for (auto _ : state) check_printable(m, Precision::Float);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
+}
+BENCHMARK(BM_ExportChecksPlateHoles)->Unit(benchmark::kMillisecond);
+
+void BM_ExportChecksRotatedCubes(benchmark::State& state) {
+  const Mesh m = rotated_cubes();
+  for (auto _ : state) check_printable(m, Precision::Float);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
+}
+BENCHMARK(BM_ExportChecksRotatedCubes)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -95,6 +95,93 @@ TEST(SelfIntersections, TheBoxTreeFindsTheSamePairsAsCgal) {
   EXPECT_FALSE(self_intersecting_pairs(cases[1].second).empty());
 }
 
+// A closed n x n slab, [0, n] x [0, n] x [0, 1], its top and bottom faces
+// grids of triangles (each square cut along alternate diagonals), its sides
+// strips: all of its triangles coplanar with many others.
+Mesh slab(int n) {
+  Mesh m;
+  auto at = [&](int i, int j, int k) {
+    return static_cast<std::uint32_t>((k * (n + 1) + j) * (n + 1) + i);
+  };
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.vertices.push_back({double(i), double(j), double(k)});
+  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, bool flip) {
+    if (flip) {
+      m.triangles.push_back({a, b, d});
+      m.triangles.push_back({b, c, d});
+    } else {
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const bool flip = (i + j) % 2 == 1;
+      quad(at(i, j, 1), at(i + 1, j, 1), at(i + 1, j + 1, 1), at(i, j + 1, 1), flip);  // top, up
+      quad(at(i, j, 0), at(i, j + 1, 0), at(i + 1, j + 1, 0), at(i + 1, j, 0), flip);  // bottom
+    }
+  // The sides: the boundary ring of the grid, walked counterclockwise.
+  std::vector<std::pair<int, int>> ring;
+  for (int i = 0; i < n; ++i) ring.emplace_back(i, 0);
+  for (int j = 0; j < n; ++j) ring.emplace_back(n, j);
+  for (int i = n; i > 0; --i) ring.emplace_back(i, n);
+  for (int j = n; j > 0; --j) ring.emplace_back(0, j);
+  for (std::size_t r = 0; r < ring.size(); ++r) {
+    const auto [i0, j0] = ring[r];
+    const auto [i1, j1] = ring[(r + 1) % ring.size()];
+    quad(at(i0, j0, 0), at(i1, j1, 0), at(i1, j1, 1), at(i0, j0, 1), false);
+  }
+  return m;
+}
+
+TEST(SelfIntersections, FlatFacesGetCgalsAnswersToo) {
+  // The quick side tests decide coplanar pairs in a shadow: flat faces whose
+  // points are moved within their plane (so that triangles overlap, fold
+  // over their neighbours across edges and corners, or stay clear) must get
+  // the pairs CGAL finds, exactly coplanar (axis-aligned planes, all their
+  // points on one double) or nearly (the same turned).
+  std::vector<std::pair<std::string, Mesh>> cases;
+  const int n = 8;
+  const Mesh flat = slab(n);
+  ASSERT_TRUE(check_manifold(flat).two_manifold());
+  cases.emplace_back("a slab", flat);
+  for (int seed = 1; seed <= 4; ++seed) {
+    test::Random random(static_cast<std::uint64_t>(seed));
+    Mesh moved_in_plane = flat;
+    for (Vec3& v : moved_in_plane.vertices) {
+      const bool inner = v.x > 0 && v.x < n && v.y > 0 && v.y < n;
+      if (!inner) continue;
+      // Up to 0.7 of a cell on the top, a little less below: overlaps and folds.
+      const double r = v.z == 1 ? 0.7 : 0.45;
+      v.x += random.uniform(-r, r);
+      v.y += random.uniform(-r, r);
+    }
+    cases.emplace_back("a slab moved in its planes " + std::to_string(seed), moved_in_plane);
+    Mesh turned = moved_in_plane;
+    for (Vec3& v : turned.vertices) v = test::rodrigues_point({1, 2, 3}, 31.0 * seed, v);
+    cases.emplace_back("the same turned " + std::to_string(seed), turned);
+  }
+  // A corner of the top pushed down into the bottom face, exactly: onto the
+  // inside of a triangle, onto an edge, onto a corner (it touches; the
+  // triangles around it cross the bottom's neighbours too).
+  const auto top_middle = static_cast<std::size_t>((n + 1) * (n + 1) + (n / 2) * (n + 1) + n / 2);
+  for (const Vec3 to : {Vec3{4.3, 4.2, 0}, Vec3{4.5, 4, 0}, Vec3{5, 5, 0}}) {
+    Mesh pushed = flat;
+    pushed.vertices[top_middle] = to;
+    cases.emplace_back("a corner pushed to " + to_string(to), pushed);
+  }
+  bool some = false;
+  for (const auto& [name, m] : cases) {
+    const Pairs ours = sorted(self_intersecting_pairs(m));
+    const Pairs cgal = cgal_self_intersecting_pairs(m);
+    EXPECT_EQ(ours, cgal) << name << ": " << ours.size() << " pairs, CGAL " << cgal.size();
+    some = some || !cgal.empty();
+  }
+  EXPECT_TRUE(self_intersecting_pairs(flat).empty());
+  EXPECT_TRUE(some);  // the moved slabs do fold
+}
+
 TEST(SelfIntersections, OneLargeMeshStopsOnTheBudget) {
   // One connected mesh (one CGAL call before): the tree's loops stop too.
   const Mesh m = sphere_mesh(1, 256);

@@ -508,6 +508,7 @@ ManifoldReport check_manifold_as_written(const Mesh& m) {
 
 Mesh round_for_export(const Mesh& input, Precision precision, RoundingRepair* report,
                       const Budget& budget) {
+  const StageTimer timer(Stage::Check);  // (the export contract's first half)
   RoundingRepair repair;
   Mesh m = welded(input, precision, repair);
   drop_thin_parts(m, precision, repair, budget);

@@ -80,14 +80,22 @@ class BoxTree {
  public:
   static constexpr std::uint32_t kLeaf = 8;
 
-  BoxTree(const std::vector<Box>& boxes, std::vector<std::uint32_t> items, const Budget& budget)
-      : boxes_(boxes), items_(std::move(items)) {
-    if (items_.empty()) return;
+  // (The items' boxes are copied in the tree's order, so that a node's are
+  // side by side: the build and the joins read them in runs.)
+  BoxTree(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& items,
+          const Budget& budget) {
+    if (items.empty()) return;
+    struct Entry {
+      Box box;
+      std::uint32_t item;
+    };
+    std::vector<Entry> e(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) e[i] = {boxes[items[i]], items[i]};
     nodes_.push_back({});
     struct Job {
       std::uint32_t node, begin, end;
     };
-    std::vector<Job> todo{{0, 0, static_cast<std::uint32_t>(items_.size())}};
+    std::vector<Job> todo{{0, 0, static_cast<std::uint32_t>(e.size())}};
     std::size_t steps = 0;
     while (!todo.empty()) {
       const Job job = todo.back();
@@ -99,7 +107,7 @@ class BoxTree {
       }
       Box box, centers;
       for (std::uint32_t i = job.begin; i < job.end; ++i) {
-        const Box& b = boxes_[items_[i]];
+        const Box& b = e[i].box;
         box.add(b);
         centers.add((b.min + b.max) * 0.5);
       }
@@ -112,10 +120,10 @@ class BoxTree {
                        : extent.y >= extent.z                       ? 1
                                                                     : 2;
       const std::uint32_t mid = job.begin + (job.end - job.begin) / 2;
-      std::nth_element(items_.begin() + job.begin, items_.begin() + mid, items_.begin() + job.end,
-                       [&](std::uint32_t x, std::uint32_t y) {
-                         return boxes_[x].min[axis] + boxes_[x].max[axis] <
-                                boxes_[y].min[axis] + boxes_[y].max[axis];
+      std::nth_element(e.begin() + job.begin, e.begin() + mid, e.begin() + job.end,
+                       [&](const Entry& x, const Entry& y) {
+                         return x.box.min[axis] + x.box.max[axis] <
+                                y.box.min[axis] + y.box.max[axis];
                        });
       const auto left = static_cast<std::uint32_t>(nodes_.size());
       nodes_.push_back({});
@@ -124,24 +132,62 @@ class BoxTree {
       todo.push_back({left, job.begin, mid});
       todo.push_back({left + 1, mid, job.end});
     }
+    items_.resize(e.size());
+    boxes_.resize(e.size());
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      items_[i] = e[i].item;
+      boxes_[i] = e[i].box;
+    }
   }
 
-  // Calls visit(j) for every item j whose box meets `box`.
+  // A pair of nodes whose items' pairs are still to be found; a == b: the
+  // pairs within one node.
+  struct NodePair {
+    std::uint32_t a, b;
+  };
+
+  // Node pairs whose items' pairs are together all the pairs of items whose
+  // boxes meet, each once: the root with itself opened, pair by pair, until there
+  // are at least `want` (or only pairs of leaves are left).
+  std::vector<NodePair> split_pairs(std::size_t want) const {
+    std::vector<NodePair> out;
+    if (nodes_.empty()) return out;
+    out.push_back({0, 0});
+    for (std::size_t k = 0; k < out.size() && out.size() < want;) {
+      const NodePair p = out[k];
+      std::vector<NodePair> more;
+      if (!open(p, more)) {
+        ++k;  // two leaves: kept
+        continue;
+      }
+      out[k] = out.back();
+      out.pop_back();
+      out.insert(out.end(), more.begin(), more.end());
+    }
+    return out;
+  }
+
+  // Calls visit(i, j) for every pair of items, i in node pair p's first
+  // node and j in its second (i before j within one node), whose boxes
+  // meet. (Each pair of items is reached once, where a query per item finds
+  // it from both sides: half the box tests.)
   template <class F>
-  void query(const Box& box, F&& visit) const {
-    if (nodes_.empty()) return;
-    std::uint32_t stack[128];  // depth is about log2(n / kLeaf); far below 128
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& n = nodes_[stack[--top]];
-      if (!boxes_meet(n.box, box)) continue;
-      if (n.left == 0) {
-        for (std::uint32_t i = n.begin; i < n.end; ++i)
-          if (boxes_meet(boxes_[items_[i]], box)) visit(items_[i]);
-      } else {
-        stack[top++] = n.left;
-        stack[top++] = n.left + 1;
+  void join(NodePair p, F&& visit) const {
+    std::vector<NodePair> todo{p};
+    std::vector<NodePair> more;
+    while (!todo.empty()) {
+      const NodePair q = todo.back();
+      todo.pop_back();
+      more.clear();
+      if (open(q, more)) {
+        todo.insert(todo.end(), more.begin(), more.end());
+        continue;
+      }
+      const Node &na = nodes_[q.a], &nb = nodes_[q.b];
+      for (std::uint32_t i = na.begin; i < na.end; ++i) {
+        const Box& bi = boxes_[i];
+        for (std::uint32_t j = q.a == q.b ? i + 1 : nb.begin; j < nb.end; ++j)
+          if (boxes_meet(bi, boxes_[j])) visit(items_[i], items_[j]);
       }
     }
   }
@@ -152,8 +198,31 @@ class BoxTree {
     std::uint32_t begin = 0, end = 0;
     std::uint32_t left = 0;  // 0: a leaf (the root is never a child)
   };
-  const std::vector<Box>& boxes_;
-  std::vector<std::uint32_t> items_;
+
+  // The node pairs under p whose boxes meet (p itself when both are leaves:
+  // false), into `more`. A node with itself: its children each with itself
+  // and with each other; two nodes: the larger's children with the other.
+  bool open(NodePair p, std::vector<NodePair>& more) const {
+    const Node &na = nodes_[p.a], &nb = nodes_[p.b];
+    if (p.a == p.b) {
+      if (na.left == 0) return false;
+      const std::uint32_t l = na.left, r = na.left + 1;
+      more.push_back({l, l});
+      more.push_back({r, r});
+      if (boxes_meet(nodes_[l].box, nodes_[r].box)) more.push_back({l, r});
+      return true;
+    }
+    if (na.left == 0 && nb.left == 0) return false;
+    const bool split_a = nb.left == 0 || (na.left != 0 && na.end - na.begin >= nb.end - nb.begin);
+    const std::uint32_t c = split_a ? na.left : nb.left;
+    for (const std::uint32_t k : {c, c + 1}) {
+      const NodePair q = split_a ? NodePair{k, p.b} : NodePair{p.a, k};
+      if (boxes_meet(nodes_[q.a].box, nodes_[q.b].box)) more.push_back(q);
+    }
+    return true;
+  }
+  std::vector<std::uint32_t> items_;  // the triangles in the tree's order
+  std::vector<Box> boxes_;            // and their boxes
   std::vector<Node> nodes_;
 };
 
@@ -183,31 +252,27 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(con
     items.push_back(f);
   }
   const BoxTree tree(boxes, items, budget);
-  // Each task takes a run of triangles and finds their pairs with later
-  // ones; the budget is checked before each task and every few hundred
-  // candidate pairs inside one (a pile of coincident triangles is n^2 pairs).
-  constexpr std::size_t kChunk = 1024;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(
-      (items.size() + kChunk - 1) / kChunk);
+  // Each task takes some pairs of the tree's nodes and finds the pairs of
+  // triangles under them; the budget is checked before each task and every
+  // few hundred candidate pairs inside one (a pile of coincident triangles
+  // is n^2 pairs).
+  const std::vector<BoxTree::NodePair> tasks = tree.split_pairs(64);
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(tasks.size());
   parallel_for(
-      found.size(),
-      [&](std::size_t c) {
+      tasks.size(),
+      [&](std::size_t t) {
         std::size_t candidates = 0;
-        std::vector<std::uint32_t> hits;
-        for (std::size_t k = c * kChunk; k < std::min(items.size(), (c + 1) * kChunk); ++k) {
-          const std::uint32_t f = items[k];
-          hits.clear();
-          tree.query(boxes[f], [&](std::uint32_t g) {
-            if (g <= f) return;
-            if ((++candidates & 255) == 0) budget.check();
-            if (faces_meet(m, f, g)) hits.push_back(g);
-          });
-          std::sort(hits.begin(), hits.end());
-          for (const std::uint32_t g : hits) found[c].emplace_back(f, g);
-        }
+        tree.join(tasks[t], [&](std::uint32_t f, std::uint32_t g) {
+          if ((++candidates & 255) == 0) budget.check();
+          if (g < f) std::swap(f, g);
+          if (faces_meet(m, f, g)) found[t].emplace_back(f, g);
+        });
       },
       budget);
-  for (auto& f : found) out.insert(out.end(), f.begin(), f.end());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> crossing;
+  for (auto& f : found) crossing.insert(crossing.end(), f.begin(), f.end());
+  std::sort(crossing.begin(), crossing.end());
+  out.insert(out.end(), crossing.begin(), crossing.end());
   return out;
 }
 
