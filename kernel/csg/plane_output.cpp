@@ -5,6 +5,7 @@
 // triangulation, through polygon.h), so the mesh has about as few triangles
 // as the solid's faces need.
 #include <versor/error.h>
+#include <versor/parallel.h>
 #include <versor/polygon.h>
 
 #include <algorithm>
@@ -300,106 +301,157 @@ Mesh to_mesh(const PlaneMesh& m, std::vector<std::uint32_t>* points, const Budge
   struct Chain {
     std::uint32_t from, to, plane;
   };
-  // (Kept across regions: most regions are one triangle, and allocating
-  // these for each was a third of the time.)
-  std::vector<Chain> chains;
-  std::vector<std::uint32_t> starts, rv, re;
-  std::vector<std::uint32_t> chain_from(pts.size(), UINT32_MAX);  // the chain leaving a corner
+  // A task's reusable arrays (most regions are one triangle, and allocating
+  // these for each was a third of the time).
+  struct Scratch {
+    std::vector<Chain> chains;
+    std::vector<std::uint32_t> starts, rv, re;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> from;  // (corner, chain) sorted
+  };
+  // Region g's triangles, appended to `out`; false when it must go face by
+  // face (marked whole) instead.
+  auto region = [&](std::size_t g, std::vector<Triangle>& out, Scratch& sc) {
+    if (whole[g]) {
+      for (const std::uint32_t f : members[g]) {
+        const std::uint32_t b = m.begin[f];
+        triangulate_convex(pts, planes, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, out);
+      }
+      return true;
+    }
+    std::vector<Chain>& chains = sc.chains;
+    chains.clear();
+    sc.starts.clear();
+    for (const std::uint32_t f : members[g])
+      for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s)
+        if (on_boundary(s) && keep[m.corner[s]]) sc.starts.push_back(s);
+    for (const std::uint32_t s : sc.starts) {
+      std::uint32_t t = s;
+      while (!keep[end_of(t)]) t = next_boundary(t);
+      chains.push_back({m.corner[s], end_of(t), m.edge[s]});
+    }
+    // One convex loop: an exact fan. (The chain leaving each corner: one,
+    // or the region's boundary is not one loop.)
+    auto& from = sc.from;
+    from.clear();
+    for (std::uint32_t i = 0; i < chains.size(); ++i) from.emplace_back(chains[i].from, i);
+    std::sort(from.begin(), from.end());
+    bool simple = true;
+    for (std::size_t i = 1; i < from.size() && simple; ++i)
+      simple = from[i].first != from[i - 1].first;
+    auto chain_from = [&](std::uint32_t corner) {
+      const auto it = std::lower_bound(from.begin(), from.end(),
+                                       std::pair<std::uint32_t, std::uint32_t>{corner, 0});
+      return it != from.end() && it->first == corner ? it->second : UINT32_MAX;
+    };
+    std::vector<std::uint32_t>&rv = sc.rv, &re = sc.re;
+    rv.clear();
+    re.clear();
+    if (simple && !chains.empty()) {
+      for (std::uint32_t i = 0;;) {
+        rv.push_back(chains[i].from);
+        re.push_back(chains[i].plane);
+        i = chain_from(chains[i].to);
+        if (i == UINT32_MAX) {
+          simple = false;
+          break;
+        }
+        if (i == 0 || rv.size() > chains.size()) break;
+      }
+      simple = simple && rv.size() == chains.size();
+    }
+    bool convex = simple;
+    for (std::size_t i = 0; convex && i < rv.size(); ++i) {
+      const std::size_t n = rv.size();
+      convex = side(pts[rv[(i + 1) % n]], planes[re[(i + n - 1) % n]]) >= 0;
+    }
+    if (convex) {
+      const std::size_t before = out.size();
+      try {
+        triangulate_convex(pts, planes, rv.data(), re.data(), rv.size(), out);
+        return true;
+      } catch (const Error&) {
+        out.resize(before);  // a flat region: no better than the faces
+      }
+    } else {
+      // Projected along the plane's largest normal component (keeping the
+      // turning sense when that component is positive).
+      const Plane& pl = planes[m.support[members[g].front()]];
+      const int k = pl.dominant_axis(), u = (k + 1) % 3, w = (k + 2) % 3;
+      std::unordered_map<std::uint32_t, std::uint32_t> local;
+      std::vector<Vec2> flat;
+      std::vector<std::uint32_t> index;
+      auto at = [&](std::uint32_t p) {
+        const auto [it, fresh] = local.try_emplace(p, static_cast<std::uint32_t>(flat.size()));
+        if (fresh) {
+          flat.push_back({pts[p].approx(u), pts[p].approx(w)});
+          index.push_back(p);
+        }
+        return it->second;
+      };
+      std::vector<std::array<std::uint32_t, 2>> edges;
+      for (const Chain& c : chains) edges.push_back({at(c.from), at(c.to)});
+      // (The triangulation sees the points rounded: a triangle whose turn
+      // the doubles cannot vouch for, among points a hair apart, may be
+      // flipped; then the region goes face by face, exactly.)
+      const auto t = triangulate_edges(flat, edges);
+      if (t && std::all_of(t->begin(), t->end(), [&](const Triangle& x) {
+            return surely_ccw(flat[x[0]], flat[x[1]], flat[x[2]]);
+          })) {
+        const bool flip = pl.n[k] < 0;
+        for (const Triangle& x : *t)
+          out.push_back(flip ? Triangle{index[x[0]], index[x[2]], index[x[1]]}
+                             : Triangle{index[x[0]], index[x[1]], index[x[2]]});
+        return true;
+      }
+    }
+    return false;
+  };
+  // The regions in runs of about equal work (their corners) for both
+  // cores; a run stops at its first region that must go face by face. That
+  // region (the first of all such) is marked, with every corner kept
+  // everywhere it is used, and all runs again: as one pass in order would.
+  std::vector<std::size_t> run_begin{0};
+  {
+    const std::size_t total = m.corner.size(), want = total / 64 + 1;
+    std::size_t work = 0;
+    for (std::size_t g = 0; g < members.size(); ++g) {
+      for (const std::uint32_t f : members[g]) work += m.begin[f + 1] - m.begin[f];
+      if (work >= want) {
+        run_begin.push_back(g + 1);
+        work = 0;
+      }
+    }
+    if (run_begin.back() != members.size()) run_begin.push_back(members.size());
+  }
+  const std::size_t runs = run_begin.size() - 1;
+  std::vector<std::vector<Triangle>> run_tris(runs);
+  std::vector<std::size_t> run_failed(runs);
   for (bool again = true; again;) {
+    parallel_for(
+        runs,
+        [&](std::size_t r) {
+          Scratch sc;
+          run_tris[r].clear();
+          run_failed[r] = SIZE_MAX;
+          for (std::size_t g = run_begin[r]; g < run_begin[r + 1]; ++g)
+            if (!region(g, run_tris[r], sc)) {
+              run_failed[r] = g;
+              return;
+            }
+        },
+        budget ? *budget : Budget{});
     again = false;
-    tris.clear();
-    for (std::size_t g = 0; g < members.size() && !again; ++g) {
-      if (budget && g % 256 == 0) budget->check();
-      if (whole[g]) {
-        for (const std::uint32_t f : members[g]) {
-          const std::uint32_t b = m.begin[f];
-          triangulate_convex(pts, planes, &m.corner[b], &m.edge[b], m.begin[f + 1] - b, tris);
-        }
-        continue;
-      }
-      chains.clear();
-      starts.clear();
-      for (const std::uint32_t f : members[g])
-        for (std::uint32_t s = m.begin[f]; s < m.begin[f + 1]; ++s)
-          if (on_boundary(s) && keep[m.corner[s]]) starts.push_back(s);
-      for (const std::uint32_t s : starts) {
-        std::uint32_t t = s;
-        while (!keep[end_of(t)]) t = next_boundary(t);
-        chains.push_back({m.corner[s], end_of(t), m.edge[s]});
-      }
-      // One convex loop: an exact fan.
-      bool simple = true;
-      std::uint32_t set = 0;
-      for (; set < chains.size() && simple; ++set) {
-        simple = chain_from[chains[set].from] == UINT32_MAX;
-        if (simple) chain_from[chains[set].from] = set;
-      }
-      rv.clear();
-      re.clear();
-      if (simple && !chains.empty()) {
-        for (std::uint32_t i = 0;;) {
-          rv.push_back(chains[i].from);
-          re.push_back(chains[i].plane);
-          i = chain_from[chains[i].to];
-          if (i == UINT32_MAX) {
-            simple = false;
-            break;
-          }
-          if (i == 0 || rv.size() > chains.size()) break;
-        }
-        simple = simple && rv.size() == chains.size();
-      }
-      for (std::uint32_t i = 0; i < set; ++i) chain_from[chains[i].from] = UINT32_MAX;
-      bool convex = simple;
-      for (std::size_t i = 0; convex && i < rv.size(); ++i) {
-        const std::size_t n = rv.size();
-        convex = side(pts[rv[(i + 1) % n]], planes[re[(i + n - 1) % n]]) >= 0;
-      }
-      if (convex) {
-        try {
-          triangulate_convex(pts, planes, rv.data(), re.data(), rv.size(), tris);
-          continue;
-        } catch (const Error&) {
-          // a flat region: no better than the faces
-        }
-      } else {
-        // Projected along the plane's largest normal component (keeping the
-        // turning sense when that component is positive).
-        const Plane& pl = planes[m.support[members[g].front()]];
-        const int k = pl.dominant_axis(), u = (k + 1) % 3, w = (k + 2) % 3;
-        std::unordered_map<std::uint32_t, std::uint32_t> local;
-        std::vector<Vec2> flat;
-        std::vector<std::uint32_t> index;
-        auto at = [&](std::uint32_t p) {
-          const auto [it, fresh] = local.try_emplace(p, static_cast<std::uint32_t>(flat.size()));
-          if (fresh) {
-            flat.push_back({pts[p].approx(u), pts[p].approx(w)});
-            index.push_back(p);
-          }
-          return it->second;
-        };
-        std::vector<std::array<std::uint32_t, 2>> edges;
-        for (const Chain& c : chains) edges.push_back({at(c.from), at(c.to)});
-        // (The triangulation sees the points rounded: a triangle whose turn
-        // the doubles cannot vouch for, among points a hair apart, may be
-        // flipped; then the region goes face by face, exactly.)
-        const auto t = triangulate_edges(flat, edges);
-        if (t && std::all_of(t->begin(), t->end(), [&](const Triangle& x) {
-              return surely_ccw(flat[x[0]], flat[x[1]], flat[x[2]]);
-            })) {
-          const bool flip = pl.n[k] < 0;
-          for (const Triangle& x : *t)
-            tris.push_back(flip ? Triangle{index[x[0]], index[x[2]], index[x[1]]}
-                                : Triangle{index[x[0]], index[x[1]], index[x[2]]});
-          continue;
-        }
-      }
-      // Face by face, with every corner kept everywhere it is used.
-      whole[g] = 1;
-      mark_whole(g);
+    for (std::size_t r = 0; r < runs && !again; ++r) {
+      if (run_failed[r] == SIZE_MAX) continue;
+      whole[run_failed[r]] = 1;
+      mark_whole(run_failed[r]);
       again = true;
     }
   }
+  std::size_t count = 0;
+  for (const auto& t : run_tris) count += t.size();
+  tris.reserve(count);
+  for (const auto& t : run_tris) tris.insert(tris.end(), t.begin(), t.end());
   // Only the points the triangles use, in their order.
   std::vector<std::uint32_t> index(pts.size(), UINT32_MAX);
   for (Triangle& t : tris) {
