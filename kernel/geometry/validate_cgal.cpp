@@ -80,17 +80,23 @@ class BoxTree {
  public:
   static constexpr std::uint32_t kLeaf = 8;
 
-  // (The items' boxes are copied in the tree's order, so that a node's are
-  // side by side: the build and the joins read them in runs.)
+  // (Built on the boxes' centres, 16 bytes an item: each level's median
+  // split moves those, and the nodes' boxes are made afterwards, from the
+  // leaves up. The items' boxes are copied in the tree's order, so that a
+  // node's are side by side.)
   BoxTree(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& items,
           const Budget& budget) {
     if (items.empty()) return;
     struct Entry {
-      Box box;
+      float c[3];
       std::uint32_t item;
     };
     std::vector<Entry> e(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) e[i] = {boxes[items[i]], items[i]};
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Box& b = boxes[items[i]];
+      for (int k = 0; k < 3; ++k) e[i].c[k] = static_cast<float>((b.min[k] + b.max[k]) * 0.5);
+      e[i].item = items[i];
+    }
     nodes_.push_back({});
     struct Job {
       std::uint32_t node, begin, end;
@@ -105,26 +111,21 @@ class BoxTree {
         budget.check();
         steps = 0;
       }
-      Box box, centers;
-      for (std::uint32_t i = job.begin; i < job.end; ++i) {
-        const Box& b = e[i].box;
-        box.add(b);
-        centers.add((b.min + b.max) * 0.5);
-      }
-      nodes_[job.node].box = box;
       nodes_[job.node].begin = job.begin;
       nodes_[job.node].end = job.end;
       if (job.end - job.begin <= kLeaf) continue;
-      const Vec3 extent = centers.max - centers.min;
-      const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0
-                       : extent.y >= extent.z                       ? 1
-                                                                    : 2;
+      float lo[3], hi[3];
+      for (int k = 0; k < 3; ++k) lo[k] = hi[k] = e[job.begin].c[k];
+      for (std::uint32_t i = job.begin + 1; i < job.end; ++i)
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], e[i].c[k]);
+          hi[k] = std::max(hi[k], e[i].c[k]);
+        }
+      const float x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+      const int axis = x >= y && x >= z ? 0 : y >= z ? 1 : 2;
       const std::uint32_t mid = job.begin + (job.end - job.begin) / 2;
       std::nth_element(e.begin() + job.begin, e.begin() + mid, e.begin() + job.end,
-                       [&](const Entry& x, const Entry& y) {
-                         return x.box.min[axis] + x.box.max[axis] <
-                                y.box.min[axis] + y.box.max[axis];
-                       });
+                       [&](const Entry& a, const Entry& b) { return a.c[axis] < b.c[axis]; });
       const auto left = static_cast<std::uint32_t>(nodes_.size());
       nodes_.push_back({});
       nodes_.push_back({});
@@ -136,7 +137,18 @@ class BoxTree {
     boxes_.resize(e.size());
     for (std::size_t i = 0; i < e.size(); ++i) {
       items_[i] = e[i].item;
-      boxes_[i] = e[i].box;
+      boxes_[i] = boxes[e[i].item];
+    }
+    // (Children come after their parent.)
+    for (std::size_t k = nodes_.size(); k-- > 0;) {
+      Node& n = nodes_[k];
+      n.box = Box{};
+      if (n.left == 0) {
+        for (std::uint32_t i = n.begin; i < n.end; ++i) n.box.add(boxes_[i]);
+      } else {
+        n.box.add(nodes_[n.left].box);
+        n.box.add(nodes_[n.left + 1].box);
+      }
     }
   }
 
