@@ -80,7 +80,8 @@ BENCHMARK(BM_Sphere1MExportContract)->Unit(benchmark::kMillisecond);
 // The export contract's checks (closed, 2-manifold, no crossings after
 // rounding: the self-intersection test is most of it) on two bench models'
 // boolean results: bench/models/plate_holes.lua (flat faces meeting at
-// right angles) and a 4 x 4 x 4 corner of rotated_cubes.lua (turned faces).
+// right angles), a 4 x 4 x 4 corner of rotated_cubes.lua (turned faces)
+// and a corner of sphere_grid.lua (below).
 Mesh plate_holes() {
   std::vector<Shape> parts{Shape::cube({100, 100, 5})};
   for (int i = 0; i < 10; ++i)
@@ -100,6 +101,24 @@ Mesh rotated_cubes() {
                             .translated({9.0 * i, 9.0 * j, 9.0 * k}));
   return to_mesh(Shape::boolean(BoolOp::Union, parts));
 }
+
+// A 2 x 2 x 4 corner of sphere_grid.lua (smooth: most candidate pairs are
+// neighbours).
+Mesh sphere_grid() {
+  std::vector<Shape> parts;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      for (int k = 0; k < 4; ++k)
+        parts.push_back(Shape::sphere(10, {.fn = 32}).translated({15.0 * i, 15.0 * j, 15.0 * k}));
+  return to_mesh(Shape::boolean(BoolOp::Union, parts));
+}
+
+void BM_ExportChecksSphereGrid(benchmark::State& state) {
+  const Mesh m = sphere_grid();
+  for (auto _ : state) check_printable(m, Precision::Float);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
+}
+BENCHMARK(BM_ExportChecksSphereGrid)->Unit(benchmark::kMillisecond);
 
 void BM_ExportChecksPlateHoles(benchmark::State& state) {
   const Mesh m = plate_holes();
