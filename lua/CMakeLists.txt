@@ -38,9 +38,10 @@ set_target_properties(versor_cli PROPERTIES CXX_VISIBILITY_PRESET hidden
 
 add_executable(versor launcher.c)
 target_link_libraries(versor PRIVATE versor_warnings ${CMAKE_DL_LIBS})
-target_compile_definitions(versor PRIVATE
-                           VERSOR_CLI_LIBRARY="libversor_cli.so.${PROJECT_VERSION_MAJOR}")
-# versor loads versor_cli by name from its run path (lib/ beside bin/, built
-# and installed); built with it.
+set(versor_cli_file "libversor_cli.so.${PROJECT_VERSION_MAJOR}")
+target_compile_definitions(versor PRIVATE VERSOR_CLI_LIBRARY="${versor_cli_file}"
+                                          VERSOR_CLI_FROM_BIN="${versor_bin_to_lib}/${versor_cli_file}")
+# versor loads versor_cli from lib/ beside bin/ (built and installed alike);
+# built with it.
 add_dependencies(versor versor_cli)
 set_target_properties(versor PROPERTIES C_STANDARD 11)

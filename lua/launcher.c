@@ -22,8 +22,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#ifndef VERSOR_CLI_LIBRARY
-#error "VERSOR_CLI_LIBRARY: the file name of the command's library (lua/CMakeLists.txt)"
+#if !defined(VERSOR_CLI_LIBRARY) || !defined(VERSOR_CLI_FROM_BIN)
+#error "VERSOR_CLI_LIBRARY, VERSOR_CLI_FROM_BIN: the command's library (lua/CMakeLists.txt)"
 #endif
 
 static const char kTunable[] = "glibc.malloc.hugetlb=1";
@@ -56,11 +56,28 @@ static void restart_with_huge_pages(char** argv) {
   free(before);
 }
 
+// The command's library by its path from this program's folder (the build
+// tree and an installed prefix are laid out alike, CMakeLists.txt), else by
+// its name on the run path. (A dlopen by name alone searches the run path of
+// whoever calls it, and under AddressSanitizer that is its interceptor.)
+static void* load_command(void) {
+  char path[4096];
+  const ssize_t len = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (len > 0) {
+    path[len] = '\0';
+    char* slash = strrchr(path, '/');
+    if (slash && (size_t)(slash - path) + 1 + sizeof VERSOR_CLI_FROM_BIN <= sizeof path) {
+      strcpy(slash + 1, VERSOR_CLI_FROM_BIN);
+      void* cli = dlopen(path, RTLD_LAZY | RTLD_LOCAL);
+      if (cli) return cli;
+    }
+  }
+  return dlopen(VERSOR_CLI_LIBRARY, RTLD_LAZY | RTLD_LOCAL);
+}
+
 int main(int argc, char** argv) {
   restart_with_huge_pages(argv);
-  // Found on this program's run path: the build tree's lua/ folder, or the
-  // installed lib/ folder beside bin/.
-  void* cli = dlopen(VERSOR_CLI_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+  void* cli = load_command();
   if (!cli) {
     const char* why = dlerror();
     fprintf(stderr, "versor: cannot load the command's library: %s\n", why ? why : "?");

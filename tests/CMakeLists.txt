@@ -61,6 +61,13 @@ else()
   gtest_discover_tests(versor_tests DISCOVERY_TIMEOUT 60)
 endif()
 
+# The launcher (lua/launcher.c): started from elsewhere, through a link, and
+# without its library.
+add_test(NAME launcher.finds_its_library
+         COMMAND ${CMAKE_COMMAND} -DVERSOR=$<TARGET_FILE:versor>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/launcher -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/launcher_check.cmake)
+
 # Every bundled example and every shape script in tests/shapes/ (each asserts
 # its own closed-form values) is written by the real executable and read by
 # admesh as a slicer would: zero repairs allowed.
