@@ -2646,42 +2646,36 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
-  // Faces off the seam, linked as they are copied where the face across is
-  // off the seam too (the same scene edge, run both ways, with the same
-  // welded corners); an edge to a face on the seam is left to the loop
-  // below. (That loop went over every slot of the scene: a chain's step
-  // spent a sixth of its output there.)
+  // Faces off the seam, linked where the face across is off the seam too;
+  // an edge to a face on the seam is left to the loop below. (That loop
+  // went over every slot of the scene: a chain's step spent a sixth of its
+  // output there.)
   std::vector<char> off_seam(faces, 0);
   for (const std::uint32_t f : interior) off_seam[f] = 1;
-  // Scene slot s, copied to output slot o: linked now if the face across is
-  // off the seam and copied already (else when it is), left for the loop
-  // below if it is on the seam.
-  auto link_copied = [&](std::uint32_t s, std::uint32_t o) {
-    out_slot[s] = o;
-    const std::uint32_t t = sc.across[s];
-    if (t == kNone) return;
-    if (!off_seam[slot_face[t]]) {
-      pending.push_back(s);
-    } else if (out_slot[t] != kNone) {
-      out->across[o] = out_slot[t];
-      out->across[out_slot[t]] = o;
-    }
+  // Faces of the kept solid as they were (most of a chain's step) are only
+  // placed here, in order, and copied after on both cores: their corners
+  // and planes keep their indices, and their slots' links are set once
+  // every face has its output slots. The others, whose planes and corners
+  // get new indices in the order they come, are copied here.
+  struct Placed {
+    std::uint32_t face, out;  // scene face, its first output slot
   };
+  std::vector<Placed> as_was;
   for (const std::uint32_t f : interior) {
     if ((++serial & 0xffff) == 0) budget.check();
     const std::uint32_t b = sc.begin[f], n = sc.count(f);
     const bool flipped = kept[f] < 0;
     if (f < kept_faces && !flipped) {
-      // A face of the kept solid as it was: its corners and planes keep
-      // their indices.
-      const auto o = static_cast<std::uint32_t>(out->corner.size());
+      const auto o = static_cast<std::uint32_t>(out->begin.back());
+      as_was.push_back({f, o});
       out->support.push_back(sc.support[f]);
-      out->corner.insert(out->corner.end(), sc.corner.begin() + b, sc.corner.begin() + b + n);
-      out->edge.insert(out->edge.end(), sc.edge.begin() + b, sc.edge.begin() + b + n);
-      for (std::uint32_t i = 0; i < n; ++i) link_copied(b + i, o + i);
-      out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
+      out->begin.push_back(o + n);
       continue;
     }
+    // (Output slots are placed in order; the kept solid's faces before this
+    // one are filled in below.)
+    out->corner.resize(out->begin.back());
+    out->edge.resize(out->begin.back());
     out->support.push_back(plane_id(2 * sc.support[f] + flipped));
     for (std::uint32_t i = 0; i < n; ++i) {
       // Flipped: corners in reverse, edge i running the old edge n - 2 - i.
@@ -2690,15 +2684,55 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       const auto o = static_cast<std::uint32_t>(out->corner.size());
       out->corner.push_back(weld[sc.corner[b + c]]);
       out->edge.push_back(plane_id(2 * sc.edge[b + e]));
-      link_copied(b + e, o);
+      out_slot[b + e] = o;
     }
     out->begin.push_back(static_cast<std::uint32_t>(out->corner.size()));
   }
+  out->corner.resize(out->begin.back());
+  out->edge.resize(out->begin.back());
+  std::vector<std::uint32_t> out_face(out->corner.size());
+  const auto seam_faces = static_cast<std::uint32_t>(polys.size());
+  for (std::uint32_t f = 0; f < seam_faces; ++f)
+    for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s) out_face[s] = f;
+  constexpr std::size_t kRun = 2048;  // faces a task
+  parallel_for((as_was.size() + kRun - 1) / kRun,
+               [&](std::size_t r) {
+                 for (std::size_t k = r * kRun; k < std::min(as_was.size(), (r + 1) * kRun); ++k) {
+                   const std::uint32_t f = as_was[k].face, o = as_was[k].out;
+                   const std::uint32_t b = sc.begin[f], n = sc.count(f);
+                   std::copy_n(sc.corner.begin() + b, n, out->corner.begin() + o);
+                   std::copy_n(sc.edge.begin() + b, n, out->edge.begin() + o);
+                   for (std::uint32_t i = 0; i < n; ++i) out_slot[b + i] = o + i;
+                 }
+               },
+               budget);
+  // Each copied slot linked to the slot across when that face is off the
+  // seam too (the same scene edge, run both ways, with the same welded
+  // corners), else left for the loop below; and each output slot's face.
+  const auto interior_runs = (interior.size() + kRun - 1) / kRun;
+  std::vector<std::vector<std::uint32_t>> run_pending(interior_runs);
+  parallel_for(
+      interior_runs,
+      [&](std::size_t r) {
+        for (std::size_t k = r * kRun; k < std::min(interior.size(), (r + 1) * kRun); ++k) {
+          const std::uint32_t f = interior[k];
+          const std::uint32_t of = seam_faces + static_cast<std::uint32_t>(k);
+          for (std::uint32_t s = out->begin[of]; s < out->begin[of + 1]; ++s) out_face[s] = of;
+          const std::uint32_t b = sc.begin[f], n = sc.count(f);
+          for (std::uint32_t s = b; s < b + n; ++s) {
+            const std::uint32_t t = sc.across[s];
+            if (t == kNone) continue;
+            if (!off_seam[slot_face[t]])
+              run_pending[r].push_back(s);
+            else
+              out->across[out_slot[s]] = out_slot[t];
+          }
+        }
+      },
+      budget);
+  for (const auto& p : run_pending) pending.insert(pending.end(), p.begin(), p.end());
   // Links: across unchanged edges through the scene's links; across the seam
   // by matching, where every edge must be run exactly once each way.
-  std::vector<std::uint32_t> out_face(out->corner.size());
-  for (std::uint32_t f = 0; f < out->faces(); ++f)
-    for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s) out_face[s] = f;
   auto out_next = [&](std::uint32_t s) {
     const std::uint32_t f = out_face[s];
     return s + 1 == out->begin[f + 1] ? out->begin[f] : s + 1;
