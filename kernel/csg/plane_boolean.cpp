@@ -2844,31 +2844,40 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
   }
   const bool dropped = drop_specks(*out, made, static_cast<std::uint32_t>(polys.size()));
+  // Some points may no longer be used (and, with a kept solid, planes): the
+  // box is of those used; when unused ones are many, they go (after).
+  std::vector<char> used;
   if (dropped || kept_solid) {
-    // Some points are no longer used (and, with a kept solid, planes): the
-    // box is of those used; when unused ones are many, they go.
-    std::vector<char> used(made.size(), 0);
+    used.assign(made.size(), 0);
     for (const std::uint32_t v : out->corner) used[v] = 1;
-    for (std::size_t v = 0; v < made.size(); ++v)
-      if (used[v]) out->box.add(out->world(made[v]));
-    if (kept_solid) compact(*out, made, used);
-  } else {
-    for (const Point& p : made) out->box.add(out->world(p));
   }
-  // The volume, fanned from each face's first corner, in grid units about
-  // the origin (scaled exactly after).
-  {
-    double v = 0;
-    for (std::size_t f = 0; f < out->faces(); ++f) {
-      const Point& a = made[out->corner[out->begin[f]]];
-      for (std::uint32_t s = out->begin[f] + 1; s + 1 < out->begin[f + 1]; ++s) {
-        const Point &b = made[out->corner[s]], &c = made[out->corner[s + 1]];
-        v += a.ax * (b.ay * c.az - b.az * c.ay) + a.ay * (b.az * c.ax - b.ax * c.az) +
-             a.az * (b.ax * c.ay - b.ay * c.ax);
-      }
-    }
-    out->volume = v / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
-  }
+  // The box, and the volume fanned from each face's first corner in grid
+  // units about the origin (scaled exactly after), side by side on the two
+  // cores: each is one pass over the result's points, in the same order as
+  // on one thread (so the same sum). (A chain's late step: 180 and 240 us.)
+  double volume = 0;
+  parallel_for(
+      2,
+      [&](std::size_t task) {
+        if (task == 0) {
+          for (std::size_t v = 0; v < made.size(); ++v)
+            if (used.empty() || used[v]) out->box.add(out->world(made[v]));
+          return;
+        }
+        double v = 0;
+        for (std::size_t f = 0; f < out->faces(); ++f) {
+          const Point& a = made[out->corner[out->begin[f]]];
+          for (std::uint32_t s = out->begin[f] + 1; s + 1 < out->begin[f + 1]; ++s) {
+            const Point &b = made[out->corner[s]], &c = made[out->corner[s + 1]];
+            v += a.ax * (b.ay * c.az - b.az * c.ay) + a.ay * (b.az * c.ax - b.ax * c.az) +
+                 a.az * (b.ax * c.ay - b.ay * c.ax);
+          }
+        }
+        volume = v;
+      },
+      budget);
+  out->volume = volume / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
+  if (kept_solid) compact(*out, made, used);
   // With a kept solid (a chain, likely to go on), each face's box too, for
   // the next step: a face off the seam has its scene box.
   std::vector<Box3> boxes;
