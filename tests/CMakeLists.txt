@@ -68,6 +68,19 @@ add_test(NAME launcher.finds_its_library
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/launcher -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/launcher_check.cmake)
 
+# The same bytes whatever the memory layout (huge pages or not): a minkowski
+# sum (CGAL's hull order once followed its handles' addresses) and two
+# bench models through the plane engine.
+foreach(script ${PROJECT_SOURCE_DIR}/scripts/regression/minkowski_cube_sphere.lua
+               ${PROJECT_SOURCE_DIR}/bench/models/plate_holes.lua
+               ${PROJECT_SOURCE_DIR}/bench/models/rotated_cubes.lua)
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME determinism.${name}
+           COMMAND ${CMAKE_COMMAND} -DVERSOR=$<TARGET_FILE:versor> -DSCRIPT=${script}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name} -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/determinism_check.cmake)
+endforeach()
+
 # Every bundled example and every shape script in tests/shapes/ (each asserts
 # its own closed-form values) is written by the real executable and read by
 # admesh as a slicer would: zero repairs allowed.

@@ -477,6 +477,30 @@ TEST(Hull, OfPointsAndShapes) {
   EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), Error);
 }
 
+// A hull comes in one canonical order (vertices by coordinates, each
+// triangle from its lowest vertex, triangles sorted), not in CGAL's, which
+// can follow where its handles lie in memory (tests/determinism_check.cmake
+// runs a minkowski sum with and without huge pages). Sums of a cube's and a
+// sphere's points, many of them coplanar.
+TEST(Hull, ComesInCanonicalOrder) {
+  const Mesh c = to_mesh(Shape::cube({10, 6, 2})), s = to_mesh(Shape::sphere(1, {.fn = 12}));
+  std::vector<Vec3> sums;
+  for (const Vec3& p : c.vertices)
+    for (const Vec3& q : s.vertices) sums.push_back(p + q);
+  const Mesh h = convex_hull(sums);
+  EXPECT_TRUE(
+      std::is_sorted(h.vertices.begin(), h.vertices.end(), [](const Vec3& p, const Vec3& q) {
+        return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+      }));
+  EXPECT_TRUE(std::is_sorted(h.triangles.begin(), h.triangles.end()));
+  for (const Triangle& t : h.triangles) EXPECT_LT(t[0], std::min(t[1], t[2]));
+  EXPECT_TRUE(check_manifold(h).ok());
+  EXPECT_NEAR(
+      volume(h),
+      volume(to_mesh(Shape::minkowski({Shape::cube({10, 6, 2}), Shape::sphere(1, {.fn = 12})}))),
+      1e-9);
+}
+
 // Minkowski of convex shapes: box ⊕ box is the box of the summed sizes; a
 // rounded plate (box ⊕ sphere) spans the box plus the sphere's widest ring.
 TEST(Minkowski, ConvexSums) {

@@ -8,7 +8,12 @@
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <tuple>
+#include <vector>
 
 #include "geometry/surface_mesh.h"
 
@@ -35,7 +40,32 @@ Mesh convex_hull(const std::vector<Vec3>& points) {
   if (m.triangles.size() < 4 || !(volume(m) > 0)) {
     fail(ErrorCode::Geometry, "hull of points in one plane has no volume");
   }
-  return m;
+  // In a canonical order: vertices by coordinates, each triangle from its
+  // lowest vertex, triangles sorted. CGAL lists them in an order that can
+  // depend on where its handles lie in memory (a minkowski sum's file
+  // differed with VERSOR_SMALL_PAGES=1), and the same points should always
+  // give the same file.
+  std::vector<std::uint32_t> order(m.vertices.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = m.vertices[a], &q = m.vertices[b];
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  });
+  std::vector<std::uint32_t> rank(order.size());
+  Mesh out;
+  out.vertices.reserve(order.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) {
+    rank[order[i]] = i;
+    out.vertices.push_back(m.vertices[order[i]]);
+  }
+  out.triangles.reserve(m.triangles.size());
+  for (Triangle t : m.triangles) {
+    for (std::uint32_t& v : t) v = rank[v];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.triangles.push_back(t);
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  return out;
 }
 
 Polygon2 convex_hull_2d(const std::vector<Vec2>& points) {
