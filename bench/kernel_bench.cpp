@@ -78,7 +78,7 @@ void BM_Sphere1MExportContract(benchmark::State& state) {
 BENCHMARK(BM_Sphere1MExportContract)->Unit(benchmark::kMillisecond);
 
 // The export contract's checks (closed, 2-manifold, no crossings after
-// rounding: the self-intersection test is most of it) on two bench models'
+// rounding: the self-intersection test is most of it) on three bench models'
 // boolean results: bench/models/plate_holes.lua (flat faces meeting at
 // right angles), a 4 x 4 x 4 corner of rotated_cubes.lua (turned faces)
 // and a corner of sphere_grid.lua (below).
@@ -113,26 +113,14 @@ Mesh sphere_grid() {
   return to_mesh(Shape::boolean(BoolOp::Union, parts));
 }
 
-void BM_ExportChecksSphereGrid(benchmark::State& state) {
-  const Mesh m = sphere_grid();
+void BM_ExportChecks(benchmark::State& state, Mesh (*make)()) {
+  const Mesh m = make();
   for (auto _ : state) check_printable(m, Precision::Float);
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
 }
-BENCHMARK(BM_ExportChecksSphereGrid)->Unit(benchmark::kMillisecond);
-
-void BM_ExportChecksPlateHoles(benchmark::State& state) {
-  const Mesh m = plate_holes();
-  for (auto _ : state) check_printable(m, Precision::Float);
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
-}
-BENCHMARK(BM_ExportChecksPlateHoles)->Unit(benchmark::kMillisecond);
-
-void BM_ExportChecksRotatedCubes(benchmark::State& state) {
-  const Mesh m = rotated_cubes();
-  for (auto _ : state) check_printable(m, Precision::Float);
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.triangles.size()));
-}
-BENCHMARK(BM_ExportChecksRotatedCubes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExportChecks, PlateHoles, plate_holes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExportChecks, RotatedCubes, rotated_cubes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExportChecks, SphereGrid, sphere_grid)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
