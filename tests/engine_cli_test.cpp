@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "cli.h"
@@ -48,6 +49,29 @@ print(string.format("%.6f", s:volume() - 1e9))
   // 1e9 + 100 * 100 * 1e-7, to the doubles' precision near 1e9.
   const double extra = std::stod(r.out);
   EXPECT_NEAR(extra, 1e-3, 1e-6) << r.out;
+}
+
+// A nested chain of integer boxes (soak seed 140009904) whose difference
+// touches itself: CGAL's corefinement leaves an open result there, and its
+// coplanar-patch merge read past its arrays at the border (a segfault). Both
+// engines now refuse the model with its file and line, and write nothing.
+TEST(EngineCli, AModelThatTouchesItselfIsAnErrorInBothEngines) {
+  test::TempDir dir;
+  const std::string source =
+      "return difference{difference{union{difference{difference{union{difference{difference{"
+      "difference{difference{cube{1, 3, 4}:translate(1, 4, 2), cube{1, 4, 1}:translate(4, 2, "
+      "1)}, cube{4, 2, 1}:translate(3, 4, 0)}, cube{1, 4, 2}:translate(2, 2, 3)}, cube{4, 1, "
+      "3}:translate(3, 2, 4)}, cube{1, 3, 1}:translate(0, 3, 4)}, cube{4, 4, 2}:translate(0, 4, "
+      "3)}, cube{4, 3, 1}:translate(3, 3, 1)}, cube{4, 2, 1}:translate(1, 1, 0)}, cube{3, 1, "
+      "1}:translate(3, 3, 2)}, cube{2, 1, 3}:translate(3, 3, 2)}\n";
+  for (const char* engine : {"plane", "cgal"}) {
+    const std::string out = (dir / (std::string(engine) + ".stl")).string();
+    const Outcome r = run_script(dir, source, {"--engine", engine, "-o", out});
+    EXPECT_EQ(r.status, 1) << engine << ": " << r.err;
+    EXPECT_NE(r.err.find("model.lua:1:"), std::string::npos) << engine << ": " << r.err;
+    EXPECT_NE(r.err.find("not a closed solid"), std::string::npos) << engine << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << engine;
+  }
 }
 
 // The issue-4 case: a cube turned by 1e-9 degrees against the unturned one.

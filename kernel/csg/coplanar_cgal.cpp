@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <array>
@@ -71,6 +72,7 @@ Patches find_patches(const ExactMesh& m, const Origins& from) {
       stack.pop_back();
       ++count[id];
       for (const Halfedge h : CGAL::halfedges_around_face(m.halfedge(g), m)) {
+        if (m.is_border(m.opposite(h))) continue;  // (an open mesh: no face across)
         const Face n = m.face(m.opposite(h));
         if (p.of[n] != kNone) continue;
         bool same = false;
@@ -267,7 +269,10 @@ Planes plane_patches(const ExactMesh& m) {
 }
 
 Planes merge_coplanar_patches(ExactMesh& m, const Origins& from) {
-  if (m.has_garbage() || m.is_empty()) return {};
+  // (An open result, which corefinement can leave where operands touch at a
+  // point, is reported by the checks after as it is: retriangulating its
+  // patches assumes every edge has a face on both sides.)
+  if (m.has_garbage() || m.is_empty() || !CGAL::is_closed(m)) return {};
   Patches p = find_patches(m, from);
   if (p.size() == m.number_of_faces()) return std::move(p.of);  // no two faces share a plane
 
