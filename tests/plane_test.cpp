@@ -194,6 +194,50 @@ TEST(PlaneEngine, CoordinatesCompareExactly) {
   EXPECT_GT(compared, 1900);
 }
 
+TEST(PlaneEngine, IntegerMeetingPointsAreGridPoints) {
+  // Three planes through a grid point meet there with W far from 1; the
+  // point comes back as a grid point (exact doubles, no homogeneous
+  // coordinates needed), while a point a hair off an integer does not.
+  std::mt19937_64 g(13);
+  int met = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Grid3 at = random_grid(g, kLimit / 2);
+    Plane p[3];
+    for (Plane& q : p) {
+      do {
+        q = plane_through(at, random_grid(g, kLimit / 2), random_grid(g, kLimit / 2));
+      } while (q.degenerate());
+    }
+    const std::optional<Point> m = meet(p[0], p[1], p[2]);
+    if (!m) continue;
+    ASSERT_TRUE(m->grid);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(m->g(k), at[k]);
+      ASSERT_EQ(side(*m, p[k]), 0);
+    }
+    ++met;
+  }
+  EXPECT_GT(met, 1990);
+  // The planes of a box's corner: normals of length 6, 4 and 10 (W = 240).
+  const std::optional<Point> corner =
+      meet(Plane(6, 0, 0, -6 * 7), Plane(0, -4, 0, 4 * -5), Plane(0, 0, 10, -10 * 1000));
+  ASSERT_TRUE(corner.has_value());
+  EXPECT_TRUE(corner->grid);
+  EXPECT_EQ(corner->g(0), 7);
+  EXPECT_EQ(corner->g(1), -5);
+  EXPECT_EQ(corner->g(2), 1000);
+  // x = 7 + 2^-40: its double is within 1e-12 of 7, but it is no grid point.
+  const std::int64_t n = std::int64_t{1} << 40;
+  const std::optional<Point> off =
+      meet(Plane(n, 0, 0, -(7 * static_cast<i128>(n) + 1)), Plane(0, 1, 0, 5), Plane(0, 0, 1, 0));
+  ASSERT_TRUE(off.has_value());
+  EXPECT_FALSE(off->grid);
+  const Point seven = Point::on_grid({7, -5, 0});
+  EXPECT_EQ(compare_coord(*off, seven, 0), 1);
+  EXPECT_EQ(compare_coord(*off, seven, 1), 0);
+  EXPECT_FALSE(same_point(*off, seven));
+}
+
 TEST(PlaneEngine, GridFromBoundsAndExactCoordinates) {
   // Whole millimetres snap to themselves: a cube minus a cube at integer
   // coordinates has the exact volume.

@@ -2598,6 +2598,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     const Point& p = point(rep[id]);
     add.push_back(p);
     if (p.grid) {
+      // (A grid point made where planes of this scene met names them in its
+      // def; the next evaluation numbers its planes anew, and side_at would
+      // take a stale name for "on it".)
+      add.back().def = {kNone, kNone, kNone};
       out->points.push_back({{static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(0))),
                               static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(1))),
                               static_cast<std::uint32_t>(static_cast<std::int32_t>(p.g(2)))},

@@ -186,6 +186,23 @@ struct Point {
     p.ax = x.to_double() / fw;
     p.ay = y.to_double() / fw;
     p.az = z.to_double() / fw;
+    // Where W divides X, Y and Z the point is a grid point too (three planes
+    // of boxes meet at one, with W the product of their normals' lengths):
+    // as one, its predicates need neither filter nor 256-bit products. An
+    // integer k below 2^31 is within 3.1 · 2^-53 · 2^31 < 1e-6 of X/W's
+    // double, and k · W < 2^223 fits (exact below), so the doubles pick the
+    // one candidate and the integers decide.
+    const double rx = std::nearbyint(p.ax), ry = std::nearbyint(p.ay), rz = std::nearbyint(p.az);
+    constexpr double kNear = 1e-6, kRoom = 0x1p31;
+    if (std::fabs(p.ax - rx) < kNear && std::fabs(p.ay - ry) < kNear &&
+        std::fabs(p.az - rz) < kNear && std::fabs(rx) < kRoom && std::fabs(ry) < kRoom &&
+        std::fabs(rz) < kRoom) {
+      const auto ix = static_cast<std::int64_t>(rx), iy = static_cast<std::int64_t>(ry),
+                 iz = static_cast<std::int64_t>(rz);
+      if (exact::mul<4>(exact::Int<1>(ix), w) == x && exact::mul<4>(exact::Int<1>(iy), w) == y &&
+          exact::mul<4>(exact::Int<1>(iz), w) == z)
+        return on_grid({ix, iy, iz});
+    }
     return p;
   }
   double approx(int axis) const { return axis == 0 ? ax : axis == 1 ? ay : az; }
