@@ -2281,11 +2281,13 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     base[i] = total;
     total += static_cast<std::uint32_t>(subs[i].local.size());
   }
+  const std::uint32_t scene_points = static_cast<std::uint32_t>(sc.points.size());
+  std::vector<const Point*> local_at(total - scene_points);
+  for (std::size_t i = 0; i < subs.size(); ++i)
+    for (std::size_t k = 0; k < subs[i].local.size(); ++k)
+      local_at[base[i] - scene_points + k] = &subs[i].local[k];
   auto point = [&](std::uint32_t g) -> const Point& {
-    if (g < sc.points.size()) return sc.points[g];
-    const std::size_t i =
-        static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), g) - base.begin()) - 1;
-    return subs[i].local[g - base[i]];
+    return g < scene_points ? sc.points[g] : *local_at[g - scene_points];
   };
   std::vector<std::int8_t> kept(faces, 0);  // untouched faces: +1 as it is, -1 flipped
   std::vector<std::int8_t> far_kept(ops);   // a far face of each operand
