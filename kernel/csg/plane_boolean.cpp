@@ -814,7 +814,9 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
 // Whether every point of box b is strictly on one side of plane q, in
 // doubles with a bound far above their error (each product and sum adds a
 // rounding of at most 2^-53 of the sum of the terms' sizes: ten of them).
-bool box_apart(const Box3& b, const Plane& q) {
+// The side of q every point of box b lies on strictly (+1 or -1), or 0
+// when the doubles cannot tell.
+int box_side(const Box3& b, const Plane& q) {
   double lo = q.dd, hi = q.dd, size = std::fabs(q.dd);
   for (int k = 0; k < 3; ++k) {
     const double n = q.dn(k), x = n * b.lo[k], y = n * b.hi[k];
@@ -823,7 +825,10 @@ bool box_apart(const Box3& b, const Plane& q) {
     size += std::max(std::fabs(x), std::fabs(y));
   }
   const double err = 1e-14 * size;
-  return lo > err || hi < -err;
+  return lo > err ? 1 : hi < -err ? -1 : 0;
+}
+bool box_apart(const Box3& b, const Plane& q) {
+  return box_side(b, q) != 0;
 }
 
 // How faces f and g meet, as a candidate of each for the other (cf: g for
@@ -969,6 +974,19 @@ void start_sub(const Scene& sc, Sub& sub) {
   cell_box(sc, sub, 0);
 }
 
+// A thread_local as a plain reference. A thread_local in this shared
+// library is a call to __tls_get_addr at each use, and GCC sees through a
+// reference taken once (or a parameter that is always the same one) and
+// makes the calls again, in loops: split_cell made 640,000 of them on the
+// plate, classify 1.1 million. An empty asm hides where the reference
+// points.
+template <class T>
+T& opaque(T& x) {
+  T* p = &x;
+  asm("" : "+r"(p));
+  return *p;
+}
+
 // Scratch vectors of one thread's subdivisions (kept: growing them is what
 // costs).
 struct Scratch {
@@ -1093,9 +1111,18 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
       if (sub.cells[c].box.overlaps(box)) split_cell(sc, sub, scratch, c, x);
       continue;
     }
+    // (Most nodes of a large face's tree are planes far from the splitting
+    // face: its box on one side settles it in doubles, where its corners'
+    // exact sides took four tests. A plate face's insertions passed 50
+    // nodes each.)
+    const std::uint32_t ref = sub.bsp[n].plane;
+    if (const int b = box_side(box, plane_at(sc, ref)); b != 0) {
+      todo.push_back((b > 0) != ((ref & 1) != 0) ? sub.bsp[n].pos : sub.bsp[n].neg);
+      continue;
+    }
     bool pos = false, neg = false;
     for (const Point* p : pts) {
-      const int s = side_ref(*p, sc, sub.bsp[n].plane);
+      const int s = side_ref(*p, sc, ref);
       pos |= s >= 0;
       neg |= s <= 0;
     }
@@ -1110,7 +1137,7 @@ void subdivide(const Scene& sc, Sub& sub) {
   // shared library is a call to __tls_get_addr at each use, and split_cell
   // runs for every cell a plane may cross: 1.4% of a sphere grid.)
   thread_local Scratch kept;
-  Scratch& scratch = kept;
+  Scratch& scratch = opaque(kept);
   std::vector<const Point*>& pts = scratch.pts;
   for (const Cand& c : sub.cands) {
     const std::uint32_t g = c.g;
@@ -1358,9 +1385,11 @@ void classify(const Engine& en, Sub& sub) {
   const Scene& sc = en.sc;
   const std::uint32_t f = sub.face;
   sub.cells[0].known = true;
-  thread_local CandIndex index;
+  thread_local CandIndex index_kept;
+  thread_local std::vector<std::uint32_t> todo_kept;
+  CandIndex& index = opaque(index_kept);
+  std::vector<std::uint32_t>& todo = opaque(todo_kept);
   index.build(sc, sub);
-  thread_local std::vector<std::uint32_t> todo;
   todo.assign(1, 0);
   while (!todo.empty()) {
     const std::uint32_t c = todo.back();
