@@ -96,8 +96,14 @@ struct Int {
     } else {
       // The top two limbs hold at least 65 significant bits; the rest
       // changes the value by less than 2^-64 of it.
+      // (Scaled by a power of two, exactly as ldexp would, without the call:
+      // every point the engine makes converts four of these.)
+      constexpr double kScale[] = {1.0,     0x1p64,  0x1p128, 0x1p192, 0x1p256,
+                                   0x1p320, 0x1p384, 0x1p448, 0x1p512, 0x1p576,
+                                   0x1p640, 0x1p704, 0x1p768, 0x1p832, 0x1p896};
+      static_assert(N <= 16);
       const u128 hi = (static_cast<u128>(m.limb[top]) << 64) | m.limb[top - 1];
-      v = std::ldexp(static_cast<double>(hi), 64 * (top - 1));
+      v = static_cast<double>(hi) * kScale[top - 1];
     }
     return neg ? -v : v;
   }
@@ -128,6 +134,21 @@ constexpr Int<R> mul(const Int<A>& a, const Int<B>& b) {
     }
   }
   return na != nb ? -r : r;
+}
+
+// a · k for a >= 0 and any 64-bit k, exactly when |a · k| < 2^(64 N - 1):
+// one pass of unsigned products where mul<>() negates and loops.
+template <int N>
+constexpr Int<N> mul_small(const Int<N>& a, std::int64_t k) {
+  const std::uint64_t m = k < 0 ? 0 - static_cast<std::uint64_t>(k) : static_cast<std::uint64_t>(k);
+  Int<N> r;
+  u128 carry = 0;
+  for (int i = 0; i < N; ++i) {
+    const u128 p = static_cast<u128>(m) * a.limb[i] + carry;
+    r.limb[i] = static_cast<std::uint64_t>(p);
+    carry = p >> 64;
+  }
+  return k < 0 ? -r : r;
 }
 
 template <int N>

@@ -816,7 +816,7 @@ bool may_touch(const Scene& sc, std::uint32_t f, std::uint32_t g) {
 // rounding of at most 2^-53 of the sum of the terms' sizes: ten of them).
 // The side of q every point of box b lies on strictly (+1 or -1), or 0
 // when the doubles cannot tell.
-int box_side(const Box3& b, const Plane& q) {
+[[gnu::always_inline]] inline int box_side(const Box3& b, const Plane& q) {
   double lo = q.dd, hi = q.dd, size = std::fabs(q.dd);
   for (int k = 0; k < 3; ++k) {
     const double n = q.dn(k), x = n * b.lo[k], y = n * b.hi[k];

@@ -115,7 +115,10 @@ using exact::u128;
 // v < 0 (two's complement, modulo 2^256). Without the generic product's
 // negations and loops, meet() takes half the instructions (it was 6% of a
 // sphere grid's run).
-Coord product(i128 u, i128 v) {
+[[gnu::always_inline]] inline Coord product(i128 u, i128 v) {
+  // (Planes along the axes have zeros in their normals and so in their
+  // cross products: a box's corner is mostly products of zero.)
+  if (u == 0 || v == 0) return Coord{};
   const auto uu = static_cast<u128>(u), uv = static_cast<u128>(v);
   const auto u0 = static_cast<std::uint64_t>(uu), u1 = static_cast<std::uint64_t>(uu >> 64);
   const auto v0 = static_cast<std::uint64_t>(uv), v1 = static_cast<std::uint64_t>(uv >> 64);

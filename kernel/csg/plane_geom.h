@@ -199,8 +199,11 @@ struct Point {
         std::fabs(rz) < kRoom) {
       const auto ix = static_cast<std::int64_t>(rx), iy = static_cast<std::int64_t>(ry),
                  iz = static_cast<std::int64_t>(rz);
-      if (exact::mul<4>(exact::Int<1>(ix), w) == x && exact::mul<4>(exact::Int<1>(iy), w) == y &&
-          exact::mul<4>(exact::Int<1>(iz), w) == z)
+      // (The low words first: k · W = X modulo 2^64 is needed, and cheap.)
+      auto low = [&w](std::int64_t k) { return static_cast<std::uint64_t>(k) * w.limb[0]; };
+      if (low(ix) == x.limb[0] && low(iy) == y.limb[0] && low(iz) == z.limb[0] &&
+          exact::mul_small(w, ix) == x && exact::mul_small(w, iy) == y &&
+          exact::mul_small(w, iz) == z)
         return on_grid({ix, iy, iz});
     }
     return p;
