@@ -1131,6 +1131,25 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
   }
 }
 
+bool same_box(const Box3& a, const Box3& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.lo[k] != b.lo[k] || a.hi[k] != b.hi[k]) return false;
+  return true;
+}
+
+// Whether p and q are one plane facing one way (their coefficients may
+// differ by a positive factor).
+bool same_plane(const Plane& p, const Plane& q) {
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    if (static_cast<i128>(p.n[i]) * q.n[j] != static_cast<i128>(p.n[j]) * q.n[i]) return false;
+  }
+  if (dot_sign(p.n, q.n) <= 0) return false;
+  const int k = p.dominant_axis();  // (q.n[k] has its sign, and neither is 0)
+  return exact::mul<3>(exact::Int<2>::from(p.d), exact::Int<1>(q.n[k])) ==
+         exact::mul<3>(exact::Int<2>::from(q.d), exact::Int<1>(p.n[k]));
+}
+
 void subdivide(const Scene& sc, Sub& sub) {
   start_sub(sc, sub);
   // (Scratch kept per thread, found once a face: a thread_local in this
@@ -1139,11 +1158,22 @@ void subdivide(const Scene& sc, Sub& sub) {
   thread_local Scratch kept;
   Scratch& scratch = opaque(kept);
   std::vector<const Point*>& pts = scratch.pts;
-  for (const Cand& c : sub.cands) {
+  for (std::size_t i = 0; i < sub.cands.size(); ++i) {
+    const Cand& c = sub.cands[i];
     const std::uint32_t g = c.g;
     if (!c.coplanar) {
       pts.clear();
       for (std::uint32_t k = 0; k < sc.count(g); ++k) pts.push_back(&sc.at(g, k));
+      // The faces after it on the same plane within the same box (the two
+      // triangles of a flat quad, as a cylinder's side has) split the same
+      // cells: one insertion with all their corners. (A plate face's 3,220
+      // candidates were 1,610 planes.)
+      while (i + 1 < sub.cands.size() && !sub.cands[i + 1].coplanar &&
+             same_box(sc.box[sub.cands[i + 1].g], sc.box[g]) &&
+             same_plane(sc.planes[sc.support[sub.cands[i + 1].g]], sc.planes[sc.support[g]])) {
+        const std::uint32_t h = sub.cands[++i].g;
+        for (std::uint32_t k = 0; k < sc.count(h); ++k) pts.push_back(&sc.at(h, k));
+      }
       insert(sc, sub, scratch, 2 * sc.support[g], sc.box[g], pts);
     } else {
       const std::uint32_t n = sc.count(g);
