@@ -234,6 +234,13 @@ TEST(PlaneEngine, IntegerMeetingPointsAreGridPoints) {
   EXPECT_FALSE(off->grid);
   const Point seven = Point::on_grid({7, -5, 0});
   EXPECT_EQ(compare_coord(*off, seven, 0), 1);
+  // The one-pass product the test uses, against the generic one.
+  for (int i = 0; i < 1000; ++i) {
+    const exact::Int<4> w = exact::mul<4>(random_int2(g, 96), random_int2(g, 96));
+    const exact::Int<4> a = w.negative() ? -w : w;
+    const auto k = static_cast<std::int64_t>(g()) >> (1 + g() % 62);
+    ASSERT_EQ(exact::mul_small(a, k), exact::mul<4>(a, exact::Int<1>(k)));
+  }
   EXPECT_EQ(compare_coord(*off, seven, 1), 0);
   EXPECT_FALSE(same_point(*off, seven));
 }
@@ -265,6 +272,46 @@ Expression pair(BoolOp op) {
 
 Mesh run(const Mesh& a, const Mesh& b, BoolOp op) {
   return to_mesh(*evaluate({{&a, nullptr}, {&b, nullptr}}, pair(op)));
+}
+
+TEST(PlaneEngine, MovedPrimitivesKeepTheirPolygons) {
+  // A box minus a cylinder through it, both only moved: given their faces
+  // as polygons with corners on the grid, each polygon is one face (the
+  // box's untouched sides stay quads) and the solid is the one their
+  // triangles make.
+  const Mesh box = cube_mesh({10, 10, 10}, false);
+  const PlanarFaces box_faces = cube_faces();
+  const Mesh rod = transformed(cylinder_mesh(20, 2, 2, 16, false), Mat4::translation({5, 5, -5}));
+  const PlanarFaces rod_faces = cylinder_faces(16);
+  const Expression ex = pair(BoolOp::Difference);
+  const auto polygons = evaluate(
+      {{&box, nullptr, nullptr, &box_faces, true}, {&rod, nullptr, nullptr, &rod_faces, true}}, ex);
+  const std::size_t junctions = last_stats().t_junctions;
+  const auto triangles = evaluate({{&box, nullptr}, {&rod, nullptr}}, ex);
+  // (A side quad's two triangles leave a corner where their diagonal is
+  // cut, in the middle of the hole's edge on the box.)
+  EXPECT_GT(last_stats().t_junctions, junctions);
+  const Mesh a = to_mesh(*polygons), b = to_mesh(*triangles);
+  ASSERT_TRUE(check_manifold(a).ok()) << check_manifold(a).describe();
+  EXPECT_NEAR(polygons->volume, triangles->volume, 1e-9 * triangles->volume);
+  EXPECT_NEAR(volume(a), volume(b), 1e-9 * volume(b));
+  EXPECT_EQ(genus(a), 1);
+  std::size_t quads = 0;
+  for (std::size_t f = 0; f < polygons->faces(); ++f)
+    quads += polygons->begin[f + 1] - polygons->begin[f] == 4;
+  EXPECT_GE(quads, 4u + 16u);  // the box's sides, the hole's sides
+  EXPECT_LT(polygons->faces(), triangles->faces());
+
+  // A "face" that is no longer planar (a corner moved up) cannot be one
+  // polygon: the mesh's triangles are taken instead, and the result is the
+  // same as theirs.
+  Mesh bent = box;
+  bent.vertices[7].z += 0.5;
+  const auto refused = evaluate({{&bent, nullptr, nullptr, &box_faces, true}, {&rod, nullptr}}, ex);
+  const auto plain = evaluate({{&bent, nullptr}, {&rod, nullptr}}, ex);
+  EXPECT_EQ(refused->faces(), plain->faces());
+  EXPECT_NEAR(refused->volume, plain->volume, 1e-12 * plain->volume);
+  EXPECT_TRUE(check_manifold(to_mesh(*refused)).ok());
 }
 
 TEST(PlaneEngine, OverlappingBoxesFollowInclusionExclusion) {

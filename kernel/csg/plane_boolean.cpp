@@ -232,11 +232,16 @@ bool on_grid(const Grid& g, const Mesh& m) {
   return true;
 }
 
-void add_mesh(Scene& sc, const Mesh& m) {
+// The grid coordinates of m's vertices (snapped), and each vertex's scene
+// point: vertices that snap to one grid point share it. The points are
+// numbered from the scene's end; `fresh` receives the new ones in order.
+void snap_vertices(const Scene& sc, const Mesh& m, std::vector<Grid3>& coords,
+                   std::vector<std::uint32_t>& vmap, std::vector<Grid3>& fresh) {
   const Grid& g = sc.grid;
   std::unordered_map<Grid3, std::uint32_t, GridHash> index;
-  std::vector<std::uint32_t> vmap(m.vertices.size());
-  std::vector<Grid3> coords(m.vertices.size());
+  vmap.resize(m.vertices.size());
+  coords.resize(m.vertices.size());
+  const auto base = static_cast<std::uint32_t>(sc.points.size());
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     Grid3 c;
     for (int k = 0; k < 3; ++k) {
@@ -246,10 +251,17 @@ void add_mesh(Scene& sc, const Mesh& m) {
       c[k] = std::llround(t);
     }
     coords[i] = c;
-    const auto [it, fresh] = index.try_emplace(c, static_cast<std::uint32_t>(sc.points.size()));
-    if (fresh) sc.points.push_back(Point::on_grid(c));
+    const auto [it, added] = index.try_emplace(c, base + static_cast<std::uint32_t>(fresh.size()));
+    if (added) fresh.push_back(c);
     vmap[i] = it->second;
   }
+}
+
+void add_mesh(Scene& sc, const Mesh& m) {
+  std::vector<std::uint32_t> vmap;
+  std::vector<Grid3> coords, fresh;
+  snap_vertices(sc, m, coords, vmap, fresh);
+  for (const Grid3& c : fresh) sc.points.push_back(Point::on_grid(c));
   const std::uint32_t first = sc.faces();
   for (const Triangle& t : m.triangles) {
     const std::uint32_t a = vmap[t[0]], b = vmap[t[1]], c = vmap[t[2]];
@@ -276,6 +288,76 @@ void add_mesh(Scene& sc, const Mesh& m) {
     sc.end_face();
   }
   sc.link(first);
+}
+
+// A mesh placed along the axes, with its faces as convex planar polygons
+// (a box's quads, a cylinder's caps and sides): its corners snap as
+// add_mesh's do, and each polygon is one face, where its triangles were
+// two faces or thirty. A plate's holes had their side quads as triangle
+// pairs, each pair cutting the plate's top by one plane twice and leaving
+// a corner in the middle of the hole's edge for the output to mend (6,400
+// T-junctions). False, with nothing added, when a polygon does not stay
+// strictly convex and planar on the grid (corners that snap together, a
+// detail finer than the grid): then its triangles are added instead.
+bool add_grid_faces(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
+  std::vector<std::uint32_t> vmap;
+  std::vector<Grid3> coords, fresh;
+  snap_vertices(sc, m, coords, vmap, fresh);
+  std::vector<Plane> support(faces.size());
+  std::vector<Plane> edges;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::vector<std::uint32_t>& fc = faces[f];
+    const std::size_t n = fc.size();
+    if (n < 3) return false;
+    for (const std::uint32_t v : fc)
+      if (v >= m.vertices.size()) return false;
+    auto at = [&](std::size_t k) -> const Grid3& { return coords[fc[k % n]]; };
+    const Plane s = plane_through(at(0), at(1), at(2));
+    if (s.degenerate()) return false;
+    const int axis = s.dominant_axis(), u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const std::int64_t flip = s.n[axis] > 0 ? 1 : -1;
+    // Strictly convex in the projection along the axis (seen from the
+    // plane's front): every turn strictly left, and the edges' directions
+    // go round once (one step from the lower half of directions to the
+    // upper). Then no two corners are one point and none is in line with
+    // its neighbours.
+    struct Dir {
+      std::int64_t x, y;
+    };
+    auto dir = [&](std::size_t k) {
+      return Dir{at(k + 1)[u] - at(k)[u], (at(k + 1)[v] - at(k)[v]) * flip};
+    };
+    auto upper = [](const Dir& d) { return d.y > 0 || (d.y == 0 && d.x > 0); };
+    int wraps = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Dir a = dir(k), b = dir(k + 1);
+      if (static_cast<i128>(a.x) * b.y - static_cast<i128>(a.y) * b.x <= 0) return false;
+      wraps += !upper(a) && upper(b);
+      const Grid3& c = at(k);  // on the plane (exact: below 2^96)
+      if (static_cast<i128>(s.n[0]) * c[0] + static_cast<i128>(s.n[1]) * c[1] +
+              static_cast<i128>(s.n[2]) * c[2] + s.d !=
+          0)
+        return false;
+    }
+    if (wraps != 1) return false;
+    for (std::size_t k = 0; k < n; ++k)
+      edges.push_back(edge_plane(at(k), at(k + 1), axis, at(k + 2)));
+    support[f] = s;
+  }
+  for (const Grid3& c : fresh) sc.points.push_back(Point::on_grid(c));
+  const std::uint32_t first = sc.faces();
+  std::size_t slot = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
+    sc.support.push_back(sc.add_plane(support[f]));
+    for (const std::uint32_t v : faces[f]) {
+      sc.corner.push_back(vmap[v]);
+      sc.edge.push_back(sc.add_plane(edges[slot++]));
+    }
+    sc.end_face();
+  }
+  sc.link(first);
+  return true;
 }
 
 // Whether the face across slot s lies in the same plane (the slot is an
@@ -1865,8 +1947,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   for (const std::uint32_t i : by_position) {
     budget.check();  // (a model of many operands spends seconds here)
     const Operand& op = operands[i];
-    if (op.mesh && op.faces && !on_grid(sc.grid, *op.mesh) && add_planar(sc, *op.mesh, *op.faces)) {
+    if (op.mesh && op.faces && !op.grid_corners && !on_grid(sc.grid, *op.mesh) &&
+        add_planar(sc, *op.mesh, *op.faces)) {
       // (on the grid already, its corners snap exactly and cost less)
+    } else if (op.mesh && op.faces && op.grid_corners && add_grid_faces(sc, *op.mesh, *op.faces)) {
     } else if (op.mesh || op.other) {
       add_mesh(sc, op.mesh ? *op.mesh : converted[i]);
     } else if (op.solid && op.solid->grid.h < sc.grid.h) {

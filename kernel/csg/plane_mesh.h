@@ -145,6 +145,10 @@ struct Operand {
   // (geometry.h). Their planes are snapped instead of their corners, so
   // they stay planar wherever the mesh was placed.
   const PlanarFaces* faces = nullptr;
+  // The mesh was placed along the axes (moved, scaled, mirrored): its
+  // corners snap as a mesh's do, which keeps its faces planar, and each
+  // face is one polygon instead of its triangles.
+  bool grid_corners = false;
 };
 
 // A Solid holding a result, and a Solid as an operand (csg/solid_cgal.cpp,

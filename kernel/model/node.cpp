@@ -446,8 +446,10 @@ class PlaneTree {
     const PlanarFaces* faces = nullptr;
     // Planes are snapped for a turned primitive (its faces would bend
     // if its corners were); a moved one keeps its corners' snapping,
-    // which puts corners it shares with other shapes on one grid point.
-    if (mesh_node && !mesh_node->planar_faces().empty() && !it.map.axis_aligned()) {
+    // which puts corners it shares with other shapes on one grid point,
+    // and its faces stay planar: each is one polygon.
+    const bool moved = it.map.axis_aligned();
+    if (mesh_node && !mesh_node->planar_faces().empty()) {
       // A mirror reverses every face, as it reverses the triangles.
       if (it.map.determinant3() < 0) {
         PlanarFaces& r = faces_.emplace_back(mesh_node->planar_faces());
@@ -457,7 +459,7 @@ class PlaneTree {
         faces = &mesh_node->planar_faces();
       }
     }
-    leaf(it.slot, {&meshes_.back(), nullptr, nullptr, faces});
+    leaf(it.slot, {&meshes_.back(), nullptr, nullptr, faces, moved});
   }
 
   const Mat4 identity_ = Mat4::identity();
