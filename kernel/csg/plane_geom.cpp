@@ -189,6 +189,10 @@ int compare_coord(const Point& a, const Point& b, int axis) {
   const double scale = std::fabs(l) + std::fabs(r);
   if (l - r > scale * 1e-14) return 1;
   if (r - l > scale * 1e-14) return -1;
+  // One W (a point met again from the same three planes, in any order, has
+  // the same coordinates: the weld compares such copies by the thousand):
+  // the coordinates compare as they are (W > 0).
+  if (a.w == b.w && !a.grid && !b.grid) return compare(a.coord(axis), b.coord(axis));
   const Order u = exact::mul<7>(a.coord(axis), b.w), v = exact::mul<7>(b.coord(axis), a.w);
   return compare(u, v);
 }
