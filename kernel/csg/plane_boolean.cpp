@@ -192,31 +192,34 @@ struct Scene {
   }
   // Links each slot to the one running its edge the other way, when the
   // edge has exactly those two (a non-manifold or open edge links nothing).
+  // (By a hash of directed edges: sorting them was 2% of a sphere grid.)
   void link(std::uint32_t first_face) {
-    struct E {
-      std::uint32_t lo, hi, slot;
-      bool forward;
+    const std::uint32_t from = begin[first_face];
+    const auto slots = static_cast<std::uint32_t>(corner.size()) - from;
+    constexpr std::uint32_t kTwice = kNone - 1;  // a directed edge run twice
+    FlatMap directed(slots);
+    auto next_corner = [&](std::uint32_t f, std::uint32_t k) {
+      return corner[begin[f] + (k + 1) % count(f)];
     };
-    std::vector<E> edges;
+    auto key = [](std::uint32_t u, std::uint32_t v) {
+      return static_cast<std::uint64_t>(u) << 32 | v;
+    };
     for (std::uint32_t f = first_face; f < faces(); ++f) {
       for (std::uint32_t k = 0; k < count(f); ++k) {
-        const std::uint32_t s = begin[f] + k, u = corner[s],
-                            v = corner[begin[f] + (k + 1) % count(f)];
-        edges.push_back({std::min(u, v), std::max(u, v), s, u < v});
+        const std::uint32_t s = begin[f] + k;
+        bool fresh = false;
+        std::uint32_t& at = directed.get(key(corner[s], next_corner(f, k)), s, fresh);
+        if (!fresh) at = kTwice;
       }
     }
-    std::sort(edges.begin(), edges.end(), [](const E& a, const E& b) {
-      return std::tie(a.lo, a.hi, a.slot) < std::tie(b.lo, b.hi, b.slot);
-    });
     across.resize(corner.size(), kNone);
-    for (std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i;
-      while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
-      if (j - i == 2 && edges[i].forward != edges[i + 1].forward) {
-        across[edges[i].slot] = edges[i + 1].slot;
-        across[edges[i + 1].slot] = edges[i].slot;
+    for (std::uint32_t f = first_face; f < faces(); ++f) {
+      for (std::uint32_t k = 0; k < count(f); ++k) {
+        const std::uint32_t s = begin[f] + k, u = corner[s], v = next_corner(f, k);
+        if (u == v || *directed.find(key(u, v)) == kTwice) continue;
+        const std::uint32_t* back = directed.find(key(v, u));
+        if (back && *back != kTwice) across[s] = *back;
       }
-      i = j;
     }
   }
 };
