@@ -309,7 +309,11 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
   Mesh m = input;
   for (Vec3& v : m.vertices) v = rounded(v, precision);
 
-  const ManifoldReport topology = check_manifold(m);
+  // round_for_export's last round found this very mesh a closed 2-manifold
+  // with every normal well defined (repair.clean: the rounding above changes
+  // nothing of it): those are not counted again (8 ms of a sphere grid's
+  // export).
+  const ManifoldReport topology = repair.clean ? ManifoldReport{} : check_manifold(m);
   if (!topology.two_manifold())
     fail(ErrorCode::Geometry, "mesh is not a closed solid: " + topology.describe());
   validate_solid(m, "mesh", topology);  // (the same report: checking twice cost 1% of an export)
@@ -332,6 +336,7 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
     }
   }
 
+  if (repair.clean) return;  // (no flat triangle, no ill-defined normal, no crossing)
   std::size_t degenerate = 0;
   Vec3 sample{};
   for (const Triangle& t : m.triangles) {
@@ -351,7 +356,6 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
              format_number(ill.worst) + " off), first near " + to_string(ill.sample));
   }
 
-  if (repair.clean) return;  // round_for_export found no crossing in this very mesh
   const SelfIntersections si = find_self_intersections(m, budget);
   if (si.pairs > 0) {
     fail(ErrorCode::Geometry, "mesh intersects itself after rounding to " +

@@ -58,8 +58,9 @@ struct RoundingRepair {
   std::size_t thin_pieces = 0;  // triangles of pieces too thin to bound a volume (in dropped too)
   std::size_t seams = 0;        // triangles of seams rounding welded shut (in dropped too)
   std::size_t turned = 0;       // triangles listed from another corner, for a good normal
-  // The mesh returned was found free of flat and crossing triangles as it
-  // is (so check_printable need not look for crossings again).
+  // The mesh returned was found a closed 2-manifold free of flat, ill-defined
+  // and crossing triangles as it is (so check_printable need not look for
+  // them again).
   bool clean = false;
 };
 
