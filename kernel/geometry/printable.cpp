@@ -311,8 +311,8 @@ void check_printable(const Mesh& input, Precision precision, const RoundingRepai
 
   // round_for_export's last round found this very mesh a closed 2-manifold
   // with every normal well defined (repair.clean: the rounding above changes
-  // nothing of it): those are not counted again (8 ms of a sphere grid's
-  // export).
+  // nothing of it): those are not counted again (check_printable was 70 M
+  // instructions of a sphere grid's export).
   const ManifoldReport topology = repair.clean ? ManifoldReport{} : check_manifold(m);
   if (!topology.two_manifold())
     fail(ErrorCode::Geometry, "mesh is not a closed solid: " + topology.describe());
