@@ -986,18 +986,18 @@ struct HalfEdge {
   std::uint32_t cell;
   std::uint32_t plane;  // 2 · plane index + flip; the cell is on its positive side
   std::uint32_t slot;   // the face's edge it lies on (boundary), or kNone
-  bool alive = true;
 };
+static_assert(sizeof(HalfEdge) == 24);
 
 struct Cell {
   std::uint32_t edge;
-  std::uint32_t leaf;  // its BSP node
-  Box3 box;
+  std::uint32_t leaf;   // its BSP node
   Tree::Winding front;  // windings just in front of it
   Tree::Winding cover;  // coplanar operands covering it: +1 same way, -1 opposite
   bool known = false;
   std::int8_t keep = 0;  // +1 as the face, -1 flipped, 0 not kept
 };
+static_assert(sizeof(Cell) == 80);  // (its box, 48 bytes more, is Sub::box)
 
 struct BspNode {
   std::uint32_t plane;  // plane ref, inner nodes
@@ -1013,6 +1013,7 @@ struct Sub {
   std::vector<Point> local;
   std::vector<HalfEdge> he;
   std::vector<Cell> cells;
+  std::vector<Box3> box;  // per cell, while the face is split and classified
   std::vector<BspNode> bsp;
 };
 
@@ -1037,7 +1038,7 @@ void cell_box(const Scene& sc, Sub& sub, std::uint32_t c) {
   Box3 b = Box3::around(&point_of(sc, sub, sub.he[h].v).ax);
   for (h = sub.he[h].next; h != sub.cells[c].edge; h = sub.he[h].next)
     b.add(&point_of(sc, sub, sub.he[h].v).ax);
-  sub.cells[c].box = b.grown(margin_for(b));
+  sub.box[c] = b.grown(margin_for(b));
 }
 
 void start_sub(const Scene& sc, Sub& sub) {
@@ -1046,6 +1047,7 @@ void start_sub(const Scene& sc, Sub& sub) {
   const std::size_t m = sub.cands.size();
   sub.he.reserve(n + 4 * m);
   sub.cells.reserve(m + 1);
+  sub.box.reserve(m + 1);
   sub.bsp.reserve(2 * m + 1);
   sub.local.reserve(m);
   sub.he.resize(n);
@@ -1053,7 +1055,8 @@ void start_sub(const Scene& sc, Sub& sub) {
     sub.he[k] = {
         sc.corner[sc.begin[f] + k], (k + 1) % n, kNone, 0, 2 * sc.edge[sc.begin[f] + k], k};
   }
-  sub.cells.push_back({0, 0, {}, {}, {}});
+  sub.cells.push_back({0, 0, {}, {}});
+  sub.box.emplace_back();
   sub.bsp.push_back({});
   sub.bsp[0].cell = 0;
   cell_box(sc, sub, 0);
@@ -1160,7 +1163,8 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
   sub.he[into_b].next = e1;
   sub.he[into_a].next = e2;
   sub.cells[c].edge = ha;
-  sub.cells.push_back({hb, kNone, {}, {}, {}});
+  sub.cells.push_back({hb, kNone, {}, {}});
+  sub.box.emplace_back();
   for (std::uint32_t h = hb;;) {
     sub.he[h].cell = c2;
     h = sub.he[h].next;
@@ -1193,7 +1197,7 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
     todo.pop_back();
     if (sub.bsp[n].cell != kNone) {
       const std::uint32_t c = sub.bsp[n].cell;
-      if (sub.cells[c].box.overlaps(box)) split_cell(sc, sub, scratch, c, x);
+      if (sub.box[c].overlaps(box)) split_cell(sc, sub, scratch, c, x);
       continue;
     }
     // (Most nodes of a large face's tree are planes far from the splitting
@@ -1529,7 +1533,7 @@ void classify(const Engine& en, Sub& sub) {
   const std::uint32_t n = sc.count(f);
   sub.edge_cell.assign(n, kNone);
   for (const HalfEdge& e : sub.he)
-    if (e.alive && e.twin == kNone && e.slot != kNone && sub.edge_cell[e.slot] == kNone)
+    if (e.twin == kNone && e.slot != kNone && sub.edge_cell[e.slot] == kNone)
       sub.edge_cell[e.slot] = e.cell;
   sub.touched.assign(n, 0);
   for (std::uint32_t k = 0; k < n; ++k) {
@@ -1541,10 +1545,12 @@ void classify(const Engine& en, Sub& sub) {
   // inside the cell (perturbed from a convex corner) lies in one of the
   // patch's faces (the cell crosses no boundary of the patch).
   const Plane& sf = sc.planes[sc.support[f]];
-  for (Cell& cell : sub.cells) {
+  for (std::size_t ci = 0; ci < sub.cells.size(); ++ci) {
+    Cell& cell = sub.cells[ci];
+    const Box3& box = sub.box[ci];
     std::optional<Perturbed> inner;
-    index.each(sub, true, cell.box, [&](const Cand& c) {
-      if (!sc.box[c.g].overlaps(cell.box)) return;
+    index.each(sub, true, box, [&](const Cand& c) {
+      if (!sc.box[c.g].overlaps(box)) return;
       if (std::any_of(cell.cover.begin(), cell.cover.end(),
                       [&](const Tree::Entry& e) { return e.op == sc.op[c.g]; }))
         return;
@@ -1623,6 +1629,10 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
     while (sub.he[p].next != h) p = sub.he[p].next;
     return p;
   };
+  // Half-edges inside a merged polygon are dead. (A flag here, not in
+  // HalfEdge: every face's half-edges are held at once while faces are
+  // split, and a flag padded each by 4 bytes.)
+  std::vector<char> alive(sub.he.size(), 1);
   // The loop head of each merged polygon (by root cell).
   std::vector<std::uint32_t> head(cells);
   for (std::size_t c = 0; c < cells; ++c) head[c] = sub.cells[c].edge;
@@ -1635,7 +1645,7 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
       std::uint32_t h = head[root];
       do {
         const std::uint32_t t = sub.he[h].twin;
-        if (t != kNone && sub.he[t].alive) {
+        if (t != kNone && alive[t]) {
           const std::uint32_t other = find(sub.he[t].cell);
           if (other != root && sub.cells[other].keep == sub.cells[root].keep) {
             // The whole chain shared with `other`, from h backwards and forwards.
@@ -1658,8 +1668,8 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
                 side_ref(point_of(sc, sub, end_of(na)), sc, sub.he[pb].plane) >= 0;
             if (convex_s && convex_e) {
               for (std::uint32_t x = first;; x = sub.he[x].next) {
-                sub.he[x].alive = false;
-                sub.he[sub.he[x].twin].alive = false;
+                alive[x] = 0;
+                alive[sub.he[x].twin] = 0;
                 if (x == last) break;
               }
               sub.he[pa].next = nb;
@@ -1678,7 +1688,7 @@ void emit_cells(const Scene& sc, Sub& sub, std::uint32_t base, std::vector<Poly>
   // The merged polygon across half-edge h, if a kept one.
   auto across = [&](std::uint32_t h) {
     const std::uint32_t t = sub.he[h].twin;
-    if (t == kNone || !sub.he[t].alive) return kNone;
+    if (t == kNone || !alive[t]) return kNone;
     const std::uint32_t c = find(sub.he[t].cell);
     return sub.cells[c].keep ? c : kNone;
   };
@@ -2147,7 +2157,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         subdivide(sc, subs[i]);
         classify(en, subs[i]);
         // (Their arrays grew by doubling: the room left over was a third
-        // of a large boolean's peak.)
+        // of a large boolean's peak. The cells' boxes are done with.)
+        std::vector<Box3>().swap(subs[i].box);
         subs[i].he.shrink_to_fit();
         subs[i].cells.shrink_to_fit();
         subs[i].bsp.shrink_to_fit();
@@ -2452,7 +2463,18 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   };
   std::vector<std::vector<Poly>> pieces(subs.size());
   parallel_for(
-      subs.size(), [&](std::size_t i) { emit_cells(sc, subs[i], base[i], pieces[i]); }, budget);
+      subs.size(),
+      [&](std::size_t i) {
+        emit_cells(sc, subs[i], base[i], pieces[i]);
+        // (All but the face's own points are done with: the output's arrays
+        // grow while they would stay, to its peak.)
+        Sub& sub = subs[i];
+        std::vector<HalfEdge>().swap(sub.he);
+        std::vector<Cell>().swap(sub.cells);
+        std::vector<BspNode>().swap(sub.bsp);
+        std::vector<Cand>().swap(sub.cands);
+      },
+      budget);
   std::vector<Poly> polys;
   std::vector<std::uint32_t> interior;  // untouched faces off the seam
   // A far face of the kept solid (whose edges are all linked) is off the
