@@ -2120,6 +2120,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       budget);
   for (const auto& list : mirrored)
     for (const auto& [i, c] : list) cands[i].push_back(c);
+  decltype(mirrored)().swap(mirrored);  // (held to the end, it was 5 MB of the spheres' peak)
   parallel_for(
       chunks,
       [&](std::size_t chunk) {
@@ -2151,6 +2152,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     subs[i].cands = std::move(cands[cand_of[i]]);
     sub_of[split_faces[i]] = static_cast<std::uint32_t>(i);
   }
+  decltype(cands)().swap(cands);
   parallel_for(
       subs.size(),
       [&](std::size_t i) {
@@ -2424,6 +2426,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       budget);
   stats.rays = en.rays;
   stats.classify_ms = ms_since(t0);
+  // (The hierarchies of faces are done with; the output's arrays grow.)
+  decltype(en.near)().swap(en.near);
+  decltype(en.all)().swap(en.all);
+  decltype(en.near_faces)().swap(en.near_faces);
   budget.check();
 
   // Output: the pieces of split faces, and the untouched faces kept whole
