@@ -14,8 +14,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <thread>
@@ -82,6 +84,24 @@ TEST(SelfIntersections, TheBoxTreeFindsTheSamePairsAsCgal) {
   const Triangle t = flat.triangles[3];
   flat.vertices[t[2]] = (flat.vertices[t[0]] + flat.vertices[t[1]]) / 2.0;
   cases.emplace_back("a cube with a collinear triangle", flat);
+  // Two apexes over a ring of seven (radii a little apart), once around
+  // (a valid double pyramid) and twice (steps of 720/7 degrees): every
+  // triangle at an apex still turns the same way seen from above, but then
+  // the fans cover their disk twice and cross each other.
+  for (const int around : {1, 2}) {
+    Mesh pyramid;
+    pyramid.vertices = {{0, 0, 1}, {0, 0, -1}};
+    for (int i = 0; i < 7; ++i) {
+      const double a = 2 * std::numbers::pi * around * i / 7, r = 1 + 0.01 * i;
+      pyramid.vertices.push_back({r * std::cos(a), r * std::sin(a), 0});
+    }
+    for (std::uint32_t i = 0; i < 7; ++i) {
+      const std::uint32_t p = 2 + i, q = 2 + (i + 1) % 7;
+      pyramid.triangles.push_back({0, p, q});
+      pyramid.triangles.push_back({1, q, p});
+    }
+    cases.emplace_back(around == 1 ? "a double pyramid" : "a double pyramid wound twice", pyramid);
+  }
   bool some = false;
   for (const auto& [name, m] : cases) {
     const Pairs ours = sorted(self_intersecting_pairs(m));
@@ -93,6 +113,8 @@ TEST(SelfIntersections, TheBoxTreeFindsTheSamePairsAsCgal) {
   EXPECT_TRUE(some);  // the cases do cross
   EXPECT_TRUE(self_intersecting_pairs(cases[0].second).empty());
   EXPECT_FALSE(self_intersecting_pairs(cases[1].second).empty());
+  EXPECT_TRUE(self_intersecting_pairs(cases[cases.size() - 2].second).empty());
+  EXPECT_FALSE(self_intersecting_pairs(cases.back().second).empty());
 }
 
 // A closed n x n slab, [0, n] x [0, n] x [0, 1], its top and bottom faces

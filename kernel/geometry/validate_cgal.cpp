@@ -36,8 +36,9 @@ K::Point_3 point(const Mesh& m, std::uint32_t v) {
 // edge they share, with CGAL's exact predicates, case by case as CGAL's own
 // self-intersection test decides (a shared edge: only when the two fold onto
 // each other; a shared vertex: when the edge opposite it in one meets the
-// other; none: when they meet at all). Neither is degenerate.
-bool faces_meet(const Mesh& m, std::uint32_t f, std::uint32_t g) {
+// other; none: when they meet at all). Neither is degenerate. Pairs that
+// share a star corner (star_corners) meet only there, or along their edge.
+bool faces_meet(const Mesh& m, const std::vector<char>& star, std::uint32_t f, std::uint32_t g) {
   const Triangle& a = m.triangles[f];
   const Triangle& b = m.triangles[g];
   int shared = 0, ia = -1, ib = -1;  // ia, ib: a shared corner (the last found)
@@ -54,6 +55,7 @@ bool faces_meet(const Mesh& m, std::uint32_t f, std::uint32_t g) {
     int ra = 0, sb = 0;
     while (std::find(b.begin(), b.end(), a[ra]) != b.end()) ++ra;
     while (std::find(a.begin(), a.end(), b[sb]) != a.end()) ++sb;
+    if (star[a[(ra + 1) % 3]] || star[a[(ra + 2) % 3]]) return false;
     const K::Point_3 p = point(m, a[(ra + 1) % 3]), q = point(m, a[(ra + 2) % 3]),
                      r = point(m, a[ra]), s = point(m, b[sb]);
     return CGAL::coplanar(p, q, r, s) && CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
@@ -61,6 +63,7 @@ bool faces_meet(const Mesh& m, std::uint32_t f, std::uint32_t g) {
   const K::Triangle_3 ta(point(m, a[0]), point(m, a[1]), point(m, a[2]));
   const K::Triangle_3 tb(point(m, b[0]), point(m, b[1]), point(m, b[2]));
   if (shared == 1) {
+    if (star[a[ia]]) return false;
     const K::Segment_3 sa(point(m, a[(ia + 1) % 3]), point(m, a[(ia + 2) % 3]));
     const K::Segment_3 sb(point(m, b[(ib + 1) % 3]), point(m, b[(ib + 2) % 3]));
     return CGAL::do_intersect(ta, sb) || CGAL::do_intersect(tb, sa);
@@ -238,6 +241,134 @@ class BoxTree {
   std::vector<Node> nodes_;
 };
 
+// The corners whose triangles lie around them as a star over a coordinate
+// plane: one closed fan, each triangle seen from the same side (strictly) in
+// the projection along the axis its normals sum points most along, the
+// fan's angles together one turn exactly. Then every two of the triangles
+// project into angles at the corner that meet only in a shared side, each
+// triangle's projection is one to one, and so two triangles of the fan meet
+// only at the corner or along the edge they share: the pairs at a star
+// corner need no test. (A sphere grid's result: most of the check's time
+// went to the pairs that share a corner, two triangle-segment tests each.)
+// All decided exactly: orientations by CGAL's filtered predicate, the turn
+// by comparing coordinates as they are.
+std::vector<char> star_corners(const Mesh& m, const std::vector<char>& flat, const Budget& budget) {
+  const auto nv = static_cast<std::uint32_t>(m.vertices.size());
+  const auto n = static_cast<std::uint32_t>(m.triangles.size());
+  std::vector<std::uint32_t> first(nv + 1, 0), at(3 * static_cast<std::size_t>(n));
+  for (const Triangle& t : m.triangles)
+    for (const std::uint32_t v : t) ++first[v + 1];
+  for (std::uint32_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  {
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for (std::uint32_t f = 0; f < n; ++f)
+      for (const std::uint32_t v : m.triangles[f]) at[fill[v]++] = f;
+  }
+  std::vector<char> star(nv, 0);
+  constexpr std::uint32_t kChunk = 4096, kMost = 32;
+  parallel_for(
+      (nv + kChunk - 1) / kChunk,
+      [&](std::size_t c) {
+        std::uint32_t from[kMost], to[kMost];
+        for (std::uint32_t v = static_cast<std::uint32_t>(c * kChunk);
+             v < std::min(nv, static_cast<std::uint32_t>((c + 1) * kChunk)); ++v) {
+          const std::uint32_t k = first[v + 1] - first[v];
+          if (k < 3 || k > kMost) continue;
+          // Each triangle as v -> from -> to (its turn kept).
+          bool ok = true;
+          Vec3 normal{};
+          const Vec3& pv = m.vertices[v];
+          for (std::uint32_t i = 0; i < k && ok; ++i) {
+            const std::uint32_t f = at[first[v] + i];
+            const Triangle& t = m.triangles[f];
+            ok = !flat[f];
+            const int j = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+            from[i] = t[(j + 1) % 3];
+            to[i] = t[(j + 2) % 3];
+            ok = ok && from[i] != v && to[i] != v;
+            normal = normal + cross(m.vertices[from[i]] - pv, m.vertices[to[i]] - pv);
+          }
+          if (!ok) continue;
+          // One closed fan: `from` all different, and following from -> to
+          // comes back after exactly k steps.
+          auto index_of = [&](std::uint32_t w) {
+            for (std::uint32_t i = 0; i < k; ++i)
+              if (from[i] == w) return i;
+            return kMost;
+          };
+          for (std::uint32_t i = 0; i < k && ok; ++i)
+            for (std::uint32_t j = i + 1; j < k && ok; ++j) ok = from[i] != from[j];
+          std::uint32_t i = 0, steps = 0;
+          do {
+            i = ok ? index_of(to[i]) : kMost;
+            ok = i != kMost;
+            ++steps;
+          } while (ok && i != 0 && steps <= k);
+          if (!ok || steps != k) continue;
+          // Along axis `ax`: (u, w) are the next two coordinates in turn, so
+          // that a triangle's turn there has the sign of its normal's
+          // component along ax.
+          const double na[3] = {std::fabs(normal.x), std::fabs(normal.y), std::fabs(normal.z)};
+          const int ax = na[0] >= na[1] && na[0] >= na[2] ? 0 : na[1] >= na[2] ? 1 : 2;
+          const double dir = ax == 0 ? normal.x : ax == 1 ? normal.y : normal.z;
+          if (dir == 0) continue;
+          const int u = (ax + 1) % 3, w = (ax + 2) % 3;
+          auto flat_point = [&](std::uint32_t q) {
+            const Vec3& p = m.vertices[q];
+            return K::Point_2(p[u], p[w]);
+          };
+          const K::Point_2 o = flat_point(v);
+          const CGAL::Orientation want = dir > 0 ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
+          int turns = 0;
+          const double ow = pv[w];
+          for (std::uint32_t t = 0; t < k && ok; ++t) {
+            ok = CGAL::orientation(o, flat_point(from[t]), flat_point(to[t])) == want;
+            // The angle from `from` to `to` holds the direction +u (from its
+            // start on, not its end): counted once a turn.
+            const double fw = m.vertices[from[t]][w], tw = m.vertices[to[t]][w];
+            if (dir > 0 ? fw <= ow && tw > ow : fw >= ow && tw < ow) ++turns;
+          }
+          if (ok && turns == 1) {
+            star[v] = 1;
+            continue;
+          }
+          // Along the normals' sum itself (a box's corner or edge, whose
+          // faces are seen edge on along every axis): the same tests in 3D,
+          // with the direction q - v and, for the turn, the side of the plane
+          // through v, q and p (p - v across the direction) each corner is
+          // on. (Points q and p are rounded; the tests are exact for them
+          // as they are, and a p - v that ends up along q - v counts no turn.)
+          double len = 0;
+          for (std::uint32_t t = 0; t < k; ++t) {
+            const Vec3 e = m.vertices[from[t]] - pv;
+            len = std::max({len, std::fabs(e.x), std::fabs(e.y), std::fabs(e.z)});
+          }
+          const Vec3 d = normal * (len / na[ax]);
+          const int least = na[0] <= na[1] && na[0] <= na[2] ? 0 : na[1] <= na[2] ? 1 : 2;
+          Vec3 axis{};
+          axis[least] = 1;
+          const Vec3 e = cross(d, axis);
+          const double ne = std::max({std::fabs(e.x), std::fabs(e.y), std::fabs(e.z)});
+          if (!(ne > 0)) continue;
+          const Vec3 q = pv + d, p = pv + e * (len / ne);
+          const K::Point_3 kv = point(m, v), kq(q.x, q.y, q.z), kp(p.x, p.y, p.z);
+          if (kq == kv || kp == kv) continue;
+          ok = true;
+          turns = 0;
+          for (std::uint32_t t = 0; t < k && ok; ++t) {
+            const K::Point_3 a = point(m, from[t]), b = point(m, to[t]);
+            ok = CGAL::orientation(kv, a, b, kq) == CGAL::POSITIVE;
+            if (ok && CGAL::orientation(kv, kp, a, kq) != CGAL::POSITIVE &&
+                CGAL::orientation(kv, kp, b, kq) == CGAL::POSITIVE)
+              ++turns;
+          }
+          star[v] = ok && turns == 1;
+        }
+      },
+      budget);
+  return star;
+}
+
 Vec3 centroid(const Mesh& m, std::uint32_t f) {
   const Triangle& t = m.triangles[f];
   return (m.vertices[t[0]] + m.vertices[t[1]] + m.vertices[t[2]]) / 3.0;
@@ -252,17 +383,20 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(con
   std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
   std::vector<Box> boxes(n);
   std::vector<std::uint32_t> items;
+  std::vector<char> flat(n, 0);
   items.reserve(n);
   for (std::uint32_t f = 0; f < n; ++f) {
     const Triangle& t = m.triangles[f];
     // A degenerate triangle is reported with itself, as CGAL does.
     if (CGAL::collinear(point(m, t[0]), point(m, t[1]), point(m, t[2]))) {
       out.emplace_back(f, f);
+      flat[f] = 1;
       continue;
     }
     for (const std::uint32_t v : t) boxes[f].add(m.vertices[v]);
     items.push_back(f);
   }
+  const std::vector<char> star = star_corners(m, flat, budget);
   const BoxTree tree(boxes, items, budget);
   // Each task takes some pairs of the tree's nodes and finds the pairs of
   // triangles under them; the budget is checked before each task and every
@@ -277,7 +411,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(con
         tree.join(tasks[t], [&](std::uint32_t f, std::uint32_t g) {
           if ((++candidates & 255) == 0) budget.check();
           if (g < f) std::swap(f, g);
-          if (faces_meet(m, f, g)) found[t].emplace_back(f, g);
+          if (faces_meet(m, star, f, g)) found[t].emplace_back(f, g);
         });
       },
       budget);
