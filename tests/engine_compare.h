@@ -102,8 +102,10 @@ inline std::size_t exact_self_intersections(const plane::PlaneMesh& pm) {
   const std::vector<plane::Point>& points = *held;
   for (const std::uint32_t i : which) {
     const plane::Point& p = points[i];
-    mpq_class c[3] = {
-        {to_mpz(p.x), to_mpz(p.w)}, {to_mpz(p.y), to_mpz(p.w)}, {to_mpz(p.z), to_mpz(p.w)}};
+    const plane::Coord w = p.weight();
+    mpq_class c[3] = {{to_mpz(p.coord(0)), to_mpz(w)},
+                      {to_mpz(p.coord(1)), to_mpz(w)},
+                      {to_mpz(p.coord(2)), to_mpz(w)}};
     for (mpq_class& q : c) q.canonicalize();
     v.push_back(sm.add_vertex(K::Point_3(K::FT(c[0]), K::FT(c[1]), K::FT(c[2]))));
   }

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <versor/geometry.h>
+#include <versor/matrix.h>
 #include <versor/mesh.h>
+#include <versor/quaternion.h>
 
 #include <algorithm>
 #include <cmath>
@@ -92,10 +94,10 @@ Grid3 random_grid(std::mt19937_64& g, std::int64_t range) {
 // The exact value of plane q at the rational point p (GMP rationals).
 int rational_side(const Point& p, const Plane& q) {
   Mpz x[3], w, acc, t, n;
-  to_mpz(x[0].v, p.x);
-  to_mpz(x[1].v, p.y);
-  to_mpz(x[2].v, p.z);
-  to_mpz(w.v, p.w);
+  to_mpz(x[0].v, p.coord(0));
+  to_mpz(x[1].v, p.coord(1));
+  to_mpz(x[2].v, p.coord(2));
+  to_mpz(w.v, p.weight());
   for (int k = 0; k < 3; ++k) {
     mpz_set_si(n.v, q.n[k]);
     mpz_mul(t.v, n.v, x[k].v);
@@ -122,7 +124,7 @@ TEST(PlaneEngine, PointsWherePlanesMeetLieOnThemExactly) {
         q = plane_through(random_grid(g, range), random_grid(g, range), random_grid(g, range));
       } while (q.degenerate());
     }
-    const std::optional<Point> m = meet(p[0], p[1], p[2]);
+    const std::optional<Met> m = meet(p[0], p[1], p[2]);
     if (!m) continue;
     for (int k = 0; k < 3; ++k) {
       ASSERT_EQ(side(*m, p[k]), 0);
@@ -142,9 +144,9 @@ TEST(PlaneEngine, PointsWherePlanesMeetLieOnThemExactly) {
 int rational_compare(const Point& a, const Point& b, int axis) {
   Mpz x1, w1, x2, w2;
   to_mpz(x1.v, a.coord(axis));
-  to_mpz(w1.v, a.w);
+  to_mpz(w1.v, a.weight());
   to_mpz(x2.v, b.coord(axis));
-  to_mpz(w2.v, b.w);
+  to_mpz(w2.v, b.weight());
   mpz_mul(x1.v, x1.v, w2.v);
   mpz_mul(x2.v, x2.v, w1.v);
   return mpz_cmp(x1.v, x2.v) > 0 ? 1 : mpz_cmp(x1.v, x2.v) < 0 ? -1 : 0;
@@ -165,7 +167,7 @@ TEST(PlaneEngine, CoordinatesCompareExactly) {
         p[k] = plane_through(random_grid(g, range), random_grid(g, range), random_grid(g, range));
       } while (p[k].degenerate());
     }
-    const std::optional<Point> a = meet(p[0], p[1], p[2]), b = meet(p[3], p[4], p[5]);
+    const std::optional<Met> a = meet(p[0], p[1], p[2]), b = meet(p[3], p[4], p[5]);
     if (!a || !b) continue;
     for (int axis = 0; axis < 3; ++axis) {
       ASSERT_EQ(compare_coord(*a, *b, axis), rational_compare(*a, *b, axis));
@@ -174,14 +176,14 @@ TEST(PlaneEngine, CoordinatesCompareExactly) {
     Plane thrice[3];
     for (int k = 0; k < 3; ++k)
       thrice[k] = Plane(3 * p[3 + k].n[0], 3 * p[3 + k].n[1], 3 * p[3 + k].n[2], 3 * p[3 + k].d);
-    const std::optional<Point> c = meet(thrice[0], thrice[1], thrice[2]);
+    const std::optional<Met> c = meet(thrice[0], thrice[1], thrice[2]);
     ASSERT_TRUE(c.has_value());
-    ASSERT_FALSE(c->w == b->w);  // (another form)
+    ASSERT_FALSE(c->weight() == b->weight());  // (another form)
     ASSERT_TRUE(same_point(*b, *c));
     ASSERT_EQ(same_point(*a, *c), same_point(*a, *b));
     // A point a hair from b (one plane moved by one unit of its offset: far
     // below what the doubles can tell), in both of b's forms.
-    const std::optional<Point> near =
+    const std::optional<Met> near =
         meet(p[3], p[4], Plane(p[5].n[0], p[5].n[1], p[5].n[2], p[5].d + 1));
     ASSERT_TRUE(near.has_value());
     for (int axis = 0; axis < 3; ++axis) {
@@ -208,7 +210,7 @@ TEST(PlaneEngine, IntegerMeetingPointsAreGridPoints) {
         q = plane_through(at, random_grid(g, kLimit / 2), random_grid(g, kLimit / 2));
       } while (q.degenerate());
     }
-    const std::optional<Point> m = meet(p[0], p[1], p[2]);
+    const std::optional<Met> m = meet(p[0], p[1], p[2]);
     if (!m) continue;
     ASSERT_TRUE(m->grid);
     for (int k = 0; k < 3; ++k) {
@@ -219,7 +221,7 @@ TEST(PlaneEngine, IntegerMeetingPointsAreGridPoints) {
   }
   EXPECT_GT(met, 1990);
   // The planes of a box's corner: normals of length 6, 4 and 10 (W = 240).
-  const std::optional<Point> corner =
+  const std::optional<Met> corner =
       meet(Plane(6, 0, 0, -6 * 7), Plane(0, -4, 0, 4 * -5), Plane(0, 0, 10, -10 * 1000));
   ASSERT_TRUE(corner.has_value());
   EXPECT_TRUE(corner->grid);
@@ -228,7 +230,7 @@ TEST(PlaneEngine, IntegerMeetingPointsAreGridPoints) {
   EXPECT_EQ(corner->g(2), 1000);
   // x = 7 + 2^-40: its double is within 1e-12 of 7, but it is no grid point.
   const std::int64_t n = std::int64_t{1} << 40;
-  const std::optional<Point> off =
+  const std::optional<Met> off =
       meet(Plane(n, 0, 0, -(7 * static_cast<i128>(n) + 1)), Plane(0, 1, 0, 5), Plane(0, 0, 1, 0));
   ASSERT_TRUE(off.has_value());
   EXPECT_FALSE(off->grid);
@@ -406,6 +408,54 @@ TEST(PlaneEngine, AChainKeepsItsEarlierResultsPointsAndDropsThemInTime) {
   }
   EXPECT_TRUE(kept_unused);
   EXPECT_TRUE(compacted);
+}
+
+// Points that are not grid points keep their coordinates in pools that a
+// chain's results share (each step appends to the pool of the step before):
+// every result of a chain stays valid as later steps append, a branch from
+// an earlier result gets a pool of its own, and the chain's end reads its
+// points from the pools as handed on.
+TEST(PlaneEngine, AChainsResultsShareTheirPointsCoordinatesSafely) {
+  const Mesh start = cube_mesh({20, 20, 20}, false);
+  const Expression ex = pair(BoolOp::Difference);
+  std::vector<std::shared_ptr<const PlaneMesh>> chain;
+  auto cut = [](int i) {
+    // A bar turned about two axes (its corners and its crossings with the
+    // box are not grid points), through the box at a point of a 4 x 3 grid.
+    const Mat4 turn = Mat4::rotation(Quat::from_axis_angle({1, 2, 0.5 * i}, 17.0 + 7 * i));
+    return transformed(cube_mesh({2, 2, 40}, true),
+                       Mat4::translation({3.0 + 4.5 * (i % 4), 4.0 + 6 * (i / 4 % 3), 10}) * turn);
+  };
+  auto checked = [](const PlaneMesh& r, const std::string& what) {
+    const Mesh m = to_mesh(r);
+    EXPECT_TRUE(check_manifold(m).ok()) << what << ": " << check_manifold(m).describe();
+    EXPECT_NEAR(volume(m), r.volume, 1e-9 * r.volume) << what;
+    return volume(m);
+  };
+  bool made = false;
+  for (int i = 0; i < 12; ++i) {
+    const Mesh c = cut(i);
+    const Operand first =
+        chain.empty() ? Operand{&start, nullptr} : Operand{nullptr, chain.back().get()};
+    chain.push_back(evaluate({first, Operand{&c, nullptr}}, ex));
+    if (auto p = chain.back()->cache.peek())
+      for (const Point& q : *p) made = made || !q.grid;
+    EXPECT_LT(chain.back()->volume, i == 0 ? 8000 : chain[chain.size() - 2]->volume);
+  }
+  EXPECT_TRUE(made);  // (the chain does have points off the grid)
+  // A branch from the sixth result, after the chain went on from it.
+  const Mesh other = cut(20);
+  const auto branch = evaluate({Operand{nullptr, chain[5].get()}, Operand{&other, nullptr}}, ex);
+  const auto fresh = evaluate({Operand{&start, nullptr}, Operand{&other, nullptr}}, ex);
+  // Every result as it was, read back by its points (cached or met again).
+  for (std::size_t i = 0; i < chain.size(); ++i) checked(*chain[i], "step " + std::to_string(i));
+  const double b = checked(*branch, "the branch");
+  EXPECT_LT(b, chain[5]->volume);
+  EXPECT_GT(b, chain[5]->volume - (8000 - fresh->volume) - 1e-6);
+  // The chain goes on from its end after the branch, and from the branch.
+  const Mesh last = cut(21);
+  checked(*evaluate({Operand{nullptr, chain.back().get()}, Operand{&last, nullptr}}, ex), "on");
+  checked(*evaluate({Operand{nullptr, branch.get()}, Operand{&last, nullptr}}, ex), "branch on");
 }
 
 }  // namespace

@@ -134,6 +134,10 @@ double margin_for(const Box3& b) {
 struct Scene {
   Grid grid;
   std::vector<Point> points;
+  // Where the coordinates of `points` are: pools that came with them (an
+  // earlier result's) and the scene's own, for the points it made.
+  PointPools pools;
+  std::shared_ptr<PointPool> own = std::make_shared<PointPool>();
   std::vector<Plane> planes;
   // Faces (CSR): operand, supporting plane, corners [begin, begin + count).
   std::vector<std::uint32_t> op, support, begin{0};
@@ -161,6 +165,8 @@ struct Scene {
   void clear() {
     grid = {};
     points.clear();
+    pools.clear();
+    own = std::make_shared<PointPool>();  // (the last result may hold the old one)
     planes.clear();
     op.clear();
     support.clear();
@@ -527,13 +533,13 @@ bool add_planar(Scene& sc, const Mesh& m, const PlanarFaces& faces) {
   std::vector<Point> corners;
   for (std::size_t v = 0; v < count.size(); ++v) {
     if (!count[v]) continue;
-    const std::optional<Point> q = meet(pl[at[v][0]], pl[at[v][1]], pl[at[v][2]]);
+    const std::optional<Met> q = meet(pl[at[v][0]], pl[at[v][1]], pl[at[v][2]]);
     if (!q) return false;
     const double off =
         std::fabs(q->ax - p[v][0]) + std::fabs(q->ay - p[v][1]) + std::fabs(q->az - p[v][2]);
     if (!(off < 0.5)) return false;  // ill-conditioned: corner snapping does better
     index[v] = base + static_cast<std::uint32_t>(corners.size());
-    corners.push_back(*q);
+    corners.push_back(sc.own->home(*q));
   }
   auto point = [&](std::uint32_t v) -> const Point& { return corners[index[v] - base]; };
   // Each edge lies on the plane of the face across, flipped (the face is
@@ -616,9 +622,9 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
   const bool first = point_base == 0 && sc.box.empty();
   std::vector<Point> kept;
   std::vector<Box3> kept_boxes;
-  const bool cached = same &&
-                      pm.cache.take(first ? sc.points : kept, first ? sc.box : kept_boxes) &&
-                      (first ? sc.points : kept).size() == pm.points.size();
+  const bool cached =
+      same && pm.cache.take(first ? sc.points : kept, sc.pools, first ? sc.box : kept_boxes) &&
+      (first ? sc.points : kept).size() == pm.points.size();
   if (first && (!cached || sc.box.size() != pm.faces())) sc.box.clear();
   if (!cached && first) sc.points.clear();
   if (cached && !first && kept_boxes.size() == pm.faces())
@@ -631,6 +637,9 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
       }
     }
   }
+  if (!cached)
+    sc.own->reserve(static_cast<std::size_t>(std::count_if(
+        pm.points.begin(), pm.points.end(), [](const Corner& c) { return !c.grid; })));
   for (std::size_t n = cached ? pm.points.size() : 0; n < pm.points.size(); ++n) {
     const Corner& c = pm.points[n];
     if (c.grid) {
@@ -642,9 +651,9 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
     } else {
       const std::uint32_t a0 = plane_base + c.at[0], a1 = plane_base + c.at[1],
                           a2 = plane_base + c.at[2];
-      const std::optional<Point> q = meet(sc.planes[a0], sc.planes[a1], sc.planes[a2]);
+      const std::optional<Met> q = meet(sc.planes[a0], sc.planes[a1], sc.planes[a2]);
       if (!q) throw Unsupported("a corner of an earlier result has lost its planes");
-      sc.points.push_back(*q);
+      sc.points.push_back(sc.own->home(*q));
       sc.points.back().def = {a0, a1, a2};
     }
   }
@@ -1011,6 +1020,7 @@ struct Sub {
   std::vector<std::uint32_t> edge_cell;  // per edge of the face: a cell along it
   std::vector<char> touched;             // per edge: another operand's face may touch it
   std::vector<Point> local;
+  PointPool pool;  // the coordinates of `local`
   std::vector<HalfEdge> he;
   std::vector<Cell> cells;
   std::vector<Box3> box;  // per cell, while the face is split and classified
@@ -1132,9 +1142,9 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
     walk_sign.push_back(sign[i]);
     const std::size_t j = (i + 1) % m;
     if (sign[i] * sign[j] >= 0) continue;
-    const std::optional<Point> w = meet(sf, plane_at(sc, sub.he[loop[i]].plane), plane_at(sc, x));
+    const std::optional<Met> w = meet(sf, plane_at(sc, sub.he[loop[i]].plane), plane_at(sc, x));
     if (!w) throw Unsupported("a splitting plane meets an edge in no point");
-    sub.local.push_back(*w);
+    sub.local.push_back(sub.pool.home(*w));
     sub.local.back().def = {sc.support[sub.face], sub.he[loop[i]].plane >> 1, x >> 1};
     split_edge(sub, loop[i], kLocal | static_cast<std::uint32_t>(sub.local.size() - 1));
     walk.push_back(sub.he[loop[i]].next);  // starts at the new corner, which lies on x
@@ -1301,6 +1311,9 @@ class SceneLease {
  public:
   SceneLease() : scene_(free_.empty() ? std::make_unique<Scene>() : take()) { scene_->clear(); }
   ~SceneLease() {
+    // (Not the points' pools: the result, if any, holds those it needs.)
+    scene_->pools.clear();
+    scene_->own.reset();
     if (free_.size() < 2) free_.push_back(std::move(scene_));
   }
   SceneLease(const SceneLease&) = delete;
@@ -1858,7 +1871,8 @@ bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t s
 // that keeps an earlier one's points and planes (a chain's step) leaves the
 // ones it cut away; each compaction costs what renumbering at every step
 // did.
-void compact(PlaneMesh& m, std::vector<Point>& made, const std::vector<char>& used) {
+void compact(PlaneMesh& m, std::vector<Point>& made, PointPools& pools,
+             const std::vector<char>& used) {
   std::vector<char> plane_used(m.planes.size(), 0);
   for (const std::uint32_t p : m.support) plane_used[p] = 1;
   for (const std::uint32_t p : m.edge) plane_used[p] = 1;
@@ -1882,18 +1896,31 @@ void compact(PlaneMesh& m, std::vector<Point>& made, const std::vector<char>& us
   }
   m.planes.resize(n);
   n = 0;
+  // The points' coordinates stay in the pools they are in until those hold
+  // as many again of points dropped since: then they move to one pool.
+  // (Moved at every compaction, they were all copied beside themselves.)
+  std::size_t live = 0, held = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) live += used[v] && !made[v].grid;
+  for (const auto& p : pools) held += p->size();
+  std::shared_ptr<PointPool> pool;
+  if (held > 2 * live + 4096) {
+    pool = std::make_shared<PointPool>();
+    pool->claim(nullptr, &m);
+    pool->reserve(live);
+  }
   for (std::size_t v = 0; v < m.points.size(); ++v) {
     if (!used[v]) continue;
     Corner c = m.points[v];
     if (!c.grid)
       for (std::uint32_t& p : c.at) p = new_plane[p];
     m.points[n] = c;
-    made[n] = made[v];
+    made[n] = pool ? pool->home(made[v]) : made[v];
     if (!c.grid) made[n].def = c.at;
     new_point[v] = n++;
   }
   m.points.resize(n);
   made.resize(n);
+  if (pool) pools.assign(1, pool);
   for (std::uint32_t& p : m.support) p = new_plane[p];
   for (std::uint32_t& p : m.edge) p = new_plane[p];
   for (std::uint32_t& v : m.corner) v = new_point[v];
@@ -2165,6 +2192,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         subs[i].cells.shrink_to_fit();
         subs[i].bsp.shrink_to_fit();
         subs[i].local.shrink_to_fit();
+        subs[i].pool.shrink(subs[i].local);
       },
       budget);
   for (const Sub& s : subs) stats.cells += s.cells.size();
@@ -2769,10 +2797,37 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   };
   std::vector<Point> appended;  // (with a kept solid, its points are moved in after)
   std::vector<Point>& add = kept_solid ? appended : made;
+  // The new points' coordinates (copied from the split faces' pools and the
+  // scene's) go to a pool of the result's; with a kept solid, its points
+  // draw on the pools they came with, and the new ones are appended to the
+  // one the kept solid's own went to, when no other result has appended to
+  // it since. (With a pool a step, each a few kilobytes that outlive the
+  // step's other arrays, a chain's peak RSS was 3-5 MB higher.)
+  std::shared_ptr<PointPool> pool;
+  PointPools pools;
+  if (kept_solid) {
+    pools = sc.pools;
+    if (sc.own->size() != 0) pools.push_back(sc.own);
+    for (const auto& p : sc.pools)
+      if (p->claim(kept_solid, out.get())) {
+        pool = p;
+        break;
+      }
+  }
+  if (!pool) {
+    pool = std::make_shared<PointPool>();
+    pool->claim(nullptr, out.get());
+    pools.push_back(pool);
+  }
+  {
+    std::size_t made_here = 0;
+    for (std::size_t id = kept_points; id < rep.size(); ++id) made_here += !point(rep[id]).grid;
+    pool->reserve(made_here);
+  }
   for (std::size_t id = kept_points; id < rep.size(); ++id) {
     if ((++serial & 0xffff) == 0) budget.check();
     const Point& p = point(rep[id]);
-    add.push_back(p);
+    add.push_back(pool->home(p));
     if (p.grid) {
       // (A grid point made where planes of this scene met names them in its
       // def; the next evaluation numbers its planes anew, and side_at would
@@ -3057,7 +3112,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       },
       budget);
   out->volume = volume / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
-  if (kept_solid) compact(*out, made, used);
+  if (kept_solid) compact(*out, made, pools, used);
   // With a kept solid (a chain, likely to go on), each face's box too, for
   // the next step: a face off the seam has its scene box.
   std::vector<Box3> boxes;
@@ -3074,7 +3129,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       boxes.push_back(b.grown(margin_for(b)));
     }
   }
-  out->cache.keep(std::move(made), std::move(boxes));
+  out->cache.keep(std::move(made), std::move(pools), std::move(boxes));
   stats.output_faces = out->faces();
   stats.output_ms = ms_since(t0);
   // One line of figures per evaluation, for bench/ (VERSOR_ENGINE_STATS=1).

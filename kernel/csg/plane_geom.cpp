@@ -22,21 +22,22 @@ Side value(const Point& p, const Plane& q) {
     for (int i = 0; i < 3; ++i) put(i, static_cast<i128>(n) * static_cast<i128>(x.limb[i]));
     put(3, static_cast<i128>(n) * static_cast<std::int64_t>(x.limb[3]));
   };
-  term(q.n[0], p.x);
-  term(q.n[1], p.y);
-  term(q.n[2], p.z);
+  const Exact& e = *p.ex;  // (p is not a grid point)
+  term(q.n[0], e.x);
+  term(q.n[1], e.y);
+  term(q.n[2], e.z);
   // d·W, d = hi·2^64 + lo (lo unsigned).
   const auto ud = static_cast<exact::u128>(static_cast<i128>(q.d));
   const auto lo = static_cast<std::uint64_t>(ud);
   const auto hi = static_cast<std::int64_t>(static_cast<i128>(q.d) >> 64);
   for (int i = 0; i < 3; ++i) {
-    const exact::u128 u = static_cast<exact::u128>(lo) * p.w.limb[i];  // two unsigned words
+    const exact::u128 u = static_cast<exact::u128>(lo) * e.w.limb[i];  // two unsigned words
     c[i] += static_cast<i128>(static_cast<std::uint64_t>(u));
     c[i + 1] += static_cast<i128>(static_cast<std::uint64_t>(u >> 64));
   }
-  put(3, static_cast<i128>(lo) * static_cast<std::int64_t>(p.w.limb[3]));
-  for (int i = 0; i < 3; ++i) put(i + 1, static_cast<i128>(hi) * static_cast<i128>(p.w.limb[i]));
-  c[4] += static_cast<i128>(hi) * static_cast<std::int64_t>(p.w.limb[3]);  // (its low word counts)
+  put(3, static_cast<i128>(lo) * static_cast<std::int64_t>(e.w.limb[3]));
+  for (int i = 0; i < 3; ++i) put(i + 1, static_cast<i128>(hi) * static_cast<i128>(e.w.limb[i]));
+  c[4] += static_cast<i128>(hi) * static_cast<std::int64_t>(e.w.limb[3]);  // (its low word counts)
   Side r;
   for (int j = 0; j < 4; ++j) {
     r.limb[j] = static_cast<std::uint64_t>(c[j]);
@@ -138,7 +139,7 @@ using exact::u128;
 
 }  // namespace
 
-std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c) {
+std::optional<Met> meet(const Plane& a, const Plane& b, const Plane& c) {
   auto cross = [](const Plane& p, const Plane& q, int k) {
     const int i = (k + 1) % 3, j = (k + 2) % 3;
     return static_cast<i128>(p.n[i]) * q.n[j] - static_cast<i128>(p.n[j]) * q.n[i];
@@ -154,10 +155,11 @@ std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c) {
   Coord x[3];
   for (int k = 0; k < 3; ++k)
     x[k] = -(product(a.d, bc[k]) + product(b.d, ca[k]) + product(c.d, ab[k]));
-  return Point::homogeneous(x[0], x[1], x[2], w);
+  return Met::homogeneous(x[0], x[1], x[2], w);
 }
 
 int side_exact(const Point& p, const Plane& q) {
+  if (p.grid) return sgn(grid_value(p, q));
   return value(p, q).sign();
 }
 
@@ -192,8 +194,9 @@ int compare_coord(const Point& a, const Point& b, int axis) {
   // One W (a point met again from the same three planes, in any order, has
   // the same coordinates: the weld compares such copies by the thousand):
   // the coordinates compare as they are (W > 0).
-  if (a.w == b.w && !a.grid && !b.grid) return compare(a.coord(axis), b.coord(axis));
-  const Order u = exact::mul<7>(a.coord(axis), b.w), v = exact::mul<7>(b.coord(axis), a.w);
+  if (!a.grid && !b.grid && a.ex->w == b.ex->w) return compare(a.coord(axis), b.coord(axis));
+  const Order u = exact::mul<7>(a.coord(axis), b.weight()),
+              v = exact::mul<7>(b.coord(axis), a.weight());
   return compare(u, v);
 }
 

@@ -22,10 +22,15 @@
 // back to the integers only when the sign is uncertain.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <optional>
+#include <vector>
 
 #include "csg/exact_int.h"
 
@@ -137,12 +142,21 @@ inline Plane edge_plane(const Grid3& a, const Grid3& b, int axis, const Grid3& c
   return Plane(n[0], n[1], n[2], d);
 }
 
-// A point in homogeneous integer coordinates (X/W, Y/W, Z/W), W > 0. A grid
-// point (W = 1) has its coordinates exactly in its doubles too (|c| < 2^30),
-// so its predicates need no filter.
-struct Point {
+// The homogeneous integer coordinates (X, Y, Z, W), W > 0, of a point that
+// is not on the grid.
+struct Exact {
   Coord x, y, z, w;
+};
+
+// A point (X/W, Y/W, Z/W). A grid point (W = 1) has its coordinates exactly
+// in its doubles (|c| < 2^30), so its predicates need no filter and it
+// needs no Exact; another point's Exact is held out of line, in the
+// PointPool of the array that holds the point (48 bytes a point, where
+// the coordinates in line made every point 168: a model's grid points are
+// most of them).
+struct Point {
   double ax = 0, ay = 0, az = 0;  // X/W, ... in grid units (approximately; exactly, when grid)
+  const Exact* ex = nullptr;      // not a grid point: its coordinates
   // Bookkeeping of the engine: three planes (indices in the table the point
   // came with) that meet here, for a point that is not on the grid.
   std::array<std::uint32_t, 3> def{~0u, ~0u, ~0u};
@@ -151,35 +165,56 @@ struct Point {
   static Point on_grid(const Grid3& c) {
     Point p;
     p.grid = true;
-    p.x = Coord(c[0]);
-    p.y = Coord(c[1]);
-    p.z = Coord(c[2]);
-    p.w = Coord(1);
     p.ax = static_cast<double>(c[0]);
     p.ay = static_cast<double>(c[1]);
     p.az = static_cast<double>(c[2]);
     return p;
   }
+  double approx(int axis) const { return axis == 0 ? ax : axis == 1 ? ay : az; }
+  // A grid point's coordinate (exact: its double holds an integer below 2^53).
+  std::int64_t g(int axis) const { return static_cast<std::int64_t>(approx(axis)); }
+  // The exact homogeneous coordinates (a grid point's: its own and 1).
+  Coord coord(int axis) const {
+    if (grid) return Coord(g(axis));
+    return axis == 0 ? ex->x : axis == 1 ? ex->y : ex->z;
+  }
+  Coord weight() const { return grid ? Coord(1) : ex->w; }
+};
+static_assert(sizeof(Point) == 48);
+
+// A point as meet() makes it, with its coordinates beside it until an array
+// takes it (PointPool::home). (A copy points at its own coordinates; a
+// Point sliced from it points at these, and lives no longer than they do.)
+struct Met : Point {
+  Exact e;
+
+  Met() = default;
+  Met(const Met& o) : Point(o), e(o.e) { fix(); }
+  Met& operator=(const Met& o) {
+    Point::operator=(o);
+    e = o.e;
+    fix();
+    return *this;
+  }
   // From exact homogeneous coordinates (any sign of W, W != 0).
-  static Point homogeneous(Coord x, Coord y, Coord z, Coord w) {
+  static Met homogeneous(Coord x, Coord y, Coord z, Coord w) {
     if (w.negative()) {
       x = -x;
       y = -y;
       z = -z;
       w = -w;
     }
+    Met p;
     if (w == Coord(1)) {
       // A grid point after all. (Its coordinates are read back from its
       // doubles, g(): exact below 2^53, and every point the engine keeps
       // lies in the grid's box, below 2^31.)
-      return on_grid({static_cast<std::int64_t>(x.limb[0]), static_cast<std::int64_t>(y.limb[0]),
-                      static_cast<std::int64_t>(z.limb[0])});
+      p.set_grid({static_cast<std::int64_t>(x.limb[0]), static_cast<std::int64_t>(y.limb[0]),
+                  static_cast<std::int64_t>(z.limb[0])});
+      return p;
     }
-    Point p;
-    p.x = x;
-    p.y = y;
-    p.z = z;
-    p.w = w;
+    p.e = {x, y, z, w};
+    p.ex = &p.e;
     // Each of X and W to within 2^-53 + 2^-64 of itself (to_double), the
     // quotient rounded once more: X/W within 3.1 · 2^-53 (side() relies on it).
     const double fw = w.to_double();
@@ -204,19 +239,87 @@ struct Point {
       if (low(ix) == x.limb[0] && low(iy) == y.limb[0] && low(iz) == z.limb[0] &&
           exact::mul_small(w, ix) == x && exact::mul_small(w, iy) == y &&
           exact::mul_small(w, iz) == z)
-        return on_grid({ix, iy, iz});
+        p.set_grid({ix, iy, iz});
     }
     return p;
   }
-  double approx(int axis) const { return axis == 0 ? ax : axis == 1 ? ay : az; }
-  const Coord& coord(int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
-  // A grid point's coordinate (exact: its double holds an integer below 2^53).
-  std::int64_t g(int axis) const { return static_cast<std::int64_t>(approx(axis)); }
+
+ private:
+  void fix() { ex = grid ? nullptr : &e; }
+  void set_grid(const Grid3& c) {
+    Point::operator=(on_grid(c));
+    e = {};
+  }
 };
-static_assert(sizeof(Point) == 168);
+
+// The Exacts of an array of points: each point the array takes that is not
+// on the grid gets its coordinates copied here, into blocks that never move,
+// until the pool goes. (An empty pool allocates nothing: every split face
+// has one, and a deque's first block made 8 MB of the sphere grid's peak.)
+class PointPool {
+ public:
+  Point home(const Point& p) {
+    if (p.grid) return p;
+    if (used_ == room_) {
+      room_ = room_ == 0 ? 8 : std::min<std::size_t>(2 * room_, 1024);
+      blocks_.emplace_back(new Slot[room_]);
+      used_ = 0;
+    }
+    Exact* e = new (&blocks_.back()[used_++]) Exact(*p.ex);
+    ++size_;
+    Point q = p;
+    q.ex = e;
+    return q;
+  }
+  // Room for n more in the last block (a new block of at least n, twice
+  // the last one's size if that is more: a chain's steps append to one pool).
+  void reserve(std::size_t n) {
+    if (room_ - used_ >= n || n == 0) return;
+    room_ = std::max(n, std::min<std::size_t>(2 * room_, std::size_t{1} << 12));
+    blocks_.emplace_back(new Slot[room_]);
+    used_ = 0;
+  }
+  // Whether the caller may append to the pool: it is the one whose result
+  // `from` was the last to (or, with from = null, the first), and `to` is
+  // now. Points that draw on the pool keep their coordinates as an append
+  // leaves them; two evaluations may not append at once, and only one of
+  // two that start from the same result can claim it.
+  bool claim(const void* from, const void* to) { return tip_.compare_exchange_strong(from, to); }
+  // The coordinates of `points`, which are all the points that draw on this
+  // pool, moved into one block of their number (blocks that grow by
+  // doubling leave a third of their room unused, on average).
+  void shrink(std::vector<Point>& points) {
+    std::size_t n = 0;
+    for (const Point& p : points) n += !p.grid;
+    if (blocks_.size() <= 1 && used_ == n) return;
+    std::unique_ptr<Slot[]> one(new Slot[n]);
+    std::size_t k = 0;
+    for (Point& p : points) {
+      if (p.grid) continue;
+      p.ex = new (&one[k++]) Exact(*p.ex);
+    }
+    blocks_.clear();
+    blocks_.push_back(std::move(one));
+    room_ = used_ = size_ = n;
+  }
+  // The coordinates held (of points dropped since, too).
+  std::size_t size() const { return size_; }
+
+ private:
+  // Room for an Exact, left as it is until one is put there (a block's
+  // unused room is not touched: fresh pages cost a fault each).
+  struct Slot {
+    alignas(Exact) unsigned char bytes[sizeof(Exact)];
+  };
+  std::vector<std::unique_ptr<Slot[]>> blocks_;
+  std::size_t used_ = 0, room_ = 0, size_ = 0;
+  std::atomic<const void*> tip_{nullptr};
+};
+// The pools an array of points draws on (kept alive with it).
+using PointPools = std::vector<std::shared_ptr<PointPool>>;
 
 // Where three planes meet; none when their normals are linearly dependent.
-std::optional<Point> meet(const Plane& a, const Plane& b, const Plane& c);
+std::optional<Met> meet(const Plane& a, const Plane& b, const Plane& c);
 
 // The side of p relative to q: +1 (where n points), 0 (on it), -1.
 int side_exact(const Point& p, const Plane& q);

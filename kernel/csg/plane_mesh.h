@@ -56,21 +56,23 @@ class PointCache {
   // The points, and (if not empty) each face's box in grid units as the
   // evaluation had it (a chain's next step need not read every face's
   // corners again).
-  void keep(std::vector<Point> points, std::vector<Box3> boxes = {}) {
-    auto p = std::make_shared<Made>(Made{std::move(points), std::move(boxes)});
+  void keep(std::vector<Point> points, PointPools pools, std::vector<Box3> boxes = {}) {
+    auto p = std::make_shared<Made>(Made{std::move(points), std::move(pools), std::move(boxes)});
     const std::lock_guard<std::mutex> g(m_);
     made_ = std::move(p);
   }
   // The points and boxes, taken out of the cache: the arrays themselves
   // when nothing else holds them (to_mesh may be reading the points; then
-  // copies). False when there are none.
-  bool take(std::vector<Point>& points, std::vector<Box3>& boxes) const {
+  // copies), and the pools their coordinates are in (added to `pools`).
+  // False when there are none.
+  bool take(std::vector<Point>& points, PointPools& pools, std::vector<Box3>& boxes) const {
     std::shared_ptr<Made> p;
     {
       const std::lock_guard<std::mutex> g(m_);
       p = std::move(made_);
     }
     if (!p) return false;
+    pools.insert(pools.end(), p->pools.begin(), p->pools.end());
     if (p.use_count() == 1) {
       points = std::move(p->points);
       boxes = std::move(p->boxes);
@@ -89,6 +91,7 @@ class PointCache {
  private:
   struct Made {
     std::vector<Point> points;
+    PointPools pools;
     std::vector<Box3> boxes;
   };
   mutable std::mutex m_;

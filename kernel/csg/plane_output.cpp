@@ -182,22 +182,28 @@ std::shared_ptr<const std::vector<Point>> PlaneMesh::made_points(
     const std::vector<Plane>& made) const {
   if (auto kept = cache.peek())
     return kept;  // (a copy of 200 bytes a point cost more than to_mesh)
-  auto held = std::make_shared<std::vector<Point>>();
-  std::vector<Point>& out = *held;
+  struct Held {
+    std::vector<Point> points;
+    PointPool pool;
+  };
+  auto held = std::make_shared<Held>();
+  std::vector<Point>& out = held->points;
   out.reserve(points.size());
+  held->pool.reserve(static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), [](const Corner& c) { return !c.grid; })));
   for (const Corner& c : points) {
     if (c.grid) {
       out.push_back(
           Point::on_grid({static_cast<std::int32_t>(c.at[0]), static_cast<std::int32_t>(c.at[1]),
                           static_cast<std::int32_t>(c.at[2])}));
     } else {
-      const std::optional<Point> p = meet(made[c.at[0]], made[c.at[1]], made[c.at[2]]);
+      const std::optional<Met> p = meet(made[c.at[0]], made[c.at[1]], made[c.at[2]]);
       if (!p) throw Error(ErrorCode::Geometry, "a corner of a boolean result has lost its planes");
-      out.push_back(*p);
+      out.push_back(held->pool.home(*p));
       out.back().def = c.at;
     }
   }
-  return held;
+  return {held, &held->points};
 }
 
 std::size_t triangle_count(const PlaneMesh& m) {
