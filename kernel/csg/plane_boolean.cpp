@@ -1043,23 +1043,6 @@ const Point& point_of(const Scene& sc, const Sub& sub, std::uint32_t v) {
   return v & kLocal ? sub.local[v & ~kLocal] : sc.points[v];
 }
 
-// The side of a cell's corner v to plane ref; a lazy point of the face that
-// needs its exact test gets its coordinates first (corners that lie on
-// planes they were not made from are tested again and again: a sphere
-// grid met 100,000 points again to test them).
-int side_of_corner(const Scene& sc, Sub& sub, std::uint32_t v, std::uint32_t ref) {
-  if (!(v & kLocal) || !sub.local[v & ~kLocal].lazy) return side_ref(point_of(sc, sub, v), sc, ref);
-  Point& p = sub.local[v & ~kLocal];
-  const std::uint32_t j = ref >> 1;
-  if (p.def[0] == j || p.def[1] == j || p.def[2] == j) return 0;
-  int s = side_filtered(p, sc.planes[j]);
-  if (s == kUnsure) {
-    p = sub.pool.home(p);
-    s = side_exact(p, sc.planes[j]);
-  }
-  return ref & 1 ? -s : s;
-}
-
 void cell_box(const Scene& sc, Sub& sub, std::uint32_t c) {
   std::uint32_t h = sub.cells[c].edge;
   Box3 b = Box3::around(&point_of(sc, sub, sub.he[h].v).ax);
@@ -1143,7 +1126,7 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
   sign.clear();
   for (std::uint32_t h = sub.cells[c].edge;;) {
     loop.push_back(h);
-    sign.push_back(side_of_corner(sc, sub, sub.he[h].v, x));
+    sign.push_back(side_ref(point_of(sc, sub, sub.he[h].v), sc, x));
     h = sub.he[h].next;
     if (h == sub.cells[c].edge) break;
   }
@@ -1161,10 +1144,7 @@ void split_edge(Sub& sub, std::uint32_t h, std::uint32_t w) {
     if (sign[i] * sign[j] >= 0) continue;
     const std::optional<Met> w = meet(sf, plane_at(sc, sub.he[loop[i]].plane), plane_at(sc, x));
     if (!w) throw Unsupported("a splitting plane meets an edge in no point");
-    // (Lazy: most of a face's points are cut away; those kept get their
-    // coordinates once the face's polygons are made.)
-    sub.local.push_back(Point::lazy_at(*w, sc.planes.data(),
-                                       {sc.support[sub.face], sub.he[loop[i]].plane >> 1, x >> 1}));
+    sub.local.push_back(sub.pool.home(*w));
     sub.local.back().def = {sc.support[sub.face], sub.he[loop[i]].plane >> 1, x >> 1};
     split_edge(sub, loop[i], kLocal | static_cast<std::uint32_t>(sub.local.size() - 1));
     walk.push_back(sub.he[loop[i]].next);  // starts at the new corner, which lies on x
@@ -2519,21 +2499,6 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   parallel_for(
       subs.size(),
       [&](std::size_t i) {
-        // The coordinates of the face's own points on its kept cells (their
-        // polygons are made of them, and emit_cells tests where their
-        // boundaries run straight on: on a plane, where only the exact test
-        // decides).
-        Sub& s = subs[i];
-        for (const Cell& c : s.cells) {
-          if (!c.keep) continue;
-          std::uint32_t h = c.edge;
-          do {
-            const std::uint32_t v = s.he[h].v;
-            if ((v & kLocal) && s.local[v & ~kLocal].lazy)
-              s.local[v & ~kLocal] = s.pool.home(s.local[v & ~kLocal]);
-            h = s.he[h].next;
-          } while (h != c.edge);
-        }
         emit_cells(sc, subs[i], base[i], pieces[i]);
         // (All but the face's own points are done with: the output's arrays
         // grow while they would stay, to its peak.)

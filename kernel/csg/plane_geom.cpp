@@ -22,8 +22,7 @@ Side value(const Point& p, const Plane& q) {
     for (int i = 0; i < 3; ++i) put(i, static_cast<i128>(n) * static_cast<i128>(x.limb[i]));
     put(3, static_cast<i128>(n) * static_cast<std::int64_t>(x.limb[3]));
   };
-  Exact met;
-  const Exact& e = p.lazy ? (met = lazy_exact(p)) : *p.ex;  // (p is not a grid point)
+  const Exact& e = *p.ex;  // (p is not a grid point)
   term(q.n[0], e.x);
   term(q.n[1], e.y);
   term(q.n[2], e.z);
@@ -159,12 +158,6 @@ std::optional<Met> meet(const Plane& a, const Plane& b, const Plane& c) {
   return Met::homogeneous(x[0], x[1], x[2], w);
 }
 
-Exact lazy_exact(const Point& p) {
-  const Plane* t = p.table();
-  const std::optional<Met> m = meet(t[p.def[0]], t[p.def[1]], t[p.def[2]]);
-  return m->e;  // (its planes met before, off the grid)
-}
-
 int side_exact(const Point& p, const Plane& q) {
   if (p.grid) return sgn(grid_value(p, q));
   return value(p, q).sign();
@@ -201,8 +194,7 @@ int compare_coord(const Point& a, const Point& b, int axis) {
   // One W (a point met again from the same three planes, in any order, has
   // the same coordinates: the weld compares such copies by the thousand):
   // the coordinates compare as they are (W > 0).
-  if (!a.grid && !b.grid && !a.lazy && !b.lazy && a.ex->w == b.ex->w)
-    return compare(a.coord(axis), b.coord(axis));
+  if (!a.grid && !b.grid && a.ex->w == b.ex->w) return compare(a.coord(axis), b.coord(axis));
   const Order u = exact::mul<7>(a.coord(axis), b.weight()),
               v = exact::mul<7>(b.coord(axis), a.weight());
   return compare(u, v);

@@ -154,35 +154,13 @@ struct Exact {
 // PointPool of the array that holds the point (48 bytes a point, where
 // the coordinates in line made every point 168: a model's grid points are
 // most of them).
-struct Point;
-struct Plane;
-// The coordinates of a lazy point, where its planes meet (a meet() again).
-Exact lazy_exact(const Point& p);
-
 struct Point {
   double ax = 0, ay = 0, az = 0;  // X/W, ... in grid units (approximately; exactly, when grid)
-  // Not a grid point: its coordinates; a lazy point: the table of planes
-  // its `def` indexes (as table()).
-  const Exact* ex = nullptr;
+  const Exact* ex = nullptr;      // not a grid point: its coordinates
   // Bookkeeping of the engine: three planes (indices in the table the point
   // came with) that meet here, for a point that is not on the grid.
   std::array<std::uint32_t, 3> def{~0u, ~0u, ~0u};
   bool grid = false;
-  // A point whose coordinates are not kept: met again from its planes when
-  // a predicate needs them. (A split face makes points by the thousand, most
-  // of them where the face is cut away; while faces are split, all of their
-  // points are held at once.)
-  bool lazy = false;
-  const Plane* table() const { return reinterpret_cast<const Plane*>(ex); }
-  static Point lazy_at(const Point& p, const Plane* table,
-                       const std::array<std::uint32_t, 3>& def) {
-    Point q = p;
-    if (q.grid) return q;
-    q.lazy = true;
-    q.ex = reinterpret_cast<const Exact*>(table);
-    q.def = def;
-    return q;
-  }
 
   static Point on_grid(const Grid3& c) {
     Point p;
@@ -198,10 +176,9 @@ struct Point {
   // The exact homogeneous coordinates (a grid point's: its own and 1).
   Coord coord(int axis) const {
     if (grid) return Coord(g(axis));
-    const Exact e = lazy ? lazy_exact(*this) : *ex;
-    return axis == 0 ? e.x : axis == 1 ? e.y : e.z;
+    return axis == 0 ? ex->x : axis == 1 ? ex->y : ex->z;
   }
-  Coord weight() const { return grid ? Coord(1) : lazy ? lazy_exact(*this).w : ex->w; }
+  Coord weight() const { return grid ? Coord(1) : ex->w; }
 };
 static_assert(sizeof(Point) == 48);
 
@@ -281,7 +258,6 @@ struct Met : Point {
 // has one, and a deque's first block made 8 MB of the sphere grid's peak.)
 class PointPool {
  public:
-  // (A lazy point gets its coordinates here.)
   Point home(const Point& p) {
     if (p.grid) return p;
     if (used_ == room_) {
@@ -289,11 +265,10 @@ class PointPool {
       blocks_.emplace_back(new Slot[room_]);
       used_ = 0;
     }
-    Exact* e = new (&blocks_.back()[used_++]) Exact(p.lazy ? lazy_exact(p) : *p.ex);
+    Exact* e = new (&blocks_.back()[used_++]) Exact(*p.ex);
     ++size_;
     Point q = p;
     q.ex = e;
-    q.lazy = false;
     return q;
   }
   // Room for n more in the last block (a new block of at least n, twice
@@ -315,12 +290,12 @@ class PointPool {
   // doubling leave a third of their room unused, on average).
   void shrink(std::vector<Point>& points) {
     std::size_t n = 0;
-    for (const Point& p : points) n += !p.grid && !p.lazy;
+    for (const Point& p : points) n += !p.grid;
     if (blocks_.size() <= 1 && used_ == n) return;
     std::unique_ptr<Slot[]> one(new Slot[n]);
     std::size_t k = 0;
     for (Point& p : points) {
-      if (p.grid || p.lazy) continue;
+      if (p.grid) continue;
       p.ex = new (&one[k++]) Exact(*p.ex);
     }
     blocks_.clear();
@@ -348,10 +323,11 @@ std::optional<Met> meet(const Plane& a, const Plane& b, const Plane& c);
 
 // The side of p relative to q: +1 (where n points), 0 (on it), -1.
 int side_exact(const Point& p, const Plane& q);
-// The side of p to q where the doubles tell it (p not a grid point), else
-// kUnsure.
-inline constexpr int kUnsure = 2;
-inline int side_filtered(const Point& p, const Plane& q) {
+inline int side(const Point& p, const Plane& q) {
+  if (p.grid) {
+    return sgn(static_cast<i128>(q.n[0]) * p.g(0) + static_cast<i128>(q.n[1]) * p.g(1) +
+               static_cast<i128>(q.n[2]) * p.g(2) + q.d);  // below 2^96: exact
+  }
   const double t0 = q.dn(0) * p.ax, t1 = q.dn(1) * p.ay, t2 = q.dn(2) * p.az;
   // The sign of n·X + d·W is that of n·(X/W) + d (W > 0). Each term below is
   // within 5.2 · 2^-53 of its exact value (X/W to 3.1 units of 2^-53, n_k and
@@ -362,15 +338,7 @@ inline int side_filtered(const Point& p, const Plane& q) {
       kFilter * ((std::fabs(t0) + std::fabs(t1)) + (std::fabs(t2) + std::fabs(q.dd)));
   if (s > bound) return 1;
   if (s < -bound) return -1;
-  return kUnsure;
-}
-inline int side(const Point& p, const Plane& q) {
-  if (p.grid) {
-    return sgn(static_cast<i128>(q.n[0]) * p.g(0) + static_cast<i128>(q.n[1]) * p.g(1) +
-               static_cast<i128>(q.n[2]) * p.g(2) + q.d);  // below 2^96: exact
-  }
-  const int s = side_filtered(p, q);
-  return s != kUnsure ? s : side_exact(p, q);
+  return side_exact(p, q);
 }
 
 // n_q · m for a direction m (|m_k| < 2^63): the derivative of q along m.
