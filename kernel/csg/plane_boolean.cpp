@@ -2496,19 +2496,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     return sub_of[g] != kNone || kept[g] != kept[f];
   };
   std::vector<std::vector<Poly>> pieces(subs.size());
+  // (The split faces' arrays stay to the end: freed here, as the output's
+  // arrays grow, they lowered its peak but took 5 to 16 ms of a sphere
+  // grid's output, 55,000 frees, most of memory the other thread had
+  // allocated.)
   parallel_for(
-      subs.size(),
-      [&](std::size_t i) {
-        emit_cells(sc, subs[i], base[i], pieces[i]);
-        // (All but the face's own points are done with: the output's arrays
-        // grow while they would stay, to its peak.)
-        Sub& sub = subs[i];
-        std::vector<HalfEdge>().swap(sub.he);
-        std::vector<Cell>().swap(sub.cells);
-        std::vector<BspNode>().swap(sub.bsp);
-        std::vector<Cand>().swap(sub.cands);
-      },
-      budget);
+      subs.size(), [&](std::size_t i) { emit_cells(sc, subs[i], base[i], pieces[i]); }, budget);
   std::vector<Poly> polys;
   std::vector<std::uint32_t> interior;  // untouched faces off the seam
   // A far face of the kept solid (whose edges are all linked) is off the
