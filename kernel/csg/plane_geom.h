@@ -255,7 +255,8 @@ struct Met : Point {
 // The Exacts of an array of points: each point the array takes that is not
 // on the grid gets its coordinates copied here, into blocks that never move,
 // until the pool goes. (An empty pool allocates nothing: every split face
-// has one, and a deque's first block made 8 MB of the sphere grid's peak.)
+// has one, where a std::deque allocates its first block when made, about
+// 600 bytes for each of a sphere grid's 13,700 split faces.)
 class PointPool {
  public:
   Point home(const Point& p) {
@@ -287,7 +288,7 @@ class PointPool {
   bool claim(const void* from, const void* to) { return tip_.compare_exchange_strong(from, to); }
   // The coordinates of `points`, which are all the points that draw on this
   // pool, moved into one block of their number (blocks that grow by
-  // doubling leave a third of their room unused, on average).
+  // doubling leave up to half of the last one unused).
   void shrink(std::vector<Point>& points) {
     std::size_t n = 0;
     for (const Point& p : points) n += !p.grid;
