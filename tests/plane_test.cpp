@@ -411,10 +411,10 @@ TEST(PlaneEngine, AChainKeepsItsEarlierResultsPointsAndDropsThemInTime) {
 }
 
 // Points that are not grid points keep their coordinates in pools that a
-// chain's results share (each step appends to the pool of the step before):
-// every result of a chain stays valid as later steps append, a branch from
-// an earlier result gets a pool of its own, and the chain's end reads its
-// points from the pools as handed on.
+// chain's results share (each step's points draw on the pools of the steps
+// before): every result of a chain stays valid as later steps take its
+// points, a branch from an earlier result too, and the chain's end reads
+// its points from the pools as handed on.
 TEST(PlaneEngine, AChainsResultsShareTheirPointsCoordinatesSafely) {
   const Mesh start = cube_mesh({20, 20, 20}, false);
   const Expression ex = pair(BoolOp::Difference);

@@ -1905,7 +1905,6 @@ void compact(PlaneMesh& m, std::vector<Point>& made, PointPools& pools,
   std::shared_ptr<PointPool> pool;
   if (held > 2 * live + 4096) {
     pool = std::make_shared<PointPool>();
-    pool->claim(nullptr, &m);
     pool->reserve(live);
   }
   for (std::size_t v = 0; v < m.points.size(); ++v) {
@@ -2792,26 +2791,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   std::vector<Point>& add = kept_solid ? appended : made;
   // The new points' coordinates (copied from the split faces' pools and the
   // scene's) go to a pool of the result's; with a kept solid, its points
-  // draw on the pools they came with, and the new ones are appended to the
-  // one the kept solid's own went to, when no other result has appended to
-  // it since. (With a pool a step, each a few kilobytes that outlive the
-  // step's other arrays, a chain's peak RSS was 3-5 MB higher.)
-  std::shared_ptr<PointPool> pool;
+  // draw on the pools they came with (a chain's result on one a step, until
+  // `compact` moves them to one).
+  auto pool = std::make_shared<PointPool>();
   PointPools pools;
   if (kept_solid) {
     pools = sc.pools;
     if (sc.own->size() != 0) pools.push_back(sc.own);
-    for (const auto& p : sc.pools)
-      if (p->claim(kept_solid, out.get())) {
-        pool = p;
-        break;
-      }
   }
-  if (!pool) {
-    pool = std::make_shared<PointPool>();
-    pool->claim(nullptr, out.get());
-    pools.push_back(pool);
-  }
+  pools.push_back(pool);
   {
     std::size_t made_here = 0;
     for (std::size_t id = kept_points; id < rep.size(); ++id) made_here += !point(rep[id]).grid;

@@ -24,7 +24,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -272,20 +271,13 @@ class PointPool {
     q.ex = e;
     return q;
   }
-  // Room for n more in the last block (a new block of at least n, twice
-  // the last one's size if that is more: a chain's steps append to one pool).
+  // Room for n more in the last block (a new block of n, if it has less).
   void reserve(std::size_t n) {
     if (room_ - used_ >= n || n == 0) return;
-    room_ = std::max(n, std::min<std::size_t>(2 * room_, std::size_t{1} << 12));
+    room_ = n;
     blocks_.emplace_back(new Slot[room_]);
     used_ = 0;
   }
-  // Whether the caller may append to the pool: it is the one whose result
-  // `from` was the last to (or, with from = null, the first), and `to` is
-  // now. Points that draw on the pool keep their coordinates as an append
-  // leaves them; two evaluations may not append at once, and only one of
-  // two that start from the same result can claim it.
-  bool claim(const void* from, const void* to) { return tip_.compare_exchange_strong(from, to); }
   // The coordinates of `points`, which are all the points that draw on this
   // pool, moved into one block of their number (blocks that grow by
   // doubling leave up to half of the last one unused).
@@ -314,7 +306,6 @@ class PointPool {
   };
   std::vector<std::unique_ptr<Slot[]>> blocks_;
   std::size_t used_ = 0, room_ = 0, size_ = 0;
-  std::atomic<const void*> tip_{nullptr};
 };
 // The pools an array of points draws on (kept alive with it).
 using PointPools = std::vector<std::shared_ptr<PointPool>>;
