@@ -410,6 +410,63 @@ TEST(PlaneEngine, AChainKeepsItsEarlierResultsPointsAndDropsThemInTime) {
   EXPECT_TRUE(compacted);
 }
 
+// A chain's step finds its result's volume and box from the faces it cut
+// and made (a double-double sum of the faces' terms, and the kept solid's
+// box where a point on its side is left): every step against the mesh
+// itself, through steps that cut a side of the box away, grow it, leave it
+// to faces kept as they were, and turned cuts (points off the grid).
+TEST(PlaneEngine, AChainsStepsKeepTheirVolumeAndBoxFromTheFacesTheyChange) {
+  const Mesh start = cube_mesh({20, 20, 20}, false);
+  std::shared_ptr<const PlaneMesh> r;
+  struct Step {
+    BoolOp op;
+    Mesh cut;
+  };
+  const Mat4 turn = Mat4::rotation(Quat::from_axis_angle({1, 2, 0.5}, 23.0));
+  const std::vector<Step> steps = {
+      // a notch in the side x = 0: every other side stays on faces kept whole
+      {BoolOp::Difference, transformed(cube_mesh({2, 4, 4}, false), Mat4::translation({-1, 8, 8}))},
+      // a slab off the whole top: z = 20 goes, the box shrinks to 15
+      {BoolOp::Difference,
+       transformed(cube_mesh({30, 30, 10}, false), Mat4::translation({-5, -5, 15}))},
+      // a turned bar through the middle, top to bottom
+      {BoolOp::Difference,
+       transformed(cube_mesh({2, 2, 40}, true), Mat4::translation({10, 10, 8}) * turn)},
+      // a post on top: the box grows to 25
+      {BoolOp::Union, transformed(cube_mesh({2, 2, 12}, false), Mat4::translation({3, 3, 13}))},
+      // the post's top cut by a turned cube: a new top, off the grid
+      {BoolOp::Difference,
+       transformed(cube_mesh({6, 6, 6}, true), Mat4::translation({4, 4, 26}) * turn)},
+      // a corner cut off: x = 20 and y = 20 stay on the rest of their sides
+      {BoolOp::Difference,
+       transformed(cube_mesh({4, 4, 40}, true), Mat4::translation({20, 20, 0}) * turn)},
+  };
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    SCOPED_TRACE(i);
+    Expression ex = pair(steps[i].op);
+    const Operand first = r ? Operand{nullptr, r.get()} : Operand{&start, nullptr};
+    r = evaluate({first, Operand{&steps[i].cut, nullptr}}, ex);
+    const Mesh m = to_mesh(*r);
+    ASSERT_TRUE(check_manifold(m).ok()) << check_manifold(m).describe();
+    const Box b = bounds(m);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(r->box.min[k], b.min[k]) << k;
+      EXPECT_EQ(r->box.max[k], b.max[k]) << k;
+    }
+    EXPECT_NEAR(r->volume, volume(m), 1e-12 * volume(m));
+    EXPECT_TRUE(r->volume6_known);
+    if (i == 1) {
+      EXPECT_EQ(r->box.max[2], 15);
+    }
+    if (i == 3) {
+      EXPECT_EQ(r->box.max[2], 25);
+    }
+    if (i == 5) {
+      EXPECT_LT(r->box.max[0], 20 + 1e-9);
+    }
+  }
+}
+
 // Points that are not grid points keep their coordinates in pools that a
 // chain's results share (each step's points draw on the pools of the steps
 // before): every result of a chain stays valid as later steps take its

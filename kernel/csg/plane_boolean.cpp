@@ -43,6 +43,20 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+// A sum of doubles as a double-double (hi + lo): so near exact that a term
+// added and later taken out again leaves the sum as it would be without it,
+// to far below a double's last place.
+struct Sum2 {
+  double hi = 0, lo = 0;
+  void add(double x) {
+    const double s = hi + x, b = s - hi, e = (hi - (s - b)) + (x - b);
+    const double l = lo + e, h = s + l;
+    lo = l - (h - s);
+    hi = h;
+  }
+  double value() const { return hi + lo; }
+};
+
 // ---- the grid ---------------------------------------------------------------
 
 // The largest power of two dividing x (x finite, nonzero).
@@ -145,6 +159,8 @@ struct Scene {
   std::vector<std::uint32_t> edge;    // plane per slot: the edge from this corner to the next
   std::vector<std::uint32_t> across;  // per slot: the slot running the same edge back, or kNone
   std::vector<Box3> box;
+  // Each slot's face, when an earlier result brought it (see the windings).
+  std::vector<std::uint32_t> slot_face;
   std::vector<std::uint32_t> op_begin{0};  // faces of operand k: [op_begin[k], op_begin[k + 1])
   std::vector<Box3> op_box;
   // The planes snapped so far (add_planar), to give a face the plane an
@@ -175,6 +191,7 @@ struct Scene {
     edge.clear();
     across.clear();
     box.clear();
+    slot_face.clear();
     op_begin.assign(1, 0);
     op_box.clear();
     snapped.clear();
@@ -622,9 +639,11 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
   const bool first = point_base == 0 && sc.box.empty();
   std::vector<Point> kept;
   std::vector<Box3> kept_boxes;
-  const bool cached =
-      same && pm.cache.take(first ? sc.points : kept, sc.pools, first ? sc.box : kept_boxes) &&
-      (first ? sc.points : kept).size() == pm.points.size();
+  const bool cached = same &&
+                      pm.cache.take(first ? sc.points : kept, sc.pools, first ? sc.box : kept_boxes,
+                                    first ? &sc.slot_face : nullptr) &&
+                      (first ? sc.points : kept).size() == pm.points.size();
+  if (!cached || sc.slot_face.size() != pm.corner.size()) sc.slot_face.clear();
   if (first && (!cached || sc.box.size() != pm.faces())) sc.box.clear();
   if (!cached && first) sc.points.clear();
   if (cached && !first && kept_boxes.size() == pm.faces())
@@ -1870,9 +1889,9 @@ bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t s
 // renumbering the rest, when they are more than a quarter of all: a result
 // that keeps an earlier one's points and planes (a chain's step) leaves the
 // ones it cut away; each compaction costs what renumbering at every step
-// did.
-void compact(PlaneMesh& m, std::vector<Point>& made, PointPools& pools,
-             const std::vector<char>& used) {
+// did. Returns how many points and planes no face uses now.
+std::pair<std::size_t, std::size_t> compact(PlaneMesh& m, std::vector<Point>& made,
+                                            PointPools& pools, const std::vector<char>& used) {
   std::vector<char> plane_used(m.planes.size(), 0);
   for (const std::uint32_t p : m.support) plane_used[p] = 1;
   for (const std::uint32_t p : m.edge) plane_used[p] = 1;
@@ -1886,7 +1905,7 @@ void compact(PlaneMesh& m, std::vector<Point>& made, PointPools& pools,
   const auto planes = static_cast<std::size_t>(std::count(plane_used.begin(), plane_used.end(), 1));
   if (4 * (m.points.size() - points) <= m.points.size() &&
       4 * (m.planes.size() - planes) <= m.planes.size())
-    return;
+    return {m.points.size() - points, m.planes.size() - planes};
   std::vector<std::uint32_t> new_plane(m.planes.size(), kNone), new_point(m.points.size(), kNone);
   std::uint32_t n = 0;
   for (std::size_t p = 0; p < m.planes.size(); ++p) {
@@ -1923,6 +1942,7 @@ void compact(PlaneMesh& m, std::vector<Point>& made, PointPools& pools,
   for (std::uint32_t& p : m.support) p = new_plane[p];
   for (std::uint32_t& p : m.edge) p = new_plane[p];
   for (std::uint32_t& v : m.corner) v = new_point[v];
+  return {0, 0};
 }
 
 std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
@@ -2208,8 +2228,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // faces are far); a group with a far face across one of its untouched
   // edges takes its windings from there.
   t0 = Clock::now();
-  std::vector<std::uint32_t> slot_face(sc.corner.size());
-  for (std::uint32_t f = 0; f < faces; ++f)
+  // (A kept solid's slots come with their faces: a chain's step spent
+  // 0.2 ms here.)
+  std::vector<std::uint32_t> slot_face = std::move(sc.slot_face);
+  const std::uint32_t known_faces =
+      kept_solid && !slot_face.empty() && slot_face.size() == sc.begin[sc.op_begin[1]]
+          ? sc.op_begin[1]
+          : 0;
+  slot_face.resize(sc.corner.size());
+  for (std::uint32_t f = known_faces; f < faces; ++f)
     for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) slot_face[s] = f;
   std::vector<Tree::Winding> face_w(faces);
   std::vector<char> based(faces, 0);
@@ -2508,10 +2535,17 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // side (a chain's step checked all 80,000 edges of the plate).
   const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
   std::vector<char> beside_near(kept_faces, 0);
-  for (const std::uint32_t f : near_all)
-    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s)
-      if (sc.across[s] != kNone && slot_face[sc.across[s]] < kept_faces)
-        beside_near[slot_face[sc.across[s]]] = 1;
+  std::vector<std::uint32_t> beside_list;  // (the faces it marks)
+  for (const std::uint32_t f : near_all) {
+    for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+      if (sc.across[s] == kNone) continue;
+      const std::uint32_t g = slot_face[sc.across[s]];
+      if (g < kept_faces && !beside_near[g]) {
+        beside_near[g] = 1;
+        beside_list.push_back(g);
+      }
+    }
+  }
   for (std::uint32_t f = 0; f < faces; ++f) {
     if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
     if (sub_of[f] != kNone) {
@@ -2667,18 +2701,30 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     auto searched = [&](const Poly& p, std::uint32_t i) {
       return p.seam[i] && ((p.split && every_edge) || !matched(p.v[i], p.v[(i + 1) % p.v.size()]));
     };
-    std::vector<char> candidate(rep.size(), 0);
-    for (const Poly& p : polys) {
-      for (std::uint32_t i = 0; i < p.v.size(); ++i)
-        if (searched(p, i)) candidate[p.v[i]] = candidate[p.v[(i + 1) % p.v.size()]] = 1;
-    }
+    // (In order, once each: sorted when they are few against all the
+    // points, as in a chain's step, which went over all its result's points
+    // here; else marked.)
     std::vector<std::uint32_t> loose;
-    std::vector<Box3> loose_box;
-    for (std::uint32_t v = 0; v < rep.size(); ++v) {
-      if (!candidate[v]) continue;
-      loose.push_back(v);
-      loose_box.push_back(Box3::around(&point(rep[v]).ax));
+    for (const Poly& p : polys) {
+      for (std::uint32_t i = 0; i < p.v.size(); ++i) {
+        if (!searched(p, i)) continue;
+        loose.push_back(p.v[i]);
+        loose.push_back(p.v[(i + 1) % p.v.size()]);
+      }
     }
+    if (16 * loose.size() < rep.size()) {
+      std::sort(loose.begin(), loose.end());
+      loose.erase(std::unique(loose.begin(), loose.end()), loose.end());
+    } else {
+      std::vector<char> candidate(rep.size(), 0);
+      for (const std::uint32_t v : loose) candidate[v] = 1;
+      loose.clear();
+      for (std::uint32_t v = 0; v < rep.size(); ++v)
+        if (candidate[v]) loose.push_back(v);
+    }
+    std::vector<Box3> loose_box;
+    loose_box.reserve(loose.size());
+    for (const std::uint32_t v : loose) loose_box.push_back(Box3::around(&point(rep[v]).ax));
     Bvh index;
     index.build(loose_box);
     // The corners strictly inside edge i of p, in order along it (appended to `on`).
@@ -3060,42 +3106,139 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
   }
   const bool dropped = drop_specks(*out, made, static_cast<std::uint32_t>(polys.size()));
+  // Six times the volume of face f's fan from its first corner, about the
+  // grid's origin (grid units; scaled exactly after), given its slots' points.
+  auto fan_volume = [](std::uint32_t b, std::uint32_t e, auto&& at) {
+    const Point& a = at(b);
+    double v = 0;
+    for (std::uint32_t s = b + 1; s + 1 < e; ++s) {
+      const Point &p = at(s), &q = at(s + 1);
+      v += a.ax * (p.ay * q.az - p.az * q.ay) + a.ay * (p.az * q.ax - p.ax * q.az) +
+           a.az * (p.ax * q.ay - p.ay * q.ax);
+    }
+    return v;
+  };
+  auto out_point = [&](std::uint32_t s) -> const Point& { return made[out->corner[s]]; };
+  // (A face of the kept solid: its points are the result's first, moved
+  // there from the scene.)
+  auto kept_point = [&](std::uint32_t s) -> const Point& { return made[sc.corner[s]]; };
+  // A chain's step (a kept solid, whose faces far from the cut are kept as
+  // they are) changes its volume and box by the faces it cuts and makes
+  // only: the volume by their terms, the box by their points. The faces of
+  // the kept solid not in the result as they were (near the other operands,
+  // or beside such a face), and the result's faces not in the kept solid.
+  const bool stepped = kept_solid && kept_solid->volume6_known && !dropped && far_kept[0] > 0;
+  std::vector<std::uint32_t> cut, fresh;
+  if (stepped) {
+    auto as_was_face = [&](std::uint32_t f) { return off_seam[f] && kept[f] > 0; };
+    for (const std::uint32_t f : near_all) {
+      if (f >= kept_faces) break;  // (in order)
+      if (!as_was_face(f)) cut.push_back(f);
+    }
+    for (const std::uint32_t f : beside_list)
+      if (!inbox[f] && !as_was_face(f)) cut.push_back(f);
+    for (std::uint32_t f = 0; f < seam_faces; ++f) fresh.push_back(f);
+    // (Interior faces in order: those of the other operands last, and a
+    // flipped face of the kept solid is a near one.)
+    const auto others = std::lower_bound(interior.begin(), interior.end(), kept_faces);
+    for (auto it = others; it != interior.end(); ++it)
+      fresh.push_back(seam_faces + static_cast<std::uint32_t>(it - interior.begin()));
+    for (const std::uint32_t f : cut) {
+      if (!off_seam[f] || kept[f] >= 0) continue;
+      const auto it = std::lower_bound(interior.begin(), others, f);
+      fresh.push_back(seam_faces + static_cast<std::uint32_t>(it - interior.begin()));
+    }
+  }
+  // The box and the volume: of the faces changed on a step, else of all
+  // (the box of the points used, the volume fanned from each face's first
+  // corner, side by side on the two cores; a chain's late step spent 0.26 ms
+  // on them). The sum is a double-double of the faces' terms, so that a step
+  // can take a term out again.
+  Sum2 vol;
+  bool whole = !stepped;
+  if (stepped) {
+    vol = {kept_solid->volume6[0], kept_solid->volume6[1]};
+    for (const std::uint32_t f : cut)
+      vol.add(-fan_volume(sc.begin[f], sc.begin[f + 1], kept_point));
+    Box made_box;
+    for (const std::uint32_t f : fresh) {
+      vol.add(fan_volume(out->begin[f], out->begin[f + 1], out_point));
+      for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s)
+        made_box.add(out->world(out_point(s)));
+    }
+    // Each side of the kept solid's box stays where a point on it is left
+    // (one on no cut face is on a face kept as it was); where the cut faces
+    // had one, it stays if a new point reaches it, else it is found again.
+    const Box& was = kept_solid->box;
+    bool min_cut[3] = {false, false, false}, max_cut[3] = {false, false, false};
+    for (const std::uint32_t f : cut) {
+      for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+        const Vec3 w = out->world(kept_point(s));
+        for (int i = 0; i < 3; ++i) {
+          min_cut[i] |= w[i] == was.min[i];
+          max_cut[i] |= w[i] == was.max[i];
+        }
+      }
+    }
+    out->box = was;
+    out->box.add(made_box);
+    for (int i = 0; i < 3; ++i) {
+      if (min_cut[i] && (made_box.empty || made_box.min[i] > was.min[i])) whole = true;
+      if (max_cut[i] && (made_box.empty || made_box.max[i] < was.max[i])) whole = true;
+    }
+    if (whole) out->box = {};
+  }
   // Some points may no longer be used (and, with a kept solid, planes): the
-  // box is of those used; when unused ones are many, they go (after).
+  // box is of those used; when unused ones are many, they go (after). On a
+  // step the points and planes of the cut faces bound them, and they are
+  // counted only when the bound is large (a quarter of the points, all of
+  // the planes: a plane is on many faces and points).
+  std::size_t loose_points = 0, loose_planes = 0;
+  if (stepped) {
+    loose_points = kept_solid->loose_points;
+    loose_planes = kept_solid->loose_planes;
+    for (const std::uint32_t f : cut) {
+      loose_points += sc.count(f);
+      loose_planes += 1 + 4 * sc.count(f);  // (support, edges, the corners' planes)
+    }
+  }
+  const bool count_loose = kept_solid && (!stepped || 4 * loose_points > made.size() ||
+                                          loose_planes > out->planes.size());
   std::vector<char> used;
-  if (dropped || kept_solid) {
+  if (count_loose || (whole && (dropped || kept_solid))) {
     used.assign(made.size(), 0);
     for (const std::uint32_t v : out->corner) used[v] = 1;
   }
-  // The box, and the volume fanned from each face's first corner in grid
-  // units about the origin (scaled exactly after), side by side on the two
-  // cores: each is one pass over the result's points, in the same order as
-  // on one thread (so the same sum). (A chain's late step: 180 and 240 us.)
-  double volume = 0;
   parallel_for(
-      2,
+      whole ? 2 : 0,
       [&](std::size_t task) {
         if (task == 0) {
           for (std::size_t v = 0; v < made.size(); ++v)
             if (used.empty() || used[v]) out->box.add(out->world(made[v]));
           return;
         }
-        double v = 0;
-        for (std::size_t f = 0; f < out->faces(); ++f) {
-          const Point& a = made[out->corner[out->begin[f]]];
-          for (std::uint32_t s = out->begin[f] + 1; s + 1 < out->begin[f + 1]; ++s) {
-            const Point &b = made[out->corner[s]], &c = made[out->corner[s + 1]];
-            v += a.ax * (b.ay * c.az - b.az * c.ay) + a.ay * (b.az * c.ax - b.ax * c.az) +
-                 a.az * (b.ax * c.ay - b.ay * c.ax);
-          }
-        }
-        volume = v;
+        if (stepped) return;
+        for (std::uint32_t f = 0; f < out->faces(); ++f)
+          vol.add(fan_volume(out->begin[f], out->begin[f + 1], out_point));
       },
       budget);
-  out->volume = volume / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
-  if (kept_solid) compact(*out, made, pools, used);
-  // With a kept solid (a chain, likely to go on), each face's box too, for
-  // the next step: a face off the seam has its scene box.
+  out->volume6[0] = vol.hi;
+  out->volume6[1] = vol.lo;
+  out->volume6_known = true;
+  out->volume = vol.value() / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
+  if (count_loose) {
+    const auto [points, planes] = compact(*out, made, pools, used);
+    loose_points = points;
+    loose_planes = planes;
+  } else if (dropped) {
+    // (Not counted: as many as there are, for the next step to count.)
+    loose_points = made.size();
+    loose_planes = out->planes.size();
+  }
+  out->loose_points = loose_points;
+  out->loose_planes = loose_planes;
+  // With a kept solid (a chain, likely to go on), each face's box and each
+  // slot's face too, for the next step: a face off the seam has its scene box.
   std::vector<Box3> boxes;
   if (kept_solid && !dropped) {
     boxes.reserve(out->faces());
@@ -3109,8 +3252,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         b.add(&made[out->corner[s]].ax);
       boxes.push_back(b.grown(margin_for(b)));
     }
+  } else {
+    out_face.clear();
   }
-  out->cache.keep(std::move(made), std::move(pools), std::move(boxes));
+  out->cache.keep(std::move(made), std::move(pools), std::move(boxes), std::move(out_face));
   stats.output_faces = out->faces();
   stats.output_ms = ms_since(t0);
   // One line of figures per evaluation, for bench/ (VERSOR_ENGINE_STATS=1).

@@ -54,10 +54,12 @@ class PointCache {
   PointCache(const PointCache&) {}  // (a copy makes its own)
   PointCache& operator=(const PointCache&) { return *this; }
   // The points, and (if not empty) each face's box in grid units as the
-  // evaluation had it (a chain's next step need not read every face's
-  // corners again).
-  void keep(std::vector<Point> points, PointPools pools, std::vector<Box3> boxes = {}) {
-    auto p = std::make_shared<Made>(Made{std::move(points), std::move(pools), std::move(boxes)});
+  // evaluation had it and each slot's face (a chain's next step need not
+  // read every face's corners again, nor walk every face's slots).
+  void keep(std::vector<Point> points, PointPools pools, std::vector<Box3> boxes = {},
+            std::vector<std::uint32_t> slot_face = {}) {
+    auto p = std::make_shared<Made>(
+        Made{std::move(points), std::move(pools), std::move(boxes), std::move(slot_face)});
     const std::lock_guard<std::mutex> g(m_);
     made_ = std::move(p);
   }
@@ -65,7 +67,8 @@ class PointCache {
   // when nothing else holds them (to_mesh may be reading the points; then
   // copies), and the pools their coordinates are in (added to `pools`).
   // False when there are none.
-  bool take(std::vector<Point>& points, PointPools& pools, std::vector<Box3>& boxes) const {
+  bool take(std::vector<Point>& points, PointPools& pools, std::vector<Box3>& boxes,
+            std::vector<std::uint32_t>* slot_face = nullptr) const {
     std::shared_ptr<Made> p;
     {
       const std::lock_guard<std::mutex> g(m_);
@@ -76,9 +79,11 @@ class PointCache {
     if (p.use_count() == 1) {
       points = std::move(p->points);
       boxes = std::move(p->boxes);
+      if (slot_face) *slot_face = std::move(p->slot_face);
     } else {
       points = p->points;
       boxes = p->boxes;
+      if (slot_face) *slot_face = p->slot_face;
     }
     return true;
   }
@@ -93,6 +98,7 @@ class PointCache {
     std::vector<Point> points;
     PointPools pools;
     std::vector<Box3> boxes;
+    std::vector<std::uint32_t> slot_face;
   };
   mutable std::mutex m_;
   mutable std::shared_ptr<Made> made_;
@@ -114,7 +120,15 @@ struct PlaneMesh {
   std::vector<std::uint32_t> across;  // per corner: the corner of the face running its edge back
   Box box;                            // world coordinates, of the rounded points
   double volume = 0;                  // enclosed (world units), from the rounded points
-  PointCache cache;                   // the points with their coordinates, for a while
+  // For the next step of a chain (an evaluation that keeps this mesh's
+  // points and faces, see evaluate): six times the volume in grid units as a
+  // double-double sum of each face's term (a step takes out the terms of the
+  // faces it cuts and adds those of its new ones), and upper bounds on the
+  // points and planes that no face uses.
+  double volume6[2] = {0, 0};
+  bool volume6_known = false;
+  std::size_t loose_points = 0, loose_planes = 0;
+  PointCache cache;  // the points with their coordinates, for a while
 
   std::size_t faces() const { return support.size(); }
   // The planes with their filters' doubles, and the points with their
