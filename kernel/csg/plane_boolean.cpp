@@ -621,8 +621,22 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
     shift[i] = std::llround((pm.grid.origin[i] - sc.grid.origin[i]) / sc.grid.h);
   const bool same = k == 0 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0;
   const auto plane_base = static_cast<std::uint32_t>(sc.planes.size());
-  for (const PlaneCoefs& c : pm.planes) {
-    const Plane q = c.plane();
+  const auto point_base = static_cast<std::uint32_t>(sc.points.size());
+  // (The first operand takes the cached arrays themselves, not copies: a
+  // chain's step copied 6.7 MB of points here, and again into its result,
+  // read every face's corners for its box and converted every plane.)
+  const bool first = point_base == 0 && sc.box.empty() && plane_base == 0;
+  std::vector<Point> kept;
+  std::vector<Box3> kept_boxes;
+  const bool cached =
+      same &&
+      pm.cache.take(first ? sc.points : kept, sc.pools, first ? sc.box : kept_boxes,
+                    first ? &sc.slot_face : nullptr, first ? &sc.planes : nullptr) &&
+      (first ? sc.points : kept).size() == pm.points.size();
+  if (!cached || sc.slot_face.size() != pm.corner.size()) sc.slot_face.clear();
+  if (!cached || sc.planes.size() != plane_base + pm.planes.size()) sc.planes.resize(plane_base);
+  for (std::size_t i = sc.planes.size() - plane_base; i < pm.planes.size(); ++i) {
+    const Plane q = pm.planes[i].plane();
     if (same) {
       sc.planes.push_back(q);
       continue;
@@ -632,18 +646,6 @@ bool add_solid(Scene& sc, const PlaneMesh& pm) {
     sc.planes.emplace_back(q.n[0], q.n[1], q.n[2], rescaled(q.d, k, -ns));
   }
   // Each corner where its planes (rescaled) meet; grid points rescaled.
-  const auto point_base = static_cast<std::uint32_t>(sc.points.size());
-  // (The first operand takes the cached arrays themselves, not copies: a
-  // chain's step copied 6.7 MB of points here, and again into its result,
-  // and read every face's corners for its box.)
-  const bool first = point_base == 0 && sc.box.empty();
-  std::vector<Point> kept;
-  std::vector<Box3> kept_boxes;
-  const bool cached = same &&
-                      pm.cache.take(first ? sc.points : kept, sc.pools, first ? sc.box : kept_boxes,
-                                    first ? &sc.slot_face : nullptr) &&
-                      (first ? sc.points : kept).size() == pm.points.size();
-  if (!cached || sc.slot_face.size() != pm.corner.size()) sc.slot_face.clear();
   if (first && (!cached || sc.box.size() != pm.faces())) sc.box.clear();
   if (!cached && first) sc.points.clear();
   if (cached && !first && kept_boxes.size() == pm.faces())
@@ -1890,8 +1892,10 @@ bool drop_specks(PlaneMesh& out, const std::vector<Point>& made, std::uint32_t s
 // that keeps an earlier one's points and planes (a chain's step) leaves the
 // ones it cut away; each compaction costs what renumbering at every step
 // did. Returns how many points and planes no face uses now.
+// `doubles`, if not empty, are m's planes with their doubles, renumbered alike.
 std::pair<std::size_t, std::size_t> compact(PlaneMesh& m, std::vector<Point>& made,
-                                            PointPools& pools, const std::vector<char>& used) {
+                                            PointPools& pools, const std::vector<char>& used,
+                                            std::vector<Plane>& doubles) {
   std::vector<char> plane_used(m.planes.size(), 0);
   for (const std::uint32_t p : m.support) plane_used[p] = 1;
   for (const std::uint32_t p : m.edge) plane_used[p] = 1;
@@ -1911,9 +1915,11 @@ std::pair<std::size_t, std::size_t> compact(PlaneMesh& m, std::vector<Point>& ma
   for (std::size_t p = 0; p < m.planes.size(); ++p) {
     if (!plane_used[p]) continue;
     m.planes[n] = m.planes[p];
+    if (!doubles.empty()) doubles[n] = doubles[p];
     new_plane[p] = n++;
   }
   m.planes.resize(n);
+  if (!doubles.empty()) doubles.resize(n);
   n = 0;
   // The points' coordinates stay in the pools they are in until those hold
   // as many again of points dropped since: then they move to one pool.
@@ -1961,7 +1967,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // Scene operands in expression order.
   std::vector<std::uint32_t> by_position(operands.size());
   for (std::uint32_t i = 0; i < operands.size(); ++i) by_position[en.tree.order[i]] = i;
-  std::size_t all_points = 0, all_faces = 0;  // (all operands')
+  std::size_t all_points = 0, all_faces = 0, all_planes = 0;  // (all operands')
   {
     // One allocation for each of the scene's arrays (growing them copies).
     std::size_t slots = 0, planes = 0;
@@ -1988,7 +1994,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     // its own: room is made for the others' once it is in, below.)
     const bool arrays_come = !operands.empty() && operands[by_position[0]].solid;
     if (!arrays_come) room(sc.points, all_points);
-    room(sc.planes, planes);
+    if (!arrays_come) room(sc.planes, planes);
+    all_planes = planes;
     room(sc.op, all_faces);
     room(sc.support, all_faces);
     room(sc.begin, all_faces + 1);
@@ -2021,9 +2028,12 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     // (A first operand's cached points and boxes come with their own arrays: room
     // for the others'.)
+    // (With room to grow: a chain's next step is a little larger, and each
+    // step copied its points and boxes to arrays just large enough.)
     if (sc.op_begin.size() == 1) {
-      if (sc.points.capacity() < all_points) sc.points.reserve(all_points);
-      if (sc.box.capacity() < all_faces) sc.box.reserve(all_faces);
+      if (sc.points.capacity() < all_points) sc.points.reserve(all_points + all_points / 8);
+      if (sc.box.capacity() < all_faces) sc.box.reserve(all_faces + all_faces / 8);
+      if (sc.planes.capacity() < all_planes) sc.planes.reserve(all_planes + all_planes / 8);
     }
     sc.op_begin.push_back(sc.faces());  // scene operand k is expression position k
   }
@@ -3226,8 +3236,18 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   out->volume6[1] = vol.lo;
   out->volume6_known = true;
   out->volume = vol.value() / 6 * sc.grid.h * sc.grid.h * sc.grid.h;
+  // With a kept solid, the result's planes with their doubles, for the next
+  // step: the scene's (the kept solid's first, in its order) and the new ones.
+  std::vector<Plane> planes_made;
+  if (kept_solid) {
+    planes_made = std::move(sc.planes);
+    planes_made.resize(kept_planes);
+    planes_made.reserve(out->planes.size() + out->planes.size() / 8);
+    for (std::size_t p = kept_planes; p < out->planes.size(); ++p)
+      planes_made.push_back(out->planes[p].plane());
+  }
   if (count_loose) {
-    const auto [points, planes] = compact(*out, made, pools, used);
+    const auto [points, planes] = compact(*out, made, pools, used, planes_made);
     loose_points = points;
     loose_planes = planes;
   } else if (dropped) {
@@ -3255,7 +3275,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   } else {
     out_face.clear();
   }
-  out->cache.keep(std::move(made), std::move(pools), std::move(boxes), std::move(out_face));
+  out->cache.keep(std::move(made), std::move(pools), std::move(boxes), std::move(out_face),
+                  std::move(planes_made));
   stats.output_faces = out->faces();
   stats.output_ms = ms_since(t0);
   // One line of figures per evaluation, for bench/ (VERSOR_ENGINE_STATS=1).

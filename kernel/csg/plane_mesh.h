@@ -54,12 +54,13 @@ class PointCache {
   PointCache(const PointCache&) {}  // (a copy makes its own)
   PointCache& operator=(const PointCache&) { return *this; }
   // The points, and (if not empty) each face's box in grid units as the
-  // evaluation had it and each slot's face (a chain's next step need not
-  // read every face's corners again, nor walk every face's slots).
+  // evaluation had it, each slot's face and the planes with their doubles
+  // (a chain's next step need not read every face's corners again, nor walk
+  // every face's slots, nor convert every plane).
   void keep(std::vector<Point> points, PointPools pools, std::vector<Box3> boxes = {},
-            std::vector<std::uint32_t> slot_face = {}) {
-    auto p = std::make_shared<Made>(
-        Made{std::move(points), std::move(pools), std::move(boxes), std::move(slot_face)});
+            std::vector<std::uint32_t> slot_face = {}, std::vector<Plane> planes = {}) {
+    auto p = std::make_shared<Made>(Made{std::move(points), std::move(pools), std::move(boxes),
+                                         std::move(slot_face), std::move(planes)});
     const std::lock_guard<std::mutex> g(m_);
     made_ = std::move(p);
   }
@@ -68,7 +69,8 @@ class PointCache {
   // copies), and the pools their coordinates are in (added to `pools`).
   // False when there are none.
   bool take(std::vector<Point>& points, PointPools& pools, std::vector<Box3>& boxes,
-            std::vector<std::uint32_t>* slot_face = nullptr) const {
+            std::vector<std::uint32_t>* slot_face = nullptr,
+            std::vector<Plane>* planes = nullptr) const {
     std::shared_ptr<Made> p;
     {
       const std::lock_guard<std::mutex> g(m_);
@@ -80,10 +82,12 @@ class PointCache {
       points = std::move(p->points);
       boxes = std::move(p->boxes);
       if (slot_face) *slot_face = std::move(p->slot_face);
+      if (planes) *planes = std::move(p->planes);
     } else {
       points = p->points;
       boxes = p->boxes;
       if (slot_face) *slot_face = p->slot_face;
+      if (planes) *planes = p->planes;
     }
     return true;
   }
@@ -99,6 +103,7 @@ class PointCache {
     PointPools pools;
     std::vector<Box3> boxes;
     std::vector<std::uint32_t> slot_face;
+    std::vector<Plane> planes;
   };
   mutable std::mutex m_;
   mutable std::shared_ptr<Made> made_;
