@@ -2516,13 +2516,16 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   auto point = [&](std::uint32_t g) -> const Point& {
     return g < scene_points ? sc.points[g] : *local_at[g - scene_points];
   };
-  std::vector<std::int8_t> kept(faces, 0);  // untouched faces: +1 as it is, -1 flipped
-  std::vector<std::int8_t> far_kept(ops);   // a far face of each operand
+  std::vector<std::int8_t> far_kept(ops);  // a far face of each operand
   for (std::uint32_t k = 0; k < ops; ++k) far_kept[k] = decide(en.tree, k, {}, {});
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if (sub_of[f] != kNone) continue;
-    kept[f] = inbox[f] ? decide(en.tree, sc.op[f], face_w[f], {}) : far_kept[sc.op[f]];
-  }
+  // Untouched faces: +1 as it is, -1 flipped. (The kept solid's far faces
+  // filled in one go: most of a chain's step.)
+  const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
+  std::vector<std::int8_t> kept(faces, 0);
+  std::fill_n(kept.begin(), kept_faces, far_kept[0]);
+  for (std::uint32_t f = kept_faces; f < faces; ++f) kept[f] = far_kept[sc.op[f]];
+  for (const std::uint32_t f : near_all)
+    kept[f] = sub_of[f] != kNone ? 0 : decide(en.tree, sc.op[f], face_w[f], {});
   // An untouched face is on the seam when some edge's face across is not an
   // untouched face kept the same way.
   auto seam_slot = [&](std::uint32_t f, std::uint32_t s) {
@@ -2539,11 +2542,26 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   parallel_for(
       subs.size(), [&](std::size_t i) { emit_cells(sc, subs[i], base[i], pieces[i]); }, budget);
   std::vector<Poly> polys;
-  std::vector<std::uint32_t> interior;  // untouched faces off the seam
+  // Untouched faces off the seam, in order, as runs: a run of the kept
+  // solid's faces as they are (most of a chain's step, placed and copied in
+  // blocks), or one face.
+  struct Run {
+    std::uint32_t f0, f1;  // scene faces [f0, f1)
+    bool as_was;
+  };
+  std::vector<Run> interior;
+  std::uint32_t interior_faces = 0;
+  auto add_interior = [&](std::uint32_t f0, std::uint32_t f1) {
+    const bool as_was = f0 < kept_faces && kept[f0] > 0;
+    interior_faces += f1 - f0;
+    if (as_was && !interior.empty() && interior.back().as_was && interior.back().f1 == f0)
+      interior.back().f1 = f1;
+    else
+      interior.push_back({f0, f1, as_was});
+  };
   // A far face of the kept solid (whose edges are all linked) is off the
   // seam unless a face across is not far: those are marked from the near
   // side (a chain's step checked all 80,000 edges of the plate).
-  const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
   std::vector<char> beside_near(kept_faces, 0);
   std::vector<std::uint32_t> beside_list;  // (the faces it marks)
   for (const std::uint32_t f : near_all) {
@@ -2556,24 +2574,23 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
       }
     }
   }
-  for (std::uint32_t f = 0; f < faces; ++f) {
-    if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
+  auto visit = [&](std::uint32_t f) {
     if (sub_of[f] != kNone) {
       for (Poly& p : pieces[sub_of[f]]) polys.push_back(std::move(p));
       std::vector<Poly>().swap(pieces[sub_of[f]]);  // (all of them twice was a peak)
-      continue;
+      return;
     }
-    if (!kept[f]) continue;
+    if (!kept[f]) return;
     if (f < kept_faces && !inbox[f] && !beside_near[f]) {
-      interior.push_back(f);
-      continue;
+      add_interior(f, f + 1);
+      return;
     }
     bool on_seam = false;
     for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1] && !on_seam; ++s)
       on_seam = seam_slot(f, s);
     if (!on_seam) {
-      interior.push_back(f);
-      continue;
+      add_interior(f, f + 1);
+      return;
     }
     Poly p;
     p.support = 2 * sc.support[f];
@@ -2586,6 +2603,28 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     if (kept[f] < 0) flip(p);
     polys.push_back(std::move(p));
+  };
+  if (kept_faces > 0 && far_kept[0] > 0) {
+    // The kept solid's far faces not beside a near one are off the seam as
+    // they are: only the others are visited, in order.
+    std::sort(beside_list.begin(), beside_list.end());
+    std::vector<std::uint32_t> special;
+    std::merge(near_all.begin(), std::lower_bound(near_all.begin(), near_all.end(), kept_faces),
+               beside_list.begin(), beside_list.end(), std::back_inserter(special));
+    special.erase(std::unique(special.begin(), special.end()), special.end());
+    std::uint32_t from = 0;
+    for (const std::uint32_t f : special) {
+      if (from < f) add_interior(from, f);
+      visit(f);
+      from = f + 1;
+    }
+    if (from < kept_faces) add_interior(from, kept_faces);
+    for (std::uint32_t f = kept_faces; f < faces; ++f) visit(f);
+  } else {
+    for (std::uint32_t f = 0; f < faces; ++f) {
+      if ((f & 0xffff) == 0) budget.check();  // (serial: seconds on a million faces)
+      visit(f);
+    }
   }
 
   // Weld equal points (exactly), by a hash of their approximations, on the
@@ -2666,11 +2705,9 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
         if (v >= kept_points) v = hashed(v);
     // Off the seam, each point is its operand's own (operands' points meet
     // only where their faces do, which is on the seam).
-    const auto others =
-        std::lower_bound(interior.begin(), interior.end(), kept_faces);  // (faces in order)
-    for (auto it = others; it != interior.end(); ++it) {
-      const std::uint32_t f = *it;
-      for (std::uint32_t s = sc.begin[f]; s < sc.begin[f + 1]; ++s) {
+    for (const Run& r : interior) {
+      if (r.f0 < kept_faces) continue;
+      for (std::uint32_t s = sc.begin[r.f0]; s < sc.begin[r.f1]; ++s) {
         const std::uint32_t v = sc.corner[s];
         if (weld[v] != kNone) continue;
         weld[v] = static_cast<std::uint32_t>(rep.size());
@@ -2890,14 +2927,22 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     if (made.capacity() < rep.size()) made.reserve(want);
     made.insert(made.end(), appended.begin(), appended.end());
   }
-  std::vector<std::uint32_t> out_slot(sc.corner.size(), kNone);  // scene slot -> output slot
-  std::vector<std::uint32_t> seam_slots;                         // output slots of seam edges
-  std::vector<std::uint32_t> pending;  // scene slots to link through the scene's links (below)
+  // Scene slot -> output slot; a slot of a polygon on the seam is marked
+  // (its face is not off the seam, and its links are made below).
+  constexpr std::uint32_t kSeamSlot = 1u << 31;
+  std::vector<std::uint32_t> out_slot(sc.corner.size(), kNone);
+  auto slot_out = [&](std::uint32_t s) {
+    const std::uint32_t o = out_slot[s];
+    return o == kNone ? kNone : o & ~kSeamSlot;
+  };
+  std::vector<std::uint32_t> seam_slots;  // output slots of seam edges
+  std::vector<std::uint32_t> pending;     // scene slots to link through the scene's links (below)
   {
     std::size_t corners = 0;
     for (const Poly& p : polys) corners += p.v.size();
-    for (const std::uint32_t f : interior) corners += sc.count(f);
-    const std::size_t n = polys.size() + interior.size();
+    for (const Run& r : interior) corners += sc.begin[r.f1] - sc.begin[r.f0];
+    if (corners >= kSeamSlot) throw Unsupported("the result has too many corners");
+    const std::size_t n = polys.size() + interior_faces;
     out->support.reserve(n);
     out->begin.reserve(n + 1);
     out->corner.reserve(corners);
@@ -2909,7 +2954,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     for (std::uint32_t i = 0; i < p.v.size(); ++i) {
       const auto o = static_cast<std::uint32_t>(out->corner.size());
       if (p.slot[i] != kNone) {
-        out_slot[p.slot[i]] = o;
+        out_slot[p.slot[i]] = o | kSeamSlot;
         pending.push_back(p.slot[i]);
       }
       if (p.seam[i]) seam_slots.push_back(o);
@@ -2923,31 +2968,40 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // went over every slot of the scene: a chain's step spent a sixth of its
   // output there.)
   std::vector<char> off_seam(faces, 0);
-  for (const std::uint32_t f : interior) off_seam[f] = 1;
-  // Faces of the kept solid as they were (most of a chain's step) are only
-  // placed here, in order, and copied after on both cores: their corners
-  // and planes keep their indices, and their slots' links are set once
-  // every face has its output slots. The others, whose planes and corners
-  // get new indices in the order they come, are copied here.
+  for (const Run& r : interior) std::fill(off_seam.begin() + r.f0, off_seam.begin() + r.f1, 1);
+  // Runs of the kept solid's faces as they were (most of a chain's step) are
+  // only placed here, in blocks, and copied after on both cores: their
+  // corners and planes keep their indices, and their slots' links are set
+  // once every face has its output slots. The others, whose planes and
+  // corners get new indices in the order they come, are copied here.
   struct Placed {
-    std::uint32_t face, out;  // scene face, its first output slot
+    std::uint32_t f0, f1;      // scene faces [f0, f1)
+    std::uint32_t face, slot;  // the first's output face and slot
+    bool as_was;
   };
-  std::vector<Placed> as_was;
-  for (const std::uint32_t f : interior) {
-    if ((++serial & 0xffff) == 0) budget.check();
-    const std::uint32_t b = sc.begin[f], n = sc.count(f);
-    const bool flipped = kept[f] < 0;
-    if (f < kept_faces && !flipped) {
-      const auto o = static_cast<std::uint32_t>(out->begin.back());
-      as_was.push_back({f, o});
-      out->support.push_back(sc.support[f]);
-      out->begin.push_back(o + n);
+  constexpr std::uint32_t kRun = 2048;  // faces a block
+  std::vector<Placed> placed;
+  for (const Run& r : interior) {
+    if ((++serial & 0xfff) == 0) budget.check();
+    if (r.as_was) {
+      for (std::uint32_t f0 = r.f0; f0 < r.f1; f0 += kRun) {
+        const std::uint32_t f1 = std::min(r.f1, f0 + kRun);
+        const auto o = static_cast<std::uint32_t>(out->begin.back());
+        placed.push_back({f0, f1, static_cast<std::uint32_t>(out->support.size()), o, true});
+        out->support.insert(out->support.end(), sc.support.begin() + f0, sc.support.begin() + f1);
+        const std::uint32_t b = sc.begin[f0];
+        for (std::uint32_t f = f0 + 1; f <= f1; ++f) out->begin.push_back(sc.begin[f] - b + o);
+      }
       continue;
     }
-    // (Output slots are placed in order; the kept solid's faces before this
-    // one are filled in below.)
+    const std::uint32_t f = r.f0, b = sc.begin[f], n = sc.count(f);
+    const bool flipped = kept[f] < 0;
+    // (Output slots are placed in order; the blocks before this face are
+    // filled in below.)
     out->corner.resize(out->begin.back());
     out->edge.resize(out->begin.back());
+    placed.push_back({f, f + 1, static_cast<std::uint32_t>(out->support.size()),
+                      static_cast<std::uint32_t>(out->corner.size()), false});
     out->support.push_back(plane_id(2 * sc.support[f] + flipped));
     for (std::uint32_t i = 0; i < n; ++i) {
       // Flipped: corners in reverse, edge i running the old edge n - 2 - i.
@@ -2962,42 +3016,60 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   }
   out->corner.resize(out->begin.back());
   out->edge.resize(out->begin.back());
-  std::vector<std::uint32_t> out_face(out->corner.size());
+  // (With room for the next step of a chain, which takes it with its slots.)
+  std::vector<std::uint32_t> out_face;
+  out_face.reserve(out->corner.size() + (kept_solid ? out->corner.size() / 8 : 0));
+  out_face.resize(out->corner.size());
   const auto seam_faces = static_cast<std::uint32_t>(polys.size());
   for (std::uint32_t f = 0; f < seam_faces; ++f)
     for (std::uint32_t s = out->begin[f]; s < out->begin[f + 1]; ++s) out_face[s] = f;
-  constexpr std::size_t kRun = 2048;  // faces a task
-  parallel_for((as_was.size() + kRun - 1) / kRun,
-               [&](std::size_t r) {
-                 for (std::size_t k = r * kRun; k < std::min(as_was.size(), (r + 1) * kRun); ++k) {
-                   const std::uint32_t f = as_was[k].face, o = as_was[k].out;
-                   const std::uint32_t b = sc.begin[f], n = sc.count(f);
-                   std::copy_n(sc.corner.begin() + b, n, out->corner.begin() + o);
-                   std::copy_n(sc.edge.begin() + b, n, out->edge.begin() + o);
-                   for (std::uint32_t i = 0; i < n; ++i) out_slot[b + i] = o + i;
-                 }
-               },
-               budget);
+  // Tasks of about kRun faces each: [task_at[i], task_at[i + 1]) of `placed`.
+  std::vector<std::size_t> task_at{0};
+  for (std::size_t i = 0, n = 0; i < placed.size(); ++i) {
+    n += placed[i].f1 - placed[i].f0;
+    if (n >= kRun || i + 1 == placed.size()) {
+      task_at.push_back(i + 1);
+      n = 0;
+    }
+  }
+  const std::size_t tasks = task_at.size() - 1;
+  // The blocks copied, with their slots and faces.
+  parallel_for(
+      tasks,
+      [&](std::size_t t) {
+        for (std::size_t i = task_at[t]; i < task_at[t + 1]; ++i) {
+          const Placed& p = placed[i];
+          const std::uint32_t b = sc.begin[p.f0], n = sc.begin[p.f1] - b;
+          if (!p.as_was) {
+            for (std::uint32_t o = p.slot; o < p.slot + n; ++o) out_face[o] = p.face;
+            continue;
+          }
+          std::copy_n(sc.corner.begin() + b, n, out->corner.begin() + p.slot);
+          std::copy_n(sc.edge.begin() + b, n, out->edge.begin() + p.slot);
+          for (std::uint32_t k = 0; k < n; ++k) {
+            out_slot[b + k] = p.slot + k;
+            out_face[p.slot + k] = slot_face[b + k] - p.f0 + p.face;
+          }
+        }
+      },
+      budget);
   // Each copied slot linked to the slot across when that face is off the
   // seam too (the same scene edge, run both ways, with the same welded
-  // corners), else left for the loop below; and each output slot's face.
-  const auto interior_runs = (interior.size() + kRun - 1) / kRun;
-  std::vector<std::vector<std::uint32_t>> run_pending(interior_runs);
+  // corners), else left for the loop below.
+  std::vector<std::vector<std::uint32_t>> run_pending(tasks);
   parallel_for(
-      interior_runs,
-      [&](std::size_t r) {
-        for (std::size_t k = r * kRun; k < std::min(interior.size(), (r + 1) * kRun); ++k) {
-          const std::uint32_t f = interior[k];
-          const std::uint32_t of = seam_faces + static_cast<std::uint32_t>(k);
-          for (std::uint32_t s = out->begin[of]; s < out->begin[of + 1]; ++s) out_face[s] = of;
-          const std::uint32_t b = sc.begin[f], n = sc.count(f);
-          for (std::uint32_t s = b; s < b + n; ++s) {
-            const std::uint32_t t = sc.across[s];
-            if (t == kNone) continue;
-            if (!off_seam[slot_face[t]])
-              run_pending[r].push_back(s);
+      tasks,
+      [&](std::size_t t) {
+        for (std::size_t i = task_at[t]; i < task_at[t + 1]; ++i) {
+          const Placed& p = placed[i];
+          for (std::uint32_t s = sc.begin[p.f0]; s < sc.begin[p.f1]; ++s) {
+            const std::uint32_t u = sc.across[s];
+            if (u == kNone) continue;
+            const std::uint32_t o = out_slot[u];
+            if (o == kNone || (o & kSeamSlot))
+              run_pending[t].push_back(s);
             else
-              out->across[out_slot[s]] = out_slot[t];
+              out->across[out_slot[s]] = o;
           }
         }
       },
@@ -3012,10 +3084,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   for (const std::uint32_t s : pending) {
     if ((++serial & 0xffff) == 0) budget.check();
     if (out_slot[s] == kNone || sc.across[s] == kNone) continue;
-    const std::uint32_t t = out_slot[sc.across[s]];
-    if (t != kNone && out->across[out_slot[s]] == kNone) {
+    const std::uint32_t t = slot_out(sc.across[s]);
+    if (t != kNone && out->across[slot_out(s)] == kNone) {
       // Only edges that are not on the seam are linked this way.
-      const std::uint32_t o = out_slot[s];
+      const std::uint32_t o = slot_out(s);
       if (out->corner[o] == out->corner[out_next(t)] &&
           out->corner[out_next(o)] == out->corner[t]) {
         out->across[o] = t;
@@ -3148,16 +3220,8 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     for (const std::uint32_t f : beside_list)
       if (!inbox[f] && !as_was_face(f)) cut.push_back(f);
     for (std::uint32_t f = 0; f < seam_faces; ++f) fresh.push_back(f);
-    // (Interior faces in order: those of the other operands last, and a
-    // flipped face of the kept solid is a near one.)
-    const auto others = std::lower_bound(interior.begin(), interior.end(), kept_faces);
-    for (auto it = others; it != interior.end(); ++it)
-      fresh.push_back(seam_faces + static_cast<std::uint32_t>(it - interior.begin()));
-    for (const std::uint32_t f : cut) {
-      if (!off_seam[f] || kept[f] >= 0) continue;
-      const auto it = std::lower_bound(interior.begin(), others, f);
-      fresh.push_back(seam_faces + static_cast<std::uint32_t>(it - interior.begin()));
-    }
+    for (const Placed& p : placed)
+      if (!p.as_was) fresh.push_back(p.face);
   }
   // The box and the volume: of the faces changed on a step, else of all
   // (the box of the points used, the volume fanned from each face's first
@@ -3261,17 +3325,15 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // slot's face too, for the next step: a face off the seam has its scene box.
   std::vector<Box3> boxes;
   if (kept_solid && !dropped) {
-    boxes.reserve(out->faces());
-    for (std::uint32_t f = 0; f < out->faces(); ++f) {
-      if (f >= polys.size()) {
-        boxes.push_back(sc.box[interior[f - polys.size()]]);
-        continue;
-      }
+    boxes.reserve(out->faces() + out->faces() / 8);  // (room for the next step's operands)
+    for (std::uint32_t f = 0; f < seam_faces; ++f) {
       Box3 b = Box3::around(&made[out->corner[out->begin[f]]].ax);
       for (std::uint32_t s = out->begin[f] + 1; s < out->begin[f + 1]; ++s)
         b.add(&made[out->corner[s]].ax);
       boxes.push_back(b.grown(margin_for(b)));
     }
+    for (const Placed& p : placed)
+      boxes.insert(boxes.end(), sc.box.begin() + p.f0, sc.box.begin() + p.f1);
   } else {
     out_face.clear();
   }
