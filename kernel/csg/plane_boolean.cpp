@@ -2070,6 +2070,13 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
                  const std::uint32_t hi = std::min(faces, lo + 1024);
                  for (std::uint32_t f = lo; f < hi; ++f) {
                    const std::uint32_t own = sc.op[f];
+                   // (A few operands' boxes tested directly: the hierarchy
+                   // of a chain's two was half of this loop.)
+                   if (ops <= 8) {
+                     for (std::uint32_t k = 0; k < ops && !active[f]; ++k)
+                       active[f] = k != own && sc.op_box[k].overlaps(sc.box[f]);
+                     continue;
+                   }
                    en.ops_bvh.query(sc.box[f], [&](std::uint32_t k) {
                      active[f] |= k != own && sc.op_box[k].overlaps(sc.box[f]);
                    });
