@@ -304,16 +304,51 @@ void add_mesh(Scene& sc, const Mesh& m) {
                           " is smaller than the grid this model's extent allows (2^-31 of it)");
       continue;  // no area to begin with: no face
     }
-    const int axis = s.dominant_axis();
     sc.op.push_back(static_cast<std::uint32_t>(sc.op_begin.size() - 1));
     sc.support.push_back(sc.add_plane(s));
     sc.corner.insert(sc.corner.end(), {a, b, c});
-    sc.edge.push_back(sc.add_plane(edge_plane(ga, gb, axis, gc)));
-    sc.edge.push_back(sc.add_plane(edge_plane(gb, gc, axis, ga)));
-    sc.edge.push_back(sc.add_plane(edge_plane(gc, ga, axis, gb)));
+    sc.edge.insert(sc.edge.end(), 3, kNone);  // (below)
     sc.end_face();
   }
   sc.link(first);
+  // Each edge lies on the plane of the triangle across it, oriented so that
+  // this triangle is in front: the flipped copy of that plane where the
+  // solid is convex there, the plane itself where it is not. Only where the
+  // two lie in one plane (or the edge has no partner) is a plane made for
+  // the edge (through it, upright on the coordinate plane of the triangle's
+  // largest normal component). A sphere's triangles had four planes each,
+  // now two: a sixth of a sphere grid's peak was planes.
+  std::vector<std::uint32_t> flipped(sc.faces() - first, kNone);
+  const std::uint32_t slot0 = sc.begin[first];  // (every face here has three slots)
+  auto grid_at = [&](std::uint32_t f, std::uint32_t k) {
+    const Point& p = sc.at(f, k % 3);
+    return Grid3{p.g(0), p.g(1), p.g(2)};
+  };
+  for (std::uint32_t f = first; f < sc.faces(); ++f) {
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t s = sc.begin[f] + k, t = sc.across[s];
+      const Grid3 opposite = grid_at(f, k + 2);
+      if (t != kNone) {
+        const std::uint32_t g = first + (t - slot0) / 3;
+        const Plane& q = sc.planes[sc.support[g]];
+        const i128 at = static_cast<i128>(q.n[0]) * opposite[0] +
+                        static_cast<i128>(q.n[1]) * opposite[1] +
+                        static_cast<i128>(q.n[2]) * opposite[2] + static_cast<i128>(q.d);
+        if (at > 0) {
+          sc.edge[s] = sc.support[g];
+          continue;
+        }
+        if (at < 0) {
+          std::uint32_t& back = flipped[g - first];
+          if (back == kNone) back = sc.add_plane(sc.planes[sc.support[g]].flipped());
+          sc.edge[s] = back;
+          continue;
+        }
+      }
+      const int axis = sc.planes[sc.support[f]].dominant_axis();
+      sc.edge[s] = sc.add_plane(edge_plane(grid_at(f, k), grid_at(f, k + 1), axis, opposite));
+    }
+  }
 }
 
 // A mesh placed along the axes, with its faces as convex planar polygons
