@@ -2564,7 +2564,7 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   // filled in one go: most of a chain's step.)
   const std::uint32_t kept_faces = kept_solid ? sc.op_begin[1] : 0;
   std::vector<std::int8_t> kept(faces, 0);
-  std::fill_n(kept.begin(), kept_faces, far_kept[0]);
+  if (kept_faces > 0) std::fill_n(kept.begin(), kept_faces, far_kept[0]);
   for (std::uint32_t f = kept_faces; f < faces; ++f) kept[f] = far_kept[sc.op[f]];
   for (const std::uint32_t f : near_all)
     kept[f] = sub_of[f] != kNone ? 0 : decide(en.tree, sc.op[f], face_w[f], {});
