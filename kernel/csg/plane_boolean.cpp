@@ -2084,6 +2084,13 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
   t0 = Clock::now();
   sc.op_box.assign(ops, Box3{});
   for (std::uint32_t k = 0; k < ops; ++k) {
+    // (A kept solid's comes with it: it may be larger than its faces' now,
+    // which only lets more faces take part. A chain's step went over all
+    // 20,000 boxes here.)
+    if (k == 0 && kept_solid && kept_solid->faces_box_known && sc.op_begin[1] > 0) {
+      sc.op_box[0] = kept_solid->faces_box;
+      continue;
+    }
     bool first = true;
     for (std::uint32_t f = sc.op_begin[k]; f < sc.op_begin[k + 1]; ++f) {
       if (first)
@@ -3376,6 +3383,13 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     }
     for (const Placed& p : placed)
       boxes.insert(boxes.end(), sc.box.begin() + p.f0, sc.box.begin() + p.f1);
+    // The kept solid's box holds the faces kept as they were; the new ones
+    // are added.
+    out->faces_box = sc.op_box[0];
+    for (std::uint32_t f = 0; f < seam_faces; ++f) out->faces_box.add(boxes[f]);
+    for (const Placed& p : placed)
+      if (!p.as_was) out->faces_box.add(sc.box[p.f0]);
+    out->faces_box_known = true;
   } else {
     out_face.clear();
   }

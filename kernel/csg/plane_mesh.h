@@ -133,6 +133,10 @@ struct PlaneMesh {
   double volume6[2] = {0, 0};
   bool volume6_known = false;
   std::size_t loose_points = 0, loose_planes = 0;
+  // A box (grid units) holding every face's box as the evaluation had it
+  // (when known): the kept solid's box of a step, grown by its new faces'.
+  Box3 faces_box{};
+  bool faces_box_known = false;
   PointCache cache;  // the points with their coordinates, for a while
 
   std::size_t faces() const { return support.size(); }
