@@ -2061,10 +2061,10 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     } else if (op.solid) {
       if (add_solid(sc, *op.solid) && sc.op_begin.size() == 1) kept_solid = op.solid;
     }
-    // (A first operand's cached points and boxes come with their own arrays: room
-    // for the others'.)
-    // (With room to grow: a chain's next step is a little larger, and each
-    // step copied its points and boxes to arrays just large enough.)
+    // (A first operand's cached points, boxes and planes come with their own
+    // arrays: room for the others', and an eighth to grow: a chain's next
+    // step is a little larger, and each step had copied them to arrays just
+    // large enough.)
     if (sc.op_begin.size() == 1) {
       if (sc.points.capacity() < all_points) sc.points.reserve(all_points + all_points / 8);
       if (sc.box.capacity() < all_faces) sc.box.reserve(all_faces + all_faces / 8);
@@ -2797,30 +2797,18 @@ std::shared_ptr<const PlaneMesh> evaluate(const std::vector<Operand>& operands,
     auto searched = [&](const Poly& p, std::uint32_t i) {
       return p.seam[i] && ((p.split && every_edge) || !matched(p.v[i], p.v[(i + 1) % p.v.size()]));
     };
-    // (In order, once each: sorted when they are few against all the
-    // points, as in a chain's step, which went over all its result's points
-    // here; else marked.)
-    std::vector<std::uint32_t> loose;
+    std::vector<char> candidate(rep.size(), 0);
     for (const Poly& p : polys) {
-      for (std::uint32_t i = 0; i < p.v.size(); ++i) {
-        if (!searched(p, i)) continue;
-        loose.push_back(p.v[i]);
-        loose.push_back(p.v[(i + 1) % p.v.size()]);
-      }
+      for (std::uint32_t i = 0; i < p.v.size(); ++i)
+        if (searched(p, i)) candidate[p.v[i]] = candidate[p.v[(i + 1) % p.v.size()]] = 1;
     }
-    if (16 * loose.size() < rep.size()) {
-      std::sort(loose.begin(), loose.end());
-      loose.erase(std::unique(loose.begin(), loose.end()), loose.end());
-    } else {
-      std::vector<char> candidate(rep.size(), 0);
-      for (const std::uint32_t v : loose) candidate[v] = 1;
-      loose.clear();
-      for (std::uint32_t v = 0; v < rep.size(); ++v)
-        if (candidate[v]) loose.push_back(v);
-    }
+    std::vector<std::uint32_t> loose;
     std::vector<Box3> loose_box;
-    loose_box.reserve(loose.size());
-    for (const std::uint32_t v : loose) loose_box.push_back(Box3::around(&point(rep[v]).ax));
+    for (std::uint32_t v = 0; v < rep.size(); ++v) {
+      if (!candidate[v]) continue;
+      loose.push_back(v);
+      loose_box.push_back(Box3::around(&point(rep[v]).ax));
+    }
     Bvh index;
     index.build(loose_box);
     // The corners strictly inside edge i of p, in order along it (appended to `on`).
